@@ -1,0 +1,112 @@
+"""Assembly of the sectional-coefficient :class:`xarray.Dataset` (the edge of the 2-D solvers).
+
+Every section route (Lewis, conformal, Frank) returns plain arrays; this
+module turns them into the Dataset of DESIGN.md, with units, conventions and
+provenance in the attributes. Attribute values are restricted to str, int,
+float (and 1-D numeric arrays) so that the Dataset can be written to netCDF.
+"""
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+#: Degrees of freedom of a 2-D section, in this order.
+DOFS = ("Sway", "Heave", "Roll")
+
+CONVENTIONS = (
+    "Section axes: y to port (half-section y>=0), z up, origin at the waterline centre O. "
+    "Sway +y, heave +z, roll right-handed about +x with n4 = y*nz - z*ny, about O "
+    "(sections.multipole.move_roll_axis moves it). Time factor exp(+i omega t): "
+    "radiation force = -added_mass*acceleration - radiation_damping*velocity. "
+    "Coefficients are per unit length of section."
+)
+
+_UNITS_ADDED_MASS = "Sway/Heave rows x Sway/Heave cols: kg/m; Roll x Sway/Heave: kg; Roll x Roll: kg m"
+_UNITS_DAMPING = "Sway/Heave x Sway/Heave: kg/(m s); Roll x Sway/Heave: kg/s; Roll x Roll: kg m/s"
+
+
+def _clean_attrs(attrs):
+    out = {}
+    for k, v in attrs.items():
+        if v is None:
+            continue
+        if isinstance(v, (bool, np.bool_)):
+            out[k] = int(v)
+        elif isinstance(v, (int, float, str, np.integer, np.floating)):
+            out[k] = v
+        elif isinstance(v, (list, tuple, np.ndarray)):
+            arr = np.asarray(v)
+            out[k] = arr if arr.dtype.kind in "iuf" else ", ".join(map(str, arr.ravel()))
+        else:
+            out[k] = str(v)
+    return out
+
+
+def radiation_dataset(omega, added_mass, radiation_damping, wave_amplitude_ratio, *, rho, g,
+                      method, section=None, added_mass_infinite_frequency=None,
+                      diagnostics=None, attrs=None) -> xr.Dataset:
+    """Build the radiation Dataset of one section.
+
+    Parameters
+    ----------
+    omega : ndarray, shape (n,)
+        Radian frequencies [rad/s].
+    added_mass, radiation_damping : ndarray, shape (n, 3, 3)
+        :math:`a_{jk}`, :math:`b_{jk}` with j = influenced, k = radiating dof,
+        in the order of :data:`DOFS`, SI per unit length.
+    wave_amplitude_ratio : ndarray, shape (n, 3)
+        :math:`\\bar A_k`: radiated wave amplitude (on one side) per unit motion
+        amplitude [m/m, and m/rad for roll].
+    rho, g : float
+        Water density [kg/m³] and gravity [m/s²] used.
+    method : str
+        Name of the route (``"lewis"``, ``"conformal"``, ``"frank"``).
+    section : Section, optional
+        Its particulars are copied into the attributes.
+    added_mass_infinite_frequency : ndarray, shape (3, 3), optional
+    diagnostics : dict of name -> (dims, array), optional
+        Extra per-frequency variables (residuals, energy checks...).
+    attrs : dict, optional
+        Extra attributes (terms, panels, tolerance...).
+
+    Returns
+    -------
+    xarray.Dataset
+        Dims ``(omega, influenced_dof, radiating_dof)``; coordinate
+        ``wavenumber`` :math:`K=\\omega^2/g` along ``omega``.
+    """
+    omega = np.asarray(omega, dtype=float)
+    coords = {
+        "omega": ("omega", omega, {"units": "rad/s", "long_name": "radian frequency"}),
+        "wavenumber": ("omega", omega**2 / g, {"units": "rad/m", "long_name": "deep-water wave number K"}),
+        "influenced_dof": ("influenced_dof", list(DOFS)),
+        "radiating_dof": ("radiating_dof", list(DOFS)),
+    }
+    data = {
+        "added_mass": (("omega", "influenced_dof", "radiating_dof"), np.asarray(added_mass, float),
+                       {"units": _UNITS_ADDED_MASS, "long_name": "sectional added mass a_jk"}),
+        "radiation_damping": (("omega", "influenced_dof", "radiating_dof"),
+                              np.asarray(radiation_damping, float),
+                              {"units": _UNITS_DAMPING, "long_name": "sectional radiation damping b_jk"}),
+        "wave_amplitude_ratio": (("omega", "radiating_dof"), np.asarray(wave_amplitude_ratio, float),
+                                 {"units": "m/m (Roll: m/rad)",
+                                  "long_name": "radiated wave amplitude per unit motion amplitude"}),
+    }
+    if added_mass_infinite_frequency is not None:
+        data["added_mass_infinite_frequency"] = (
+            ("influenced_dof", "radiating_dof"), np.asarray(added_mass_infinite_frequency, float),
+            {"units": _UNITS_ADDED_MASS, "long_name": "sectional added mass as omega -> infinity"})
+    for name, (dims, arr) in (diagnostics or {}).items():
+        data[name] = (dims, np.asarray(arr))
+    all_attrs = {"method": method, "rho": float(rho), "g": float(g), "conventions": CONVENTIONS,
+                 "roll_axis": "waterline centre O (y=0, z=0)"}
+    if section is not None:
+        all_attrs.update({"beam": section.beam, "draft": section.draft, "area": section.area,
+                          "area_coefficient": section.area_coefficient})
+    from . import __version__
+    all_attrs["sections_version"] = __version__
+    all_attrs.update(attrs or {})
+    return xr.Dataset(data, coords=coords, attrs=_clean_attrs(all_attrs))
+
+
+__all__ = ["DOFS", "CONVENTIONS", "radiation_dataset"]
