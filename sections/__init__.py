@@ -19,3 +19,8 @@ from .mapping import ConformalMap
 
 __all__ = ["Section", "ConformalMap", "InvalidSectionError", "ZeroAreaSectionError",
            "LewisRangeError", "MappingFitError", "ConvergenceError", "__version__"]
+
+from . import lewis, mapping, multipole  # noqa: E402
+from .radiation import radiation  # noqa: E402
+
+__all__ += ["radiation", "lewis", "mapping", "multipole"]

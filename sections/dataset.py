@@ -44,17 +44,17 @@ def _clean_attrs(attrs):
 
 def radiation_dataset(omega, added_mass, radiation_damping, wave_amplitude_ratio, *, rho, g,
                       method, section=None, added_mass_infinite_frequency=None,
-                      diagnostics=None, attrs=None) -> xr.Dataset:
+                      diagnostics=None, attrs=None, dofs=DOFS) -> xr.Dataset:
     """Build the radiation Dataset of one section.
 
     Parameters
     ----------
     omega : ndarray, shape (n,)
         Radian frequencies [rad/s].
-    added_mass, radiation_damping : ndarray, shape (n, 3, 3)
+    added_mass, radiation_damping : ndarray, shape (n, nd, nd)
         :math:`a_{jk}`, :math:`b_{jk}` with j = influenced, k = radiating dof,
-        in the order of :data:`DOFS`, SI per unit length.
-    wave_amplitude_ratio : ndarray, shape (n, 3)
+        in the order of ``dofs``, SI per unit length.
+    wave_amplitude_ratio : ndarray, shape (n, nd)
         :math:`\\bar A_k`: radiated wave amplitude (on one side) per unit motion
         amplitude [m/m, and m/rad for roll].
     rho, g : float
@@ -63,11 +63,14 @@ def radiation_dataset(omega, added_mass, radiation_damping, wave_amplitude_ratio
         Name of the route (``"lewis"``, ``"conformal"``, ``"frank"``).
     section : Section, optional
         Its particulars are copied into the attributes.
-    added_mass_infinite_frequency : ndarray, shape (3, 3), optional
+    added_mass_infinite_frequency : ndarray, shape (nd, nd), optional
     diagnostics : dict of name -> (dims, array), optional
         Extra per-frequency variables (residuals, energy checks...).
     attrs : dict, optional
         Extra attributes (terms, panels, tolerance...).
+    dofs : sequence of str
+        The dofs of the arrays (default all three, :data:`DOFS`); a route
+        asked for fewer modes returns a smaller Dataset.
 
     Returns
     -------
@@ -79,8 +82,8 @@ def radiation_dataset(omega, added_mass, radiation_damping, wave_amplitude_ratio
     coords = {
         "omega": ("omega", omega, {"units": "rad/s", "long_name": "radian frequency"}),
         "wavenumber": ("omega", omega**2 / g, {"units": "rad/m", "long_name": "deep-water wave number K"}),
-        "influenced_dof": ("influenced_dof", list(DOFS)),
-        "radiating_dof": ("radiating_dof", list(DOFS)),
+        "influenced_dof": ("influenced_dof", list(dofs)),
+        "radiating_dof": ("radiating_dof", list(dofs)),
     }
     data = {
         "added_mass": (("omega", "influenced_dof", "radiating_dof"), np.asarray(added_mass, float),

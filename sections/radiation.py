@@ -99,4 +99,83 @@ def radiation(section, omega, method: str = "conformal", *, rho: float = DEFAULT
     return ROUTES[method](section, omega, rho=float(rho), g=float(g), **options)
 
 
+def _mapping_for(section, method, clip, n_terms, fit_options):
+    """The conformal map a mapping route works on, and attributes describing it."""
+    from . import conformal, lewis
+
+    if isinstance(section, ConformalMap):
+        return section, {"mapping": "given"}
+    if method == "lewis":
+        mapping = lewis.section_lewis_map(section, clip=clip)
+        return mapping, {"mapping": "lewis", "lewis_clipped": mapping.info["clipped"],
+                         "sigma_requested": mapping.info["sigma_requested"],
+                         "sigma_used": mapping.info["sigma"]}
+    if n_terms is None:
+        mapping = conformal.fit_best(section, **fit_options)
+    else:
+        mapping = conformal.fit(section, n_terms, **fit_options)
+    info = {"mapping": "conformal"}
+    for key in ("rms_residual", "relative_rms_residual", "area_error", "iterations", "start"):
+        if key in mapping.info:
+            info[f"fit_{key}"] = mapping.info[key]
+    return mapping, info
+
+
+def _mapped_route(method):
+    def route(section, omega, *, rho, g, tolerance=None, max_multipoles=64, dofs=None,
+              clip=False, n_terms=None, fit_options=None, strict=True):
+        from . import multipole
+        from .dataset import DOFS, radiation_dataset
+
+        tolerance = multipole.DEFAULT_TOLERANCE if tolerance is None else float(tolerance)
+        mapping, info = _mapping_for(section, method, clip, n_terms, dict(fit_options or {}))
+        res = multipole.solve(mapping, omega, g=g, rho=rho, tolerance=tolerance,
+                              max_multipoles=max_multipoles, strict=strict, dofs=dofs or DOFS)
+        idx = [DOFS.index(d) for d in res.dofs]
+        a_inf = multipole.infinite_frequency_added_mass(mapping, rho=rho)[idx][:, idx]
+        amp = np.abs(res.wave_amplitude)
+        b_far = rho * g**2 * amp**2 / omega[:, None] ** 3
+        b_diag = np.diagonal(res.damping, axis1=1, axis2=2)
+        scale = np.maximum(np.maximum(np.abs(b_far), np.abs(b_diag)),
+                           1e-300 + 1e-13 * np.abs(b_diag).max(initial=0.0))
+        energy = (b_diag - b_far) / scale
+        diagnostics = {
+            "wave_amplitude_phase": (("omega", "radiating_dof"), np.angle(res.wave_amplitude)),
+            "boundary_residual": (("omega", "radiating_dof"), res.residual),
+            "multipoles": (("omega", "radiating_dof"), res.multipoles),
+            "energy_balance_error": (("omega", "radiating_dof"), energy),
+        }
+        attrs = {"solver": "Ursell-Tasai multipoles (least squares, exact at the waterline)",
+                 "mapping_terms": mapping.n_terms, "mapping_coefficients": mapping.coefficients,
+                 "tolerance": tolerance, "max_boundary_residual": float(res.residual.max()),
+                 "multipoles_max": int(res.multipoles.max()), **info}
+        ds = radiation_dataset(omega, res.added_mass, res.damping, amp, rho=rho, g=g,
+                               method=method, section=section if isinstance(section, Section) else None,
+                               added_mass_infinite_frequency=a_inf, diagnostics=diagnostics,
+                               attrs=attrs, dofs=res.dofs)
+        ds["wave_amplitude_phase"].attrs.update(units="rad", long_name="phase of the radiated wave "
+                                                "(+y side) relative to the motion")
+        ds["boundary_residual"].attrs.update(long_name="relative rms misfit of the body condition")
+        ds["energy_balance_error"].attrs.update(
+            long_name="(b_pressure - rho g^2 Abar^2/omega^3) / b, THEORY §3.5 energy check")
+        return ds
+
+    route.__name__ = f"{method}_route"
+    route.__doc__ = f"""Route ``method="{method}"``: {'Lewis form of (B, T, sigma)' if method == 'lewis'
+        else 'N-term close-fit map of the offsets (sections.conformal)'} + Ursell–Tasai multipoles.
+
+    Options: ``tolerance`` (body-condition misfit, default
+    :data:`sections.multipole.DEFAULT_TOLERANCE`), ``max_multipoles`` (64),
+    ``dofs`` (subset of Sway/Heave/Roll), ``strict`` (raise if the tolerance is
+    not met), ``clip`` (Lewis: clip sigma into range, recorded in the attributes),
+    ``n_terms`` (conformal: fixed term count instead of the best of several),
+    ``fit_options`` (conformal: passed to the fit).
+    """
+    return route
+
+
+ROUTES["lewis"] = _mapped_route("lewis")
+ROUTES["conformal"] = _mapped_route("conformal")
+
+
 __all__ = ["radiation", "ROUTES", "register", "validate_omega", "DEFAULT_RHO", "DEFAULT_G"]
