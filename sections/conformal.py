@@ -1,0 +1,754 @@
+"""N-parameter close-fit conformal mapping fitted to ship-section offsets.
+
+THEORY.md §2. The map of the exterior of the unit circle onto the fluid,
+
+.. math:: w=y+i\\,d=\\sum_{n=0}^{N}c_n\\,\\chi^{-(2n-1)},\\qquad
+          \\chi=i\\,e^{\\alpha}e^{-i\\theta},
+
+traces the half-section on :math:`\\alpha=0,\\ \\theta\\in[0,\\pi/2]` (keel to
+waterline):
+
+.. math:: y(\\theta)=\\sum_n(-1)^{n+1}c_n\\sin((2n-1)\\theta),\\qquad
+          d(\\theta)=\\sum_n(-1)^{n}c_n\\cos((2n-1)\\theta),
+
+with :math:`y_w=\\sum c_n`, :math:`T=\\sum(-1)^nc_n` and
+:math:`A=\\frac{\\pi}{2}\\sum(1-2n)c_n^2` (§2.1).
+
+Algorithm (§2.2)
+----------------
+Unknowns are the coefficients :math:`c` and one mapping angle
+:math:`\\theta_k` per offset :math:`w_k=y_k+i d_k`.  Keel
+(:math:`\\theta=0`) and waterline (:math:`\\theta=\\pi/2`) offsets are
+matched exactly by the two linear constraints
+
+.. math:: \\mathbf 1^\\top c=y_w,\\qquad ((-1)^n)^\\top c=T ,
+
+so beam and draught are exact to round-off.  Each sweep alternates
+
+1. a **coefficient step**, linear for fixed angles: the constrained least
+   squares problem of §2.2 (the KKT system).  It is solved here in its
+   equivalent null-space form, :math:`c=c_p+Zu` with
+   :math:`c_0=\\tfrac{y_w+T}{2}-\\sum_{n\\ge2\\ \\rm even}c_n`,
+   :math:`c_1=\\tfrac{y_w-T}{2}-\\sum_{n\\ge3\\ \\rm odd}c_n`, by an SVD least
+   squares solve — this keeps the constraints exact (no Lagrange
+   multipliers to round off) and avoids squaring the condition number of
+   :math:`S^\\top S`.  The optional area row
+   :math:`\\pi\\sum(1-2n)c_n^{\\rm old}c_n=A+\\frac{\\pi}{2}\\sum(1-2n)(c_n^{\\rm old})^2`
+   is appended with weight ``area_weight`` (see :func:`fit`);
+2. an **angle step**: a few safeguarded Newton steps on
+   :math:`f(\\theta)=\\tfrac12|w(\\theta)-w_k|^2` per interior offset,
+   clamped to :math:`[0,\\pi/2]` and kept monotone, endpoints fixed.
+
+The plain alternation (THEORY's algorithm) converges linearly, because the
+point-to-point residual penalises sliding *along* the contour, which the
+angle step then undoes.  Once a sweep has decreased the residual, the
+coefficient step here down-weights the tangential part of each residual by
+a factor :math:`\\mu` (1 = plain alternation, decreasing tenfold after every
+successful sweep to ``1e-6``, raised again tenfold when a sweep fails).
+With :math:`\\mu\\to0` this is a Gauss–Newton step on the point-to-curve
+distance, which converges in 5–10 sweeps instead of 20–40; a sweep that
+does not lower the objective is rejected, so the iteration is monotone and
+ends at the same fixed point as the plain alternation (the rounded
+rectangle of §2.2 gives the same rms to 4 digits either way).
+
+Acceptance (every fit, see :func:`fit` for the numbers and why)
+---------------------------------------------------------------
+* **univalence**: all roots of :math:`\\sum(2n-1)c_n\\lambda^{N-n}` in
+  :math:`|\\lambda|\\le1` (§2.1), *and* the traced half-contour stays in
+  :math:`y>0`, :math:`d>0` and does not cross itself (a locally univalent
+  map can still overlap itself across the centreline or the waterline);
+* **decay** of the coefficients :math:`|a_{2n-1}|=|c_n|/c_0`;
+* **residual**: rms and maximum offset distance relative to
+  :math:`\\max(y_w,T)`, and no growth over the iteration;
+* **convergence** within ``max_iterations``.
+
+A failure raises :class:`~sections.errors.MappingFitError` with a specific
+``reason`` (§2.3: detect, do not return silent garbage), so that the caller
+can try other settings (:func:`fit_best`, THEORY §5.10) or fall back to the
+Frank panel route.
+"""
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from .errors import MappingFitError
+from .geometry import Section, _segments_intersect
+from .lewis import lewis_map
+from .mapping import ConformalMap
+
+# --------------------------------------------------------------------------- defaults
+#: Iteration cap. The safeguarded Gauss–Newton sweeps converge in 5–15 sweeps on
+#: smooth sections; the cap leaves room for the slow plain-alternation phase.
+DEFAULT_MAX_ITERATIONS = 200
+#: Convergence: change of the rms distance per sweep below this times max(y_w, T)
+#: (THEORY §2.2 step 4).
+DEFAULT_TOLERANCE = 1e-10
+#: Weight of the linearised area row (0 switches it off); see :func:`fit`.
+DEFAULT_AREA_WEIGHT = 0.0
+#: Largest accepted rms offset distance / max(y_w, T). A converged fit of a smooth
+#: hull section with 6-12 terms is at 0.02-0.5 %; THEORY §5.10 reports stalled
+#: fits at about 20 %. 1 % of the section size changes added mass by about as much.
+DEFAULT_MAX_RELATIVE_RMS = 0.01
+#: Largest accepted distance of any single offset / max(y_w, T): catches a
+#: feature (a bulb, a skeg) that the map misses while the rms stays small.
+DEFAULT_MAX_RELATIVE_DEVIATION = 0.04
+#: Univalence: accepted largest root modulus is 1 + this (as ConformalMap.is_univalent).
+DEFAULT_UNIVALENCE_TOLERANCE = 1e-9
+#: Decay: the largest |a_{2n-1}| of the upper half of the terms may not exceed this.
+DEFAULT_MAX_TAIL_COEFFICIENT = 0.2
+#: Decay: nor this multiple of the largest |a_{2n-1}| of the lower half (when that is
+#: larger than 0.02: nearly circular sections have all a_n ~ 0 and no ratio).
+DEFAULT_MAX_TAIL_RATIO = 1.0
+#: Newton steps of the angle step per sweep (THEORY: 3-5).
+NEWTON_STEPS = 4
+#: Term counts tried by :func:`fit_best`, in this order (THEORY §5.10).
+DEFAULT_TERM_LADDER = (10, 8, 12, 6, 4)
+#: Starts tried by :func:`fit_best` for every term count.
+STARTS = ("lewis", "arc-length")
+
+_MU_MIN = 1e-6
+_MU_DECREASE = 0.1
+#: From this sweep on, every 10 sweeps, a map whose univalence root exceeds
+#: _LOOP_ABORT_MODULUS stops the iteration (it is rejected as looped).
+_LOOP_CHECK_FROM = 30
+_LOOP_ABORT_MODULUS = 1.1
+_HALF_PI = 0.5 * np.pi
+
+
+def minimum_offsets(n_terms: int) -> int:
+    """Fewest offsets used for an ``n_terms`` fit: :math:`2N+4` (THEORY §2.2).
+
+    Parameters
+    ----------
+    n_terms : int
+        :math:`N`.
+
+    Returns
+    -------
+    int
+    """
+    return 2 * int(n_terms) + 4
+
+
+def default_resample_points(n_terms: int) -> int:
+    """Offsets a too-sparse section is resampled to: :math:`\\max(4N+8, 41)`.
+
+    Twice the minimum :math:`2N+4`, so that the pchip interpolant between the
+    given offsets (not just the minimum number of points on it) is fitted;
+    41 keeps small-:math:`N` fits of a bilge well resolved.
+
+    Parameters
+    ----------
+    n_terms : int
+        :math:`N`.
+
+    Returns
+    -------
+    int
+    """
+    return max(4 * int(n_terms) + 8, 41)
+
+
+# --------------------------------------------------------------------------- kernels
+class _Basis:
+    """Per-N constants: odd orders k = 2n-1, sign patterns, null-space basis Z."""
+
+    __slots__ = ("n", "k", "k2", "sy", "sd", "Z", "area_w")
+
+    def __init__(self, n_terms):
+        n = np.arange(n_terms + 1)
+        self.n = n
+        self.k = (2 * n - 1).astype(float)
+        self.k2 = self.k * self.k
+        self.sy = (-1.0) ** (n + 1)          # y(θ) = Σ sy c sin kθ
+        self.sd = (-1.0) ** n                # d(θ) = Σ sd c cos kθ
+        self.area_w = 0.5 * np.pi * (1 - 2 * n)   # A = Σ area_w c²
+        # c = c_p + Z u with u = (c_2..c_N): each free c_m is balanced by c_0
+        # (m even) or c_1 (m odd), so Σc and Σ(-1)^n c never change.
+        z = np.zeros((n_terms + 1, max(n_terms - 1, 0)))
+        for m in range(2, n_terms + 1):
+            z[m, m - 2] = 1.0
+            z[m % 2, m - 2] = -1.0
+        self.Z = z
+
+    def particular(self, yw, t):
+        cp = np.zeros(self.n.size)
+        cp[0] = 0.5 * (yw + t)
+        cp[1] = 0.5 * (yw - t)
+        return cp
+
+
+def _contour(c, theta, b, order=0):
+    """y, d (and derivatives up to ``order``) of the map ``c`` at ``theta``."""
+    p = np.multiply.outer(theta, b.k)
+    sn, cs = np.sin(p), np.cos(p)
+    cy = b.sy * c
+    cd = b.sd * c
+    y = sn @ cy
+    d = cs @ cd
+    if order == 0:
+        return y, d, sn, cs
+    ky = b.k * cy
+    kd = b.k * cd
+    yt = cs @ ky
+    dt = -(sn @ kd)
+    if order == 1:
+        return y, d, yt, dt
+    ytt = -(sn @ (b.k * ky))
+    dtt = -(cs @ (b.k * kd))
+    return y, d, yt, dt, ytt, dtt
+
+
+def _angle_step(c, theta, yk, dk, b, steps=NEWTON_STEPS):
+    """Safeguarded Newton on f = |w(θ)-w_k|²/2 for every offset (THEORY §2.2 step 3).
+
+    f' = (y-y_k) y_θ + (d-d_k) d_θ, f'' = |w_θ|² + (y-y_k) y_θθ + (d-d_k) d_θθ.
+    Where f'' is not safely positive (far from the contour, or near a point
+    of high curvature) the Gauss–Newton curvature |w_θ|² is used instead, and
+    a step is halved until f decreases, so no offset jumps to a far branch.
+    """
+    th = theta.copy()
+    y, d, yt, dt, ytt, dtt = _contour(c, th, b, 2)
+    f = (y - yk) ** 2 + (d - dk) ** 2
+    for _ in range(steps):
+        ry, rd = y - yk, d - dk
+        g1 = ry * yt + rd * dt
+        gn = yt * yt + dt * dt
+        g2 = gn + ry * ytt + rd * dtt
+        g2 = np.where(g2 > 0.1 * gn, g2, gn)
+        # step limited to 0.2 rad: Newton is only trusted locally
+        step = np.clip(-g1 / np.maximum(g2, 1e-300), -0.2, 0.2)
+        for _half in range(4):
+            trial = np.clip(th + step, 0.0, _HALF_PI)
+            yy, dd, yyt, ddt, yytt, ddtt = _contour(c, trial, b, 2)
+            ft = (yy - yk) ** 2 + (dd - dk) ** 2
+            ok = ft <= f
+            if ok.all():
+                break
+            step = np.where(ok, step, 0.5 * step)
+        ok = ft <= f
+        th = np.where(ok, trial, th)
+        y = np.where(ok, yy, y)
+        d = np.where(ok, dd, d)
+        yt = np.where(ok, yyt, yt)
+        dt = np.where(ok, ddt, dt)
+        ytt = np.where(ok, yytt, ytt)
+        dtt = np.where(ok, ddtt, dtt)
+        f = np.where(ok, ft, f)
+    # endpoints fixed, order kept (an offset may not overtake its predecessor)
+    th[0] = 0.0
+    th[-1] = _HALF_PI
+    return np.maximum.accumulate(th)
+
+
+def _coefficient_step(c_old, theta, yk, dk, yw, t, area, b, mu, area_scale):
+    """Constrained least squares for c at fixed angles (THEORY §2.2 step 2).
+
+    Interior offsets only: the keel and waterline rows are satisfied
+    identically by the constraints.  ``mu`` < 1 down-weights the residual
+    component tangential to the current contour (see module docstring).
+    """
+    th = theta[1:-1]
+    cp = b.particular(yw, t)
+    p = np.multiply.outer(th, b.k)
+    sx = np.sin(p) * b.sy
+    sd = np.cos(p) * b.sd
+    ax = sx @ b.Z
+    ad = sd @ b.Z
+    rx = yk[1:-1] - sx @ cp
+    rd = dk[1:-1] - sd @ cp
+    if mu < 1.0:
+        yt = np.cos(p) @ (b.k * b.sy * c_old)
+        dt = -(np.sin(p) @ (b.k * b.sd * c_old))
+        g = np.hypot(yt, dt)
+        g = np.where(g > 0, g, 1.0)
+        ty, td = yt / g, dt / g
+        sm = math.sqrt(mu)
+        mat = [ty[:, None] * ad - td[:, None] * ax, sm * (ty[:, None] * ax + td[:, None] * ad)]
+        rhs = [ty * rd - td * rx, sm * (ty * rx + td * rd)]
+    else:
+        mat = [ax, ad]
+        rhs = [rx, rd]
+    if area_scale > 0.0:
+        grad = 2.0 * b.area_w * c_old                     # ∂A/∂c
+        a_old = float(b.area_w @ (c_old * c_old))
+        mat.append(area_scale * (grad @ b.Z)[None, :])
+        rhs.append(np.array([area_scale * (area + a_old - grad @ cp)]))
+    m = np.vstack(mat)
+    r = np.concatenate(rhs)
+    u = np.linalg.lstsq(m, r, rcond=None)[0]
+    return cp + b.Z @ u
+
+
+# --------------------------------------------------------------------------- checks
+def _geometric_univalence(c, b, n_check):
+    """Traced half-contour: y > 0 off the keel, d > 0 off the waterline, no self-crossing.
+
+    Returns a message, or None if the contour is simple.  Together with the
+    root test this is Darboux's condition: an analytic map whose boundary
+    image is a simple closed curve is one-to-one.  The full closed contour is
+    the half-contour and its mirror images in the centreline and waterline,
+    so it is simple iff the half-contour is simple and stays in its quadrant.
+    """
+    theta = np.linspace(0.0, _HALF_PI, n_check)
+    y, d, _, _ = _contour(c, theta, b)
+    scale = max(abs(y[-1]), abs(d[0]))
+    tol = 1e-9 * scale
+    if (y[1:] < -tol).any():
+        i = int(np.argmax(y[1:] < -tol)) + 1
+        return f"contour crosses the centreline (y={y[i]:.4g} m at theta={theta[i]:.4f})"
+    if (d[:-1] < -tol).any():
+        i = int(np.argmax(d[:-1] < -tol))
+        return f"contour rises above the waterline (d={d[i]:.4g} m at theta={theta[i]:.4f})"
+    pts = np.column_stack([y, d])
+    hit = _segments_intersect(pts, pts)
+    iu = np.triu_indices(hit.shape[0], k=2)
+    if hit[iu].any():
+        k = int(np.argmax(hit[iu]))
+        return (f"contour crosses itself (segments near theta={theta[iu[0][k]]:.4f} "
+                f"and {theta[iu[1][k]]:.4f})")
+    return None
+
+
+def _polyline_distance(py, pd, yk, dk):
+    """Distance [m] of every point (py, pd) from the offset polyline (yk, dk)."""
+    ay, ad = yk[:-1], dk[:-1]
+    ey, ed = np.diff(yk), np.diff(dk)
+    len2 = np.maximum(ey * ey + ed * ed, 1e-300)
+    t = ((py[:, None] - ay) * ey + (pd[:, None] - ad) * ed) / len2
+    t = np.clip(t, 0.0, 1.0)
+    qy = ay + t * ey - py[:, None]
+    qd = ad + t * ed - pd[:, None]
+    return np.sqrt((qy * qy + qd * qd).min(axis=1))
+
+
+def _decay_problem(a, max_tail, max_ratio):
+    """Message if |a_{2n-1}| (n >= 1) does not decay, else None."""
+    a = np.abs(a[1:])
+    if a.size < 3:
+        return None
+    half = (a.size + 1) // 2
+    head = a[:half].max()
+    tail = a[half:].max()
+    if tail > max_tail:
+        return f"tail coefficient max|a| = {tail:.3g} > {max_tail:g}"
+    if head > 0.02 and tail > max_ratio * head:
+        return f"tail coefficients (max|a| = {tail:.3g}) exceed the leading ones ({head:.3g})"
+    return None
+
+
+def _section_label(section):
+    return repr(section.name) if section.name else "<unnamed section>"
+
+
+# --------------------------------------------------------------------------- fit
+def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MAX_ITERATIONS,
+        tolerance: float = DEFAULT_TOLERANCE, area_weight: float = DEFAULT_AREA_WEIGHT,
+        start: str = "lewis", max_relative_rms: float = DEFAULT_MAX_RELATIVE_RMS,
+        max_relative_deviation: float = DEFAULT_MAX_RELATIVE_DEVIATION,
+        univalence_tolerance: float = DEFAULT_UNIVALENCE_TOLERANCE,
+        max_tail_coefficient: float = DEFAULT_MAX_TAIL_COEFFICIENT,
+        max_tail_ratio: float = DEFAULT_MAX_TAIL_RATIO,
+        resample: int | None = None) -> ConformalMap:
+    """Fit an N-term close-fit conformal map to the offsets of a section (THEORY §2.2).
+
+    Minimises the sum of squared distances :math:`\\sum_k|w(\\theta_k)-w_k|^2`
+    from the offsets :math:`w_k=y_k+i d_k` to the contour
+
+    .. math:: w(\\theta)=\\sum_{n=0}^{N}c_n\\,(i e^{-i\\theta})^{-(2n-1)}
+
+    over the coefficients :math:`c_n` [m] and the angles :math:`\\theta_k`,
+    subject to :math:`\\sum c_n=y_w` and :math:`\\sum(-1)^nc_n=T` (beam and
+    draught exact), by alternating least squares (see the module docstring
+    for the algorithm and its Gauss–Newton acceleration).
+
+    Parameters
+    ----------
+    section : Section
+        Half-section offsets, keel to waterline. Sections with fewer than
+        :math:`2N+4` offsets (:func:`minimum_offsets`) are first resampled
+        with a pchip interpolant to :func:`default_resample_points` offsets,
+        recorded in ``info["resampled"]``.
+    n_terms : int, default 10
+        :math:`N\\ge1`, the number of coefficients beyond :math:`c_0`
+        (2 is a Lewis-type map, terms up to :math:`a_{2N-1}`).
+    max_iterations : int, default 200
+        Sweeps (coefficient step + angle step) before giving up with reason
+        ``"not-converged"``.
+    tolerance : float, default 1e-10
+        Converged when the rms distance changes by less than
+        ``tolerance * max(y_w, T)`` in a sweep (THEORY §2.2 step 4).
+    area_weight : float, default 0
+        Weight :math:`w_A` of the linearised area row. The row is scaled so
+        that the penalty is :math:`w_A^2K\\,(\\max(y_w,T)\\,\\Delta A/A)^2`
+        for :math:`K` interior offsets: ``area_weight = 1`` prices a
+        relative area error :math:`\\epsilon` like an rms offset error of
+        :math:`\\epsilon\\max(y_w,T)`. Off by default: a converged close fit
+        already matches the area to better than 0.1 % on smooth sections
+        (the rounded rectangle of §2.2), and the polygon area of sparse
+        offsets is itself biased low on curved sections.
+    start : {"lewis", "arc-length"}
+        Initial angles: nearest points on the Lewis form of the section's
+        :math:`(y_w,T,\\sigma)` (σ clipped into the Lewis range), or
+        proportional to arc length along the offsets. The coefficients start
+        from the Lewis values in both cases (THEORY §2.2 step 1).
+    max_relative_rms : float, default 0.01
+        Reject (reason ``"residual"``) if the rms distance exceeds this times
+        :math:`\\max(y_w,T)`. Good fits of ship sections are at 0.02–0.5 %;
+        stalled fits at ~20 % (THEORY §5.10); 1 % of the section size moves
+        added mass by roughly 1–2 %.
+    max_relative_deviation : float, default 0.04
+        Reject (``"residual"``) if any offset lies farther than this times
+        :math:`\\max(y_w,T)` from the contour: a bulb or skeg the map misses
+        is a local misfit that the rms can hide.
+    univalence_tolerance : float, default 1e-9
+        Reject (``"not-univalent"``) if a root of
+        :math:`\\sum(2n-1)c_n\\lambda^{N-n}` has :math:`|\\lambda|>1+` this,
+        or if the traced contour crosses itself, the centreline or the
+        waterline.
+    max_tail_coefficient, max_tail_ratio : float, default 0.2 and 1.0
+        Reject (``"coefficients-not-decaying"``) if, of the
+        :math:`|a_{2n-1}|=|c_n|/c_0`, the largest in the upper half of the
+        terms exceeds ``max_tail_coefficient``, or exceeds ``max_tail_ratio``
+        times the largest in the lower half (when that is > 0.02). Smooth
+        ship sections have tails of 1e-3–2e-2; diverging fits of bulbs and
+        looped maps show tails of order 1 with alternating signs.
+    resample : int, optional
+        Resample (pchip, clustered at bilge and waterline) to this many
+        offsets regardless of the count given (at least :math:`2N+4`).
+
+    Returns
+    -------
+    ConformalMap
+        ``info`` holds ``method="conformal"``, ``n_terms``, ``start``,
+        ``rms_residual`` [m] (rms distance of the offsets used from the
+        contour at the fitted angles; endpoints included, they are exact),
+        ``relative_rms_residual`` (over :math:`\\max(y_w,T)`),
+        ``max_residual`` [m], ``relative_max_residual``, ``area_error``
+        (:math:`A_{\\rm map}/A-1`, :math:`A` the polygon area of the offsets
+        used), ``iterations``, ``converged``, ``max_root_modulus``,
+        ``area_weight``, ``tolerance``, ``n_offsets``, ``resampled`` and,
+        when resampled, ``n_offsets_input`` and ``input_rms_residual`` [m]
+        (rms distance of the *given* offsets from the contour), plus
+        ``fit_time`` [s] and ``section`` (the section's name).
+
+    Raises
+    ------
+    MappingFitError
+        With ``reason`` ``"not-univalent"``, ``"coefficients-not-decaying"``,
+        ``"residual"`` or ``"not-converged"`` (in that priority; the message
+        lists every failed check with its numbers and names the section), or
+        ``"too-few-offsets"`` if fewer than :math:`2N+4` offsets remain after
+        resampling. The exception has an ``info`` attribute (the diagnostics
+        above plus ``coefficients``) for callers that rank failed attempts.
+    TypeError, ValueError
+        For a non-Section input or invalid options.
+
+    Examples
+    --------
+    >>> import sections
+    >>> from sections.conformal import fit
+    >>> sec = sections.Section.rectangle(2.0, 0.8, n=30, bilge_radius=0.2)
+    >>> m = fit(sec, 10)
+    >>> abs(m.half_breadth - 1.0) < 1e-12, m.info["relative_rms_residual"] < 1e-3
+    (True, True)
+    """
+    t_start = time.perf_counter()
+    if not isinstance(section, Section):
+        raise TypeError(f"conformal.fit: section must be a sections.Section, got {type(section).__name__}")
+    if int(n_terms) != n_terms or n_terms < 1:
+        raise ValueError(f"conformal.fit: n_terms must be an integer >= 1, got {n_terms!r}")
+    n_terms = int(n_terms)
+    if start not in STARTS:
+        raise ValueError(f"conformal.fit: start must be one of {STARTS}, got {start!r}")
+    if int(max_iterations) != max_iterations or max_iterations < 1:
+        raise ValueError(f"conformal.fit: max_iterations must be an integer >= 1, got {max_iterations!r}")
+    for name, v in (("tolerance", tolerance), ("max_relative_rms", max_relative_rms),
+                    ("max_relative_deviation", max_relative_deviation),
+                    ("max_tail_coefficient", max_tail_coefficient), ("max_tail_ratio", max_tail_ratio)):
+        if not (np.isfinite(v) and v > 0):
+            raise ValueError(f"conformal.fit: {name} must be positive and finite, got {v!r}")
+    for name, v in (("area_weight", area_weight), ("univalence_tolerance", univalence_tolerance)):
+        if not (np.isfinite(v) and v >= 0):
+            raise ValueError(f"conformal.fit: {name} must be >= 0 and finite, got {v!r}")
+    label = _section_label(section)
+    needed = minimum_offsets(n_terms)
+
+    # ---- offsets: resample sparse sections (pchip between the given offsets)
+    used = section
+    resampled = False
+    if resample is not None:
+        if int(resample) != resample or resample < 2:
+            raise ValueError(f"conformal.fit: resample must be an integer >= 2, got {resample!r}")
+        used = section.resample(max(int(resample), needed), interpolation="pchip")
+        resampled = True
+    elif section.n_points < needed:
+        used = section.resample(default_resample_points(n_terms), interpolation="pchip")
+        resampled = True
+    if used.n_points < needed:  # resample drops coincident points; never seen, but be explicit
+        raise MappingFitError(
+            f"conformal fit of {label}: {used.n_points} offsets after resampling, an {n_terms}-term "
+            f"fit needs at least {needed} (2N+4)", "too-few-offsets")
+
+    yk = np.array(used.y, dtype=float)
+    dk = np.array(used.depth, dtype=float)
+    yw, t, area = used.half_breadth, used.draft, used.area
+    size = max(yw, t)
+    n_inner = yk.size - 2
+    b = _Basis(n_terms)
+    area_scale = float(area_weight) * size * math.sqrt(n_inner) / area if area_weight > 0 else 0.0
+
+    # ---- start (THEORY §2.2 step 1)
+    if n_terms == 1:  # two coefficients, fixed by the constraints: an ellipse
+        c = b.particular(yw, t)
+    else:
+        lew = lewis_map(yw, t, used.area_coefficient, clip=True).coefficients
+        c = np.zeros(n_terms + 1)
+        c[:3] = lew
+    seg = np.hypot(np.diff(yk), np.diff(dk))
+    s_arc = np.concatenate([[0.0], np.cumsum(seg)])
+    theta = _HALF_PI * s_arc / s_arc[-1]
+    if start == "lewis":
+        grid = np.linspace(0.0, _HALF_PI, 4 * yk.size + 65)
+        gy, gd, _, _ = _contour(c, grid, b)
+        j = np.argmin((gy[None, :] - yk[:, None]) ** 2 + (gd[None, :] - dk[:, None]) ** 2, axis=1)
+        theta = _angle_step(c, grid[j], yk, dk, b)
+
+    def objective(cc, th):
+        y, d, _, _ = _contour(cc, th, b)
+        dist2 = (y - yk) ** 2 + (d - dk) ** 2
+        pen = (area_scale * (float(b.area_w @ (cc * cc)) - area)) ** 2 if area_scale else 0.0
+        return float(dist2.sum() + pen), dist2
+
+    f_cur, dist2 = objective(c, theta)
+    rms_start = math.sqrt(dist2.mean())
+    rms_cur = rms_start
+    mu = 1.0
+    converged = False
+    growth = 0  # plain-alternation sweeps that raised the objective (clamped angles, area row)
+    iterations = 0
+    stopped_looped = False
+    for iterations in range(1, max_iterations + 1):
+        c_try = _coefficient_step(c, theta, yk, dk, yw, t, area, b, mu, area_scale)
+        ok = bool(np.all(np.isfinite(c_try)) and c_try[0] > 0)
+        if ok:
+            th_try = _angle_step(c_try, theta, yk, dk, b)
+            f_try, dist2_try = objective(c_try, th_try)
+            ok = np.isfinite(f_try)
+        if ok and (f_try <= f_cur * (1 + 1e-13) or mu >= 1.0):
+            if f_try > f_cur * (1 + 1e-13):
+                growth += 1   # plain alternation is accepted even so: it is the reference step
+            else:
+                growth = 0
+            rms_new = math.sqrt(dist2_try.mean())
+            change = abs(rms_cur - rms_new)
+            c, theta, f_cur, dist2, rms_cur = c_try, th_try, f_try, dist2_try, rms_new
+            mu = max(_MU_DECREASE * mu, _MU_MIN)
+            if change <= tolerance * size:
+                converged = True
+                break
+            if growth >= 5:
+                break
+        else:
+            mu = min(10.0 * mu, 1.0)   # fall back toward the plain alternation
+        if iterations >= _LOOP_CHECK_FROM and iterations % 10 == 0 and np.all(np.isfinite(c)):
+            # A fit that is still looped this late has settled in a looped basin
+            # (seen on bulbs and on arc-length starts of boxy sections): stop
+            # early, the acceptance test below rejects it anyway.
+            if ConformalMap(c).max_root_modulus() > _LOOP_ABORT_MODULUS:
+                stopped_looped = True
+                break
+
+    # ---- diagnostics and acceptance
+    dist = np.sqrt(dist2)
+    coef = c.copy()
+    info = {
+        "method": "conformal", "section": section.name, "n_terms": n_terms, "start": start,
+        "rms_residual": float(rms_cur), "relative_rms_residual": float(rms_cur / size),
+        "max_residual": float(dist.max()), "relative_max_residual": float(dist.max() / size),
+        "iterations": iterations, "converged": converged, "area_weight": float(area_weight),
+        "tolerance": float(tolerance), "n_offsets": int(yk.size), "resampled": resampled,
+    }
+    failures = []  # (reason, message) in priority order
+    mapping = None
+    if np.all(np.isfinite(coef)) and coef[0] > 0:
+        mapping = ConformalMap(coef)
+        info["area_error"] = float(mapping.area / area - 1.0)
+        info["max_root_modulus"] = mapping.max_root_modulus()
+        if info["max_root_modulus"] > 1.0 + univalence_tolerance:
+            failures.append(("not-univalent", f"the map loops: univalence root |lambda| = "
+                             f"{info['max_root_modulus']:.6g} > 1"))
+        else:
+            geo = _geometric_univalence(coef, b, max(16 * n_terms + 33, 2 * yk.size + 1))
+            if geo:
+                failures.append(("not-univalent", f"the map is not one-to-one: {geo}"))
+        dec = _decay_problem(mapping.normalised_coefficients, max_tail_coefficient, max_tail_ratio)
+        if dec:
+            failures.append(("coefficients-not-decaying", f"coefficients do not decay: {dec}"))
+    else:
+        info["area_error"] = float("nan")
+        info["max_root_modulus"] = float("nan")
+        failures.append(("not-converged", f"coefficients became invalid (c_0 = {coef[0]:.4g} m)"))
+    if not np.isfinite(rms_cur) or rms_cur > max_relative_rms * size:
+        failures.append(("residual", f"rms offset distance {rms_cur:.4g} m = {rms_cur / size:.3%} of "
+                         f"max(y_w, T) > {max_relative_rms:.3%}"))
+    if dist.max() > max_relative_deviation * size:
+        i = int(np.argmax(dist))
+        failures.append(("residual", f"offset {i} (y={yk[i]:.4g} m, d={dk[i]:.4g} m) is "
+                         f"{dist[i]:.4g} m = {dist[i] / size:.3%} of max(y_w, T) from the contour "
+                         f"> {max_relative_deviation:.3%}"))
+    if mapping is not None:
+        # the contour between the offsets: a map can pass through every offset
+        # and still bulge or wiggle between them (sparse offsets at a bulb)
+        th_chk = np.linspace(0.0, _HALF_PI, 8 * n_terms + 4 * yk.size + 1)
+        py, pd, _, _ = _contour(coef, th_chk, b)
+        gap = _polyline_distance(py, pd, yk, dk)
+        info["max_contour_deviation"] = float(gap.max())
+        if gap.max() > max_relative_deviation * size:
+            i = int(np.argmax(gap))
+            failures.append(("residual", f"the contour strays {gap[i]:.4g} m = {gap[i] / size:.3%} of "
+                             f"max(y_w, T) from the offset polyline (at y={py[i]:.4g} m, d={pd[i]:.4g} m) "
+                             f"> {max_relative_deviation:.3%}"))
+    if growth >= 5:
+        failures.append(("residual", f"residual grew in {growth} consecutive sweeps "
+                         f"(rms {rms_cur:.4g} m)"))
+    if stopped_looped:
+        failures.append(("not-converged", f"stopped at sweep {iterations}: the map was still looped"))
+    elif not converged and growth < 5:
+        failures.append(("not-converged", f"no convergence in {iterations} sweeps "
+                         f"(rms {rms_cur:.4g} m, tolerance {tolerance:g} x {size:.4g} m)"))
+
+    if resampled:
+        info["n_offsets_input"] = section.n_points
+        if mapping is not None:
+            info["input_rms_residual"] = _input_rms(mapping, section, b)
+    info["fit_time"] = time.perf_counter() - t_start
+    if failures:
+        reason = failures[0][0]
+        msg = (f"conformal fit of {label} (N={n_terms}, start={start}, B={2 * yw:.4g} m, "
+               f"T={t:.4g} m, sigma={used.area_coefficient:.4g}) failed: "
+               + "; ".join(m for _, m in failures))
+        err = MappingFitError(msg, reason)
+        err.info = dict(info, coefficients=coef, reason=reason, message=msg)
+        raise err
+    return ConformalMap(coef, info)
+
+
+def _input_rms(mapping, section, b):
+    """rms distance [m] of a section's own offsets from the contour of ``mapping``."""
+    c = mapping.coefficients
+    yk = np.asarray(section.y, dtype=float)
+    dk = np.asarray(section.depth, dtype=float)
+    grid = np.linspace(0.0, _HALF_PI, 513)
+    gy, gd, _, _ = _contour(c, grid, b)
+    j = np.argmin((gy[None, :] - yk[:, None]) ** 2 + (gd[None, :] - dk[:, None]) ** 2, axis=1)
+    th = _angle_step(c, grid[j], yk, dk, b)
+    y, d, _, _ = _contour(c, th, b)
+    return float(np.sqrt(np.mean((y - yk) ** 2 + (d - dk) ** 2)))
+
+
+# --------------------------------------------------------------------------- fit_best
+def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
+             good_enough: float | None = None, **options) -> ConformalMap:
+    """Best acceptable close fit over several term counts and starts (THEORY §5.10).
+
+    Runs :func:`fit` for every ``N`` in ``n_terms`` and every start in
+    ``starts`` (N outer, in the order given) and returns, among the fits
+    that pass all of :func:`fit`'s acceptance checks (univalent, decaying,
+    residual within bounds, converged), the one with the **lowest rms
+    offset distance**; ties (within 1e-12 relative) go to fewer terms, then
+    to the earlier start. The rms is the criterion because every accepted map
+    already has exact :math:`y_w, T` and passed the shape checks; among them
+    the one closest to the offsets best represents the hull (the area
+    follows the contour).
+
+    Parameters
+    ----------
+    section : Section
+        Half-section offsets.
+    n_terms : int or sequence of int, default (10, 8, 12, 6, 4)
+        Term counts to try.
+    starts : sequence of {"lewis", "arc-length"}
+        Starts to try for each term count.
+    good_enough : float, optional
+        If given, stop at the first accepted fit whose relative rms residual
+        is at most this (saves time in strip theory; the result is then the
+        first good fit, not necessarily the best).
+    **options
+        Passed to :func:`fit` (thresholds, ``area_weight``, ...).
+
+    Returns
+    -------
+    ConformalMap
+        The chosen fit; its ``info`` adds ``attempts`` (a tuple of dicts with
+        ``n_terms``, ``start``, ``status`` = ``"accepted"`` or the failure
+        reason, ``relative_rms_residual``, ``max_root_modulus``,
+        ``iterations``) and ``selection`` (the rule).
+
+    Raises
+    ------
+    MappingFitError
+        If no attempt is acceptable, with the ``reason`` of the best failed
+        attempt (lowest relative rms among attempts that produced finite
+        coefficients) and a message listing every attempt. The exception's
+        ``attempts`` attribute holds the same records.
+    """
+    if isinstance(n_terms, (int, np.integer)):
+        n_terms = (int(n_terms),)
+    n_terms = tuple(n_terms)
+    starts = tuple(starts)
+    if not n_terms or not starts:
+        raise ValueError("conformal.fit_best: n_terms and starts must not be empty")
+    attempts = []
+    best = None
+    failed = []
+    for n in n_terms:
+        for st in starts:
+            try:
+                m = fit(section, n, start=st, **options)
+            except MappingFitError as exc:
+                info = getattr(exc, "info", {"n_terms": n, "start": st})
+                rec = {"n_terms": n, "start": st, "status": exc.reason,
+                       "relative_rms_residual": info.get("relative_rms_residual", float("nan")),
+                       "max_root_modulus": info.get("max_root_modulus", float("nan")),
+                       "iterations": info.get("iterations", 0)}
+                attempts.append(rec)
+                failed.append((rec, exc))
+                continue
+            rec = {"n_terms": n, "start": st, "status": "accepted",
+                   "relative_rms_residual": m.info["relative_rms_residual"],
+                   "max_root_modulus": m.info["max_root_modulus"], "iterations": m.info["iterations"]}
+            attempts.append(rec)
+            if best is None or m.info["rms_residual"] < best.info["rms_residual"] * (1 - 1e-12) or (
+                    m.info["rms_residual"] <= best.info["rms_residual"] * (1 + 1e-12)
+                    and n < best.n_terms):
+                best = m
+            if good_enough is not None and m.info["relative_rms_residual"] <= good_enough:
+                break
+        if good_enough is not None and best is not None and best.info["relative_rms_residual"] <= good_enough:
+            break
+    summary = "; ".join(
+        f"N={r['n_terms']} {r['start']}: {r['status']} (rms {r['relative_rms_residual']:.2%})"
+        for r in attempts)
+    if best is None:
+        ranked = sorted(failed, key=lambda fe: (not np.isfinite(fe[0]["relative_rms_residual"]),
+                                                fe[0]["relative_rms_residual"]
+                                                if np.isfinite(fe[0]["relative_rms_residual"]) else 0.0))
+        rec, exc = ranked[0]
+        err = MappingFitError(f"conformal fit of {_section_label(section)}: no acceptable fit in "
+                              f"{len(attempts)} attempts [{summary}]; best attempt: {exc}", exc.reason)
+        err.attempts = tuple(attempts)
+        raise err
+    info = dict(best.info)
+    info["attempts"] = tuple(attempts)
+    info["selection"] = "lowest rms offset distance among accepted fits (ties: fewer terms)"
+    return ConformalMap(best.coefficients, info)
+
+
+__all__ = ["fit", "fit_best", "minimum_offsets", "default_resample_points", "DEFAULT_TERM_LADDER",
+           "STARTS", "DEFAULT_MAX_ITERATIONS", "DEFAULT_TOLERANCE", "DEFAULT_AREA_WEIGHT",
+           "DEFAULT_MAX_RELATIVE_RMS", "DEFAULT_MAX_RELATIVE_DEVIATION",
+           "DEFAULT_UNIVALENCE_TOLERANCE", "DEFAULT_MAX_TAIL_COEFFICIENT", "DEFAULT_MAX_TAIL_RATIO"]
