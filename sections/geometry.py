@@ -157,6 +157,13 @@ class Section:
         if abs(y[-1]) <= tol and y.size > 2:
             fail("zero-waterline-breadth", "waterline half-breadth is zero but the section has points "
                  "off the centreline (a submerged body is not a surface-piercing section)", y.size - 1)
+        # With z non-decreasing, the contour can only overlap itself along a
+        # horizontal run that turns back; proper crossings are tested below.
+        flat = np.abs(np.diff(z)) <= tol
+        dy_steps = np.diff(y)
+        for i in range(1, y.size - 1):
+            if flat[i - 1] and flat[i] and dy_steps[i - 1] * dy_steps[i] < 0:
+                fail("self-intersecting", "contour turns back on itself along a horizontal run", i + 1)
         if y.size > 3:
             pts = np.column_stack([y, z])
             hit = _segments_intersect(pts, pts)
