@@ -58,8 +58,9 @@ Acceptance (every fit, see :func:`fit` for the numbers and why)
   :math:`y>0`, :math:`d>0` and does not cross itself (a locally univalent
   map can still overlap itself across the centreline or the waterline);
 * **decay** of the coefficients :math:`|a_{2n-1}|=|c_n|/c_0`;
-* **residual**: rms and maximum offset distance relative to
-  :math:`\\max(y_w,T)`, and no growth over the iteration;
+* **residual**: rms and maximum offset distance, and the distance of the
+  contour from the offset polyline, relative to :math:`\\max(y_w,T)`; the
+  area error; no growth over the iteration;
 * **convergence** within ``max_iterations``.
 
 A failure raises :class:`~sections.errors.MappingFitError` with a specific
@@ -95,6 +96,9 @@ DEFAULT_MAX_RELATIVE_RMS = 0.01
 #: Largest accepted distance of any single offset / max(y_w, T): catches a
 #: feature (a bulb, a skeg) that the map misses while the rms stays small.
 DEFAULT_MAX_RELATIVE_DEVIATION = 0.04
+#: Largest accepted |A_map/A - 1|: a map that misplaces 2 % of the area misrepresents
+#: the section even with a small rms (THEORY §5.10: check shape and area, not only B, T).
+DEFAULT_MAX_AREA_ERROR = 0.02
 #: Univalence: accepted largest root modulus is 1 + this (as ConformalMap.is_univalent).
 DEFAULT_UNIVALENCE_TOLERANCE = 1e-9
 #: Decay: the largest |a_{2n-1}| of the upper half of the terms may not exceed this.
@@ -349,6 +353,7 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         tolerance: float = DEFAULT_TOLERANCE, area_weight: float = DEFAULT_AREA_WEIGHT,
         start: str = "lewis", max_relative_rms: float = DEFAULT_MAX_RELATIVE_RMS,
         max_relative_deviation: float = DEFAULT_MAX_RELATIVE_DEVIATION,
+        max_area_error: float = DEFAULT_MAX_AREA_ERROR,
         univalence_tolerance: float = DEFAULT_UNIVALENCE_TOLERANCE,
         max_tail_coefficient: float = DEFAULT_MAX_TAIL_COEFFICIENT,
         max_tail_ratio: float = DEFAULT_MAX_TAIL_RATIO,
@@ -403,7 +408,13 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
     max_relative_deviation : float, default 0.04
         Reject (``"residual"``) if any offset lies farther than this times
         :math:`\\max(y_w,T)` from the contour: a bulb or skeg the map misses
-        is a local misfit that the rms can hide.
+        is a local misfit that the rms can hide. The same bound applies to
+        the contour *between* the offsets (its distance from the offset
+        polyline, ``info["max_contour_deviation"]``).
+    max_area_error : float, default 0.02
+        Reject (``"residual"``) if :math:`|A_{\rm map}/A-1|` exceeds this
+        (THEORY §5.10: a fit must not misrepresent the area). Good fits are
+        within 0.1 % on smooth sections and within 1 % on bulbous bows.
     univalence_tolerance : float, default 1e-9
         Reject (``"not-univalent"``) if a root of
         :math:`\\sum(2n-1)c_n\\lambda^{N-n}` has :math:`|\\lambda|>1+` this,
@@ -467,7 +478,7 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
     if int(max_iterations) != max_iterations or max_iterations < 1:
         raise ValueError(f"conformal.fit: max_iterations must be an integer >= 1, got {max_iterations!r}")
     for name, v in (("tolerance", tolerance), ("max_relative_rms", max_relative_rms),
-                    ("max_relative_deviation", max_relative_deviation),
+                    ("max_relative_deviation", max_relative_deviation), ("max_area_error", max_area_error),
                     ("max_tail_coefficient", max_tail_coefficient), ("max_tail_ratio", max_tail_ratio)):
         if not (np.isfinite(v) and v > 0):
             raise ValueError(f"conformal.fit: {name} must be positive and finite, got {v!r}")
@@ -600,6 +611,9 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         failures.append(("residual", f"offset {i} (y={yk[i]:.4g} m, d={dk[i]:.4g} m) is "
                          f"{dist[i]:.4g} m = {dist[i] / size:.3%} of max(y_w, T) from the contour "
                          f"> {max_relative_deviation:.3%}"))
+    if mapping is not None and abs(info["area_error"]) > max_area_error:
+        failures.append(("residual", f"map area {mapping.area:.5g} m^2 is {info['area_error']:+.2%} off the "
+                         f"section area {area:.5g} m^2 (limit {max_area_error:.2%})"))
     if mapping is not None:
         # the contour between the offsets: a map can pass through every offset
         # and still bulge or wiggle between them (sparse offsets at a bulb)
@@ -668,7 +682,10 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
     Parameters
     ----------
     section : Section
-        Half-section offsets.
+        Half-section offsets. If it has fewer than :math:`2N_{\\max}+4`
+        offsets it is resampled once (pchip, :func:`default_resample_points`
+        of the largest N) and every attempt fits the same resampled offsets,
+        so that their residuals compare like with like.
     n_terms : int or sequence of int, default (10, 8, 12, 6, 4)
         Term counts to try.
     starts : sequence of {"lewis", "arc-length"}
@@ -702,6 +719,13 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
     starts = tuple(starts)
     if not n_terms or not starts:
         raise ValueError("conformal.fit_best: n_terms and starts must not be empty")
+    if any(int(n) != n or n < 1 for n in n_terms):
+        raise ValueError(f"conformal.fit_best: term counts must be integers >= 1, got {n_terms!r}")
+    if (options.get("resample") is None and isinstance(section, Section)
+            and section.n_points < minimum_offsets(max(n_terms))):
+        # resample once for all attempts (same offsets for every N), so that
+        # their residuals are comparable
+        options = dict(options, resample=default_resample_points(max(n_terms)))
     attempts = []
     best = None
     failed = []
@@ -750,5 +774,5 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
 
 __all__ = ["fit", "fit_best", "minimum_offsets", "default_resample_points", "DEFAULT_TERM_LADDER",
            "STARTS", "DEFAULT_MAX_ITERATIONS", "DEFAULT_TOLERANCE", "DEFAULT_AREA_WEIGHT",
-           "DEFAULT_MAX_RELATIVE_RMS", "DEFAULT_MAX_RELATIVE_DEVIATION",
+           "DEFAULT_MAX_RELATIVE_RMS", "DEFAULT_MAX_RELATIVE_DEVIATION", "DEFAULT_MAX_AREA_ERROR",
            "DEFAULT_UNIVALENCE_TOLERANCE", "DEFAULT_MAX_TAIL_COEFFICIENT", "DEFAULT_MAX_TAIL_RATIO"]
