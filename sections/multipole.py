@@ -28,9 +28,9 @@ non-constant part for sway and roll), is at most ``tolerance``. The body
 condition is enforced exactly at the waterline (the classical treatment of
 THEORY §3.4): without it the misfit collects in the waterline corner and the
 coefficients converge like :math:`N_m^{-2}`; with it like :math:`N_m^{-3}`.
-On the semicircle the misfit overestimates the coefficient error about
-five-fold (misfit 2e-4 ↔ errors ≤ 5e-5; see the tests), so the default
-``tolerance`` 2e-4 gives coefficients to better than 1e-4. The achieved misfit
+On the semicircle the misfit bounds the coefficient error (misfit 2e-4 ↔
+errors 1e-5 to 1.2e-4 over KR = 0.3–2; see the tests), so the default
+``tolerance`` 2e-4 gives coefficients to about 2e-4 or better. The achieved misfit
 and :math:`N_m` are returned per frequency and mode.
 
 **Dofs and signs.** Results use the dataset convention (DESIGN.md): sway
@@ -373,7 +373,7 @@ def move_roll_axis(coefficients, height):
     except ImportError:  # pragma: no cover - xarray is a dependency
         xr = None
     if xr is not None and isinstance(coefficients, xr.Dataset):
-        ds = coefficients.copy()
+        ds = coefficients.copy(deep=True)
         for name in ("added_mass", "radiation_damping", "added_mass_infinite_frequency"):
             if name in ds:
                 dims = ds[name].dims
@@ -381,8 +381,9 @@ def move_roll_axis(coefficients, height):
         if "wave_amplitude_ratio" in ds and "wave_amplitude_phase" in ds:
             amp = ds["wave_amplitude_ratio"].values * np.exp(1j * ds["wave_amplitude_phase"].values)
             amp[..., 2] = amp[..., 2] + z * amp[..., 0]
-            ds["wave_amplitude_ratio"].values[...] = np.abs(amp)
-            ds["wave_amplitude_phase"].values[...] = np.angle(amp)
+            for name, values in (("wave_amplitude_ratio", np.abs(amp)),
+                                 ("wave_amplitude_phase", np.angle(amp))):
+                ds[name] = (ds[name].dims, values, ds[name].attrs)
         elif "wave_amplitude_ratio" in ds:
             ds = ds.drop_vars("wave_amplitude_ratio")
         ds.attrs["roll_axis"] = f"centreline, z = {z:g} m above the waterline"
