@@ -118,6 +118,11 @@ _MU_DECREASE = 0.1
 #: From this sweep on, every 10 sweeps, a map whose univalence root exceeds
 #: _LOOP_ABORT_MODULUS stops the iteration (it is rejected as looped).
 _LOOP_CHECK_FROM = 30
+#: Arc-length start: sweeps with the Lewis terms only, until the rms changes by less
+#: than _STAGE_TOLERANCE * max(y_w, T) or for _STAGE_SWEEPS sweeps.
+_ARC_LENGTH_STAGE = True
+_STAGE_TOLERANCE = 1e-5
+_STAGE_SWEEPS = 15
 _LOOP_ABORT_MODULUS = 1.1
 _HALF_PI = 0.5 * np.pi
 
@@ -248,20 +253,22 @@ def _angle_step(c, theta, yk, dk, b, steps=NEWTON_STEPS):
     return np.maximum.accumulate(th)
 
 
-def _coefficient_step(c_old, theta, yk, dk, yw, t, area, b, mu, area_scale):
+def _coefficient_step(c_old, theta, yk, dk, yw, t, area, b, mu, area_scale, n_active=None):
     """Constrained least squares for c at fixed angles (THEORY §2.2 step 2).
 
     Interior offsets only: the keel and waterline rows are satisfied
     identically by the constraints.  ``mu`` < 1 down-weights the residual
     component tangential to the current contour (see module docstring).
+    ``n_active`` < N frees only c_0..c_{n_active} (the others stay 0).
     """
     th = theta[1:-1]
     cp = b.particular(yw, t)
+    z = b.Z if n_active is None else b.Z[:, :max(n_active - 1, 0)]
     p = np.multiply.outer(th, b.k)
     sx = np.sin(p) * b.sy
     sd = np.cos(p) * b.sd
-    ax = sx @ b.Z
-    ad = sd @ b.Z
+    ax = sx @ z
+    ad = sd @ z
     rx = yk[1:-1] - sx @ cp
     rd = dk[1:-1] - sd @ cp
     if mu < 1.0:
@@ -279,12 +286,14 @@ def _coefficient_step(c_old, theta, yk, dk, yw, t, area, b, mu, area_scale):
     if area_scale > 0.0:
         grad = 2.0 * b.area_w * c_old                     # ∂A/∂c
         a_old = float(b.area_w @ (c_old * c_old))
-        mat.append(area_scale * (grad @ b.Z)[None, :])
+        mat.append(area_scale * (grad @ z)[None, :])
         rhs.append(np.array([area_scale * (area + a_old - grad @ cp)]))
     m = np.vstack(mat)
     r = np.concatenate(rhs)
+    if z.shape[1] == 0:
+        return cp
     u = np.linalg.lstsq(m, r, rcond=None)[0]
-    return cp + b.Z @ u
+    return cp + z @ u
 
 
 # --------------------------------------------------------------------------- checks
@@ -542,8 +551,15 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
     growth = 0  # plain-alternation sweeps that raised the objective (clamped angles, area row)
     iterations = 0
     stopped_looped = False
+    # Arc-length angles are far from the conformal ones near a bilge; fitting
+    # all N terms to them at once often lands in a looped basin (boxy
+    # sections). So that start first fits the two Lewis terms, then all.
+    active = 2 if (start == "arc-length" and n_terms > 2 and _ARC_LENGTH_STAGE) else n_terms
+    stage_sweeps = 0
     for iterations in range(1, max_iterations + 1):
-        c_try = _coefficient_step(c, theta, yk, dk, yw, t, area, b, mu, area_scale)
+        stage_sweeps += 1
+        c_try = _coefficient_step(c, theta, yk, dk, yw, t, area, b, mu, area_scale,
+                                  None if active == n_terms else active)
         ok = bool(np.all(np.isfinite(c_try)) and c_try[0] > 0)
         if ok:
             th_try = _angle_step(c_try, theta, yk, dk, b)
@@ -558,6 +574,10 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
             change = abs(rms_cur - rms_new)
             c, theta, f_cur, dist2, rms_cur = c_try, th_try, f_try, dist2_try, rms_new
             mu = max(_MU_DECREASE * mu, _MU_MIN)
+            if active < n_terms:
+                if change <= _STAGE_TOLERANCE * size or stage_sweeps >= _STAGE_SWEEPS:
+                    active, mu = n_terms, 1.0
+                continue
             if change <= tolerance * size:
                 converged = True
                 break
