@@ -114,6 +114,9 @@ DEFAULT_TERM_LADDER = (10, 8, 12, 6, 4)
 STARTS = ("lewis", "arc-length")
 
 _MU_MIN = 1e-6
+#: fit_best: rms residuals within this relative difference are a tie (both starts
+#: usually reach the same fixed point, equal to ~1e-10).
+_TIE = 1e-8
 _MU_DECREASE = 0.1
 #: From this sweep on, every 10 sweeps, a map whose univalence root exceeds
 #: _LOOP_ABORT_MODULUS stops the iteration (it is rejected as looped).
@@ -230,15 +233,17 @@ def _angle_step(c, theta, yk, dk, b, steps=NEWTON_STEPS):
         g2 = np.where(g2 > 0.1 * gn, g2, gn)
         # step limited to 0.2 rad: Newton is only trusted locally
         step = np.clip(-g1 / np.maximum(g2, 1e-300), -0.2, 0.2)
+        if np.abs(step).max() < 1e-13:   # converged to round-off
+            break
         for _half in range(4):
             trial = np.clip(th + step, 0.0, _HALF_PI)
             yy, dd, yyt, ddt, yytt, ddtt = _contour(c, trial, b, 2)
             ft = (yy - yk) ** 2 + (dd - dk) ** 2
-            ok = ft <= f
+            # accept equality to rounding: at convergence f cannot decrease
+            ok = ft <= f * (1.0 + 1e-12) + 1e-300
             if ok.all():
                 break
             step = np.where(ok, step, 0.5 * step)
-        ok = ft <= f
         th = np.where(ok, trial, th)
         y = np.where(ok, yy, y)
         d = np.where(ok, dd, d)
@@ -292,7 +297,10 @@ def _coefficient_step(c_old, theta, yk, dk, yw, t, area, b, mu, area_scale, n_ac
     r = np.concatenate(rhs)
     if z.shape[1] == 0:
         return cp
-    u = np.linalg.lstsq(m, r, rcond=None)[0]
+    try:
+        u = np.linalg.lstsq(m, r, rcond=None)[0]
+    except np.linalg.LinAlgError:   # SVD failed (non-finite state): the caller rejects NaN
+        return np.full_like(cp, np.nan)
     return cp + z @ u
 
 
@@ -451,9 +459,12 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         (:math:`A_{\\rm map}/A-1`, :math:`A` the polygon area of the offsets
         used), ``iterations``, ``converged``, ``max_root_modulus``,
         ``area_weight``, ``tolerance``, ``n_offsets``, ``resampled`` and,
-        when resampled, ``n_offsets_input`` and ``input_rms_residual`` [m]
-        (rms distance of the *given* offsets from the contour), plus
-        ``fit_time`` [s] and ``section`` (the section's name).
+        when resampled, ``n_offsets_input``, ``input_rms_residual`` [m]
+        (rms distance of the *given* offsets from the contour) and
+        ``input_area_error`` (against the polygon of the given offsets),
+        ``max_contour_deviation`` [m] (largest distance of the contour from
+        the offset polyline), ``fit_time`` [s] and ``section`` (the
+        section's name).
 
     Raises
     ------
@@ -659,6 +670,9 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         info["n_offsets_input"] = section.n_points
         if mapping is not None:
             info["input_rms_residual"] = _input_rms(mapping, section, b)
+            # the polygon area of sparse offsets is itself a coarse estimate
+            # (a few % on hollow ends), hence reported, not tested
+            info["input_area_error"] = float(mapping.area / section.area - 1.0)
     info["fit_time"] = time.perf_counter() - t_start
     if failures:
         reason = failures[0][0]
@@ -693,8 +707,8 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
     ``starts`` (N outer, in the order given) and returns, among the fits
     that pass all of :func:`fit`'s acceptance checks (univalent, decaying,
     residual within bounds, converged), the one with the **lowest rms
-    offset distance**; ties (within 1e-12 relative) go to fewer terms, then
-    to the earlier start. The rms is the criterion because every accepted map
+    offset distance**; ties (within 1e-8 relative: both starts often reach the
+    same fixed point) go to fewer terms, then to the earlier start. The rms is the criterion because every accepted map
     already has exact :math:`y_w, T` and passed the shape checks; among them
     the one closest to the offsets best represents the hull (the area
     follows the contour).
@@ -766,8 +780,8 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
                    "relative_rms_residual": m.info["relative_rms_residual"],
                    "max_root_modulus": m.info["max_root_modulus"], "iterations": m.info["iterations"]}
             attempts.append(rec)
-            if best is None or m.info["rms_residual"] < best.info["rms_residual"] * (1 - 1e-12) or (
-                    m.info["rms_residual"] <= best.info["rms_residual"] * (1 + 1e-12)
+            if best is None or m.info["rms_residual"] < best.info["rms_residual"] * (1 - _TIE) or (
+                    m.info["rms_residual"] <= best.info["rms_residual"] * (1 + _TIE)
                     and n < best.n_terms):
                 best = m
             if good_enough is not None and m.info["relative_rms_residual"] <= good_enough:

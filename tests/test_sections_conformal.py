@@ -328,7 +328,7 @@ def test_fit_best_rule_and_attempt_record():
     accepted = [a for a in att if a["status"] == "accepted"]
     assert accepted
     best = min(a["relative_rms_residual"] for a in accepted)
-    assert m.info["relative_rms_residual"] == pytest.approx(best, rel=1e-12)
+    assert m.info["relative_rms_residual"] == pytest.approx(best, rel=1e-7)   # ties within 1e-8
     # the same fit on its own, with the same (once-resampled) offsets
     again = fit(sec, m.info["n_terms"], start=m.info["start"], resample=m.info["n_offsets"])
     np.testing.assert_allclose(again.coefficients, m.coefficients, rtol=0, atol=1e-12)
@@ -374,7 +374,7 @@ def smooth_sections(draw):
         assume(False)
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(sec=smooth_sections(), n_terms=st.sampled_from([2, 4, 6, 8, 10, 12]),
        start=st.sampled_from(["lewis", "arc-length"]))
 def test_property_returned_maps_are_univalent_and_exact(sec, n_terms, start):
