@@ -18,6 +18,7 @@ currency of :mod:`sections.lewis`, :mod:`sections.conformal` and
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -111,6 +112,11 @@ class ConformalMap:
         The map is one-to-one in the fluid iff this is :math:`\\le 1`
         (THEORY.md §2.1, univalence test).
         """
+        return self._max_root_modulus
+
+    @cached_property
+    def _max_root_modulus(self) -> float:
+        # the map is immutable, so the roots are computed once
         if self.n_terms == 0:
             return 0.0
         n = np.arange(self.coefficients.size)

@@ -21,8 +21,8 @@ class. Forces follow from
 the radiated wave ratio from :math:`\\bar A=\\pi K|P|` (§3.5).
 
 **Truncation.** For every frequency the number of multipoles :math:`N_m`
-climbs a ladder (8, 12, 16, 24, 32, 48, 64, with :math:`3(N_m+2)`
-Gauss–Legendre collocation angles plus the waterline) until the rms misfit
+climbs a ladder (8, 12, 16, 24, 32, 48, 64, with :func:`collocation_angles`
+Gauss–Legendre angles plus the waterline) until the rms misfit
 of the body condition, relative to the rms of the body function (its
 non-constant part for sway and roll), is at most ``tolerance``. The body
 condition is enforced exactly at the waterline (the classical treatment of
@@ -163,6 +163,18 @@ def _precomputed(coefficients: tuple, n_multipoles: int, n_angles: int) -> _Prec
     return _Precomputed(ConformalMap(np.array(coefficients)), n_multipoles, n_angles)
 
 
+def collocation_angles(n_multipoles: int) -> int:
+    """Gauss–Legendre collocation angles used with ``n_multipoles`` (plus the waterline row).
+
+    :math:`\\lfloor 3(N_m+2)/2\\rfloor`: on Lewis forms and a 10-term rounded
+    rectangle the coefficients are the same to 1e-6 relative from
+    :math:`N_m+4` to :math:`3(N_m+2)` angles, and the misfit remains a
+    faithful error indicator (it drops toward zero as the fit approaches
+    interpolation, so fewer angles are not used).
+    """
+    return (3 * (n_multipoles + 2)) // 2
+
+
 def _levels(min_multipoles, max_multipoles):
     ladder = [m for m in MULTIPOLE_LADDER if min_multipoles <= m <= max_multipoles]
     if not ladder or ladder[-1] != max_multipoles:
@@ -171,26 +183,45 @@ def _levels(min_multipoles, max_multipoles):
 
 
 def _solve_adaptive(mapping, K, symmetric, tolerance, min_multipoles, max_multipoles):
-    """Climb the multipole ladder per frequency until the misfit <= tolerance."""
+    """Climb the multipole ladder per frequency until the misfit <= tolerance.
+
+    The misfit grows with :math:`\\xi=KM`, so frequencies are taken in
+    increasing order in small chunks: once a whole chunk fails at a level, the
+    higher frequencies skip that level (they would fail too). This avoids
+    solving most of the high frequencies at every level below their own.
+    """
     nb = 1 if symmetric else 2
     force = np.zeros((K.size, nb, nb), dtype=complex)
     amp = np.zeros((K.size, nb), dtype=complex)
     res = np.full((K.size, nb), np.inf)
     used = np.zeros((K.size, nb), dtype=int)
-    pending = np.arange(K.size)
+    pending = np.argsort(K, kind="stable")
+    chunk = max(4, K.size // 8)
     key = tuple(float(v) for v in mapping.coefficients)
-    for n_m in _levels(min_multipoles, max_multipoles):
+    levels = _levels(min_multipoles, max_multipoles)
+    for level, n_m in enumerate(levels):
         if pending.size == 0:
             break
-        pre = _precomputed(key, n_m, 2 * (n_m + 2))
+        last = level == len(levels) - 1
+        pre = _precomputed(key, n_m, collocation_angles(n_m))
         arrays = pre.sym if symmetric else pre.anti
         bodyf = pre.heave_f if symmetric else pre.anti_f
         normal = pre.heave_n if symmetric else pre.anti_n
-        f, p, r = solve_class(0 if symmetric else 1, np.ascontiguousarray(K[pending]), pre.scale,
-                              pre.y, pre.d, pre.sqrt_w, *arrays, bodyf, normal, not symmetric)
-        force[pending], amp[pending], res[pending] = f, p, r
-        used[pending] = n_m
-        pending = pending[r.max(axis=1) > tolerance]
+        failed = []
+        start = 0
+        while start < pending.size:
+            idx = pending[start:] if last else pending[start:start + chunk]
+            f, p, r = solve_class(0 if symmetric else 1, np.ascontiguousarray(K[idx]), pre.scale,
+                                  pre.y, pre.d, pre.sqrt_w, *arrays, bodyf, normal, not symmetric)
+            force[idx], amp[idx], res[idx] = f, p, r
+            used[idx] = n_m
+            bad = r.max(axis=1) > tolerance
+            failed.append(idx[bad])
+            start += idx.size
+            if bad.all() and not last:
+                failed.append(pending[start:])
+                break
+        pending = np.concatenate(failed) if failed else pending[:0]
     return force, amp, res, used
 
 

@@ -33,45 +33,85 @@ EULER_GAMMA = 0.57721566490153286061
 
 
 @numba.njit(cache=True)
-def _series(u):
-    # E1(u) = -gamma - ln u - sum_{n>=1} (-u)^n / (n n!)
-    term = complex(1.0, 0.0)
-    total = complex(0.0, 0.0)
+def _series_sum(u):
+    """S(u) = sum_{n>=1} (-u)^n / (n n!) in real arithmetic (the hot loop of g)."""
+    tr = 1.0
+    ti = 0.0
+    sr = 0.0
+    si = 0.0
+    mr = -u.real
+    mi = -u.imag
     n = 1
     while n < 400:
-        term = term * (-u) / n
-        contribution = term / n
-        total += contribution
-        if abs(contribution) < 1e-18 * (abs(total) + 1e-300) and n > 2:
+        inv = 1.0 / n
+        # term <- term * (-u) / n
+        nr = (tr * mr - ti * mi) * inv
+        ti = (tr * mi + ti * mr) * inv
+        tr = nr
+        cr = tr * inv
+        ci = ti * inv
+        sr += cr
+        si += ci
+        # stop when the contribution is below round-off of the sum (squared magnitudes)
+        if cr * cr + ci * ci < 1e-36 * (sr * sr + si * si + 1.0) and n > 2:
             break
         n += 1
-    e1 = -EULER_GAMMA - np.log(u) - total
-    return np.exp(u) * e1
+    return complex(sr, si)
+
+
+@numba.njit(cache=True)
+def _series(u):
+    # E1(u) = -gamma - ln u - sum_{n>=1} (-u)^n / (n n!)
+    return np.exp(u) * (-EULER_GAMMA - np.log(u) - _series_sum(u))
 
 
 @numba.njit(cache=True)
 def _continued_fraction(u):
-    # g(u) = 1/(u+1- 1^2/(u+3- 2^2/(u+5- ...))), modified Lentz.
+    # g(u) = 1/(u+1- 1^2/(u+3- 2^2/(u+5- ...))), modified Lentz in real arithmetic.
     tiny = 1e-300
-    b = u + 1.0
-    c = complex(1.0 / tiny, 0.0)
-    d = 1.0 / b
-    f = d
+    ur = u.real
+    ui = u.imag
+    # d = 1/b1, c = inf (Lentz start), f = d
+    br = ur + 1.0
+    bi = ui
+    den = br * br + bi * bi
+    dr = br / den
+    di = -bi / den
+    fr = dr
+    fi = di
+    cr = 1.0 / tiny
+    ci = 0.0
     for k in range(1, 500):
         a = -float(k * k)
-        b = u + (2.0 * k + 1.0)
-        d = b + a * d
-        if abs(d) < tiny:
-            d = complex(tiny, 0.0)
-        c = b + a / c
-        if abs(c) < tiny:
-            c = complex(tiny, 0.0)
-        d = 1.0 / d
-        delta = c * d
-        f = f * delta
-        if abs(delta - 1.0) < 1e-16:
+        br = ur + (2.0 * k + 1.0)
+        # d = 1 / (b + a d)
+        xr = br + a * dr
+        xi = bi + a * di
+        den = xr * xr + xi * xi
+        if den < tiny:
+            xr = tiny
+            xi = 0.0
+            den = tiny * tiny
+        dr = xr / den
+        di = -xi / den
+        # c = b + a / c
+        den = cr * cr + ci * ci
+        if den < tiny:
+            cr = tiny
+            ci = 0.0
+            den = tiny * tiny
+        cr_new = br + a * cr / den
+        ci = bi - a * ci / den
+        cr = cr_new
+        # delta = c d ; f *= delta
+        er = cr * dr - ci * di
+        ei = cr * di + ci * dr
+        nr = fr * er - fi * ei
+        fi = fr * ei + fi * er
+        fr = nr
+        if (er - 1.0) * (er - 1.0) + ei * ei < 1e-32:
             break
-    return f
+    return complex(fr, fi)
 
 
 @numba.njit(cache=True)
@@ -136,16 +176,8 @@ def exp_e1_plus_log(u):
     if abs(uu) < 2.0:
         # Series form without the cancelling logarithm:
         # e^u(-gamma - ln u - S) + ln u = -e^u(gamma + S) + (1 - e^u) ln u
-        term = complex(1.0, 0.0)
-        total = complex(0.0, 0.0)
-        for n in range(1, 200):
-            term = term * (-uu) / n
-            contribution = term / n
-            total += contribution
-            if abs(contribution) < 1e-18 * (abs(total) + 1e-300) and n > 2:
-                break
         eu = np.exp(uu)
-        value = -eu * (EULER_GAMMA + total) + (1.0 - eu) * np.log(uu)
+        value = -eu * (EULER_GAMMA + _series_sum(uu)) + (1.0 - eu) * np.log(uu)
     else:
         value = exp_e1(uu) + np.log(uu)
     if conjugate:
