@@ -51,6 +51,18 @@ does not lower the objective is rejected, so the iteration is monotone and
 ends at the same fixed point as the plain alternation (the rounded
 rectangle of §2.2 gives the same rms to 4 digits either way).
 
+Starts (§2.2 step 1, §5.10).  ``"lewis"``: angles of the nearest points on
+the Lewis form of the section's :math:`(y_w,T,\\sigma)`, all N terms free
+from the first sweep.  ``"arc-length"``: angles proportional to arc length;
+because those are far from the conformal angles near a bilge, fitting all
+N terms to them at once often ends in a looped map (seen on boxy sections),
+so this start first iterates with the two Lewis terms only (until the rms
+changes by less than 1e-5 of the size, at most 15 sweeps) and then frees all
+terms.  The two starts reach the same fit on smooth sections and different
+ones on hard sections (bulbs), which is what :func:`fit_best` exploits.  A
+fit still looped (root modulus > 1.1) after 30, 40, ... sweeps is stopped:
+it would be rejected anyway.
+
 Acceptance (every fit, see :func:`fit` for the numbers and why)
 ---------------------------------------------------------------
 * **univalence**: all roots of :math:`\\sum(2n-1)c_n\\lambda^{N-n}` in
@@ -421,8 +433,10 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
     start : {"lewis", "arc-length"}
         Initial angles: nearest points on the Lewis form of the section's
         :math:`(y_w,T,\\sigma)` (σ clipped into the Lewis range), or
-        proportional to arc length along the offsets. The coefficients start
-        from the Lewis values in both cases (THEORY §2.2 step 1).
+        proportional to arc length along the offsets (then the first sweeps
+        fit the two Lewis terms only, see the module docstring). The
+        coefficients start from the Lewis values in both cases (THEORY §2.2
+        step 1).
     max_relative_rms : float, default 0.01
         Reject (reason ``"residual"``) if the rms distance exceeds this times
         :math:`\\max(y_w,T)`. Good fits of ship sections are at 0.02–0.5 %;
