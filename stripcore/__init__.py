@@ -1,8 +1,23 @@
 """stripcore: strip-theory ship motions and loads (heave, pitch, shear, bending) in waves.
 
-Until the strip-theory engine lands this package only carries the version; the
-2-D section hydrodynamics live in :mod:`sections`.
+A hull of sections plus masses in, RAOs and loads out (DESIGN.md):
+
+* :class:`Hull` — stations of :class:`sections.Section`, hydrostatics, masses;
+  readers for long-format CSV, Series 60 tables and TOML case files;
+* :mod:`stripcore.hulls` — embedded Series 60, Wigley and KCS hulls;
+* :func:`rao` — heave, pitch, motions along the hull, vertical shear force and
+  bending moment (Fukuda/Watanabe strip theory, THEORY.md §5) as an
+  :class:`xarray.Dataset`; :func:`nondimensional` for the customary forms;
+* :mod:`stripcore.io` — netCDF read/write (complex-safe, atomic), Capytaine export;
+* ``stripcore`` command line (``stripcore --help``).
 """
 from sections._version import __version__
 
-__all__ = ["__version__"]
+from . import hulls, io, waves, fukuda
+from .errors import CaseError, HullInputError, MassError, OffsetsError
+from .hull import Hull, Hydrostatics
+from .mass import MassDistribution
+from .rao import nondimensional, rao
+
+__all__ = ["__version__", "Hull", "Hydrostatics", "MassDistribution", "rao", "nondimensional", "hulls", "io",
+           "waves", "fukuda", "HullInputError", "OffsetsError", "MassError", "CaseError"]

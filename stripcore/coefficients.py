@@ -1,0 +1,187 @@
+"""Sectional heave added mass and damping of every station: the one section-coefficient provider.
+
+The engine needs :math:`m'(x)=a_{33}` and :math:`N'(x)=b_{33}` at each station
+at the encounter frequencies :math:`|\\omega_e|` of a run (THEORY §5.1). They
+depend on :math:`|\\omega_e|` only, so they are computed **once per station**
+before the speed/heading loop and reused (DESIGN.md):
+
+* ``frequencies="exact"``: at every distinct :math:`|\\omega_e|` of the run;
+* ``frequencies="table"``: on a table geometric in :math:`\\omega`, then a
+  monotone cubic (PCHIP) in :math:`\\ln\\omega` (THEORY §5.10). The
+  interpolation error is **measured** at the midpoints of the table on three
+  stations (quarter points and midship) and the table is refined until it is
+  below ``table_tolerance`` (default 0.1 %) of each station's largest value;
+* ``frequencies="auto"`` (default): exact when there are no more distinct
+  frequencies than table points, else the table.
+
+Section methods are those of :func:`sections.radiation` (``"lewis"``,
+``"conformal"``, later ``"frank"``, ``"auto"``). With ``"lewis"``, a station
+outside the Lewis range is retried with ``clip=True`` and recorded. A callable
+may be given instead of a name: ``provider(section, omega) -> (a33, b33)``
+(arrays over ``omega``), e.g. for a user's own section code.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.interpolate import PchipInterpolator
+
+import sections
+from sections.errors import LewisRangeError
+
+#: Default relative interpolation tolerance of the frequency table.
+TABLE_TOLERANCE = 1e-3
+#: Default number of table points.
+TABLE_POINTS = 48
+#: Smallest frequency passed to a section solver [rad/s] (|omega_e| = 0 is clamped here and flagged).
+OMEGA_FLOOR = 1e-3
+
+
+@dataclass
+class SectionCoefficients:
+    """Result of :func:`section_coefficients`.
+
+    Attributes
+    ----------
+    omega : ndarray, shape (n_omega,)
+        The frequencies asked for [rad/s].
+    added_mass, damping : ndarray, shape (n_stations, n_omega)
+        :math:`a_{33}` [kg/m] and :math:`b_{33}` [kg/(m s)]; zero at zero-area stations.
+    method : str
+        Section method.
+    frequencies : str
+        ``"exact"`` or ``"table"``.
+    table_error : float
+        Measured relative interpolation error (0 for exact).
+    n_solved : int
+        Number of frequencies solved per station.
+    clipped : list of int
+        Stations where the Lewis sigma was clipped into range.
+    seconds : float
+        Wall time spent in the section solver.
+    """
+
+    omega: np.ndarray
+    added_mass: np.ndarray
+    damping: np.ndarray
+    method: str
+    frequencies: str
+    table_error: float = 0.0
+    n_solved: int = 0
+    clipped: list = field(default_factory=list)
+    seconds: float = 0.0
+
+
+def _solve_station(section, omega, method, rho, g, options, clipped, index):
+    if callable(method):
+        a, b = method(section, omega)
+        return np.asarray(a, float), np.asarray(b, float)
+    opts = dict(options)
+    if method in ("lewis", "conformal"):
+        opts.setdefault("dofs", ("Heave",))
+    try:
+        ds = sections.radiation(section, omega, method=method, rho=rho, g=g, **opts)
+    except LewisRangeError:
+        if method != "lewis" or opts.get("clip"):
+            raise
+        opts["clip"] = True
+        ds = sections.radiation(section, omega, method=method, rho=rho, g=g, **opts)
+        clipped.append(index)
+    else:
+        if int(ds.attrs.get("lewis_clipped", 0)):
+            clipped.append(index)
+    a = ds.added_mass.sel(influenced_dof="Heave", radiating_dof="Heave").values
+    b = ds.radiation_damping.sel(influenced_dof="Heave", radiating_dof="Heave").values
+    return np.asarray(a, float), np.asarray(b, float)
+
+
+def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=9.81, frequencies="auto",
+                         table_points=TABLE_POINTS, table_tolerance=TABLE_TOLERANCE, progress=None,
+                         **options) -> SectionCoefficients:
+    """Heave :math:`a_{33}, b_{33}` of every station at the frequencies ``omega``.
+
+    Parameters
+    ----------
+    hull_sections : sequence of sections.Section or None
+        Station sections; None (zero-area end) gives zero coefficients.
+    omega : array_like
+        Frequencies :math:`|\\omega_e|` [rad/s], >= 0 (values below
+        :data:`OMEGA_FLOOR` are evaluated at the floor; the caller flags them).
+    method : str or callable
+        Section method of :func:`sections.radiation`, or
+        ``provider(section, omega) -> (a33, b33)``.
+    rho, g : float
+        Density [kg/m³], gravity [m/s²].
+    frequencies : {"auto", "exact", "table"}
+        See the module docstring.
+    table_points : int
+        Initial table size.
+    table_tolerance : float
+        Largest accepted measured relative interpolation error.
+    progress : callable, optional
+        ``progress(done, total)`` after each station.
+    **options
+        Passed to :func:`sections.radiation`.
+
+    Returns
+    -------
+    SectionCoefficients
+    """
+    import time
+
+    t0 = time.perf_counter()
+    om = np.maximum(np.abs(np.asarray(omega, float)).ravel(), OMEGA_FLOOR)
+    uniq = np.unique(om)
+    present = [i for i, s in enumerate(hull_sections) if s is not None]
+    n_st = len(hull_sections)
+    a = np.zeros((n_st, om.size))
+    b = np.zeros((n_st, om.size))
+    clipped = []
+    if frequencies not in ("auto", "exact", "table"):
+        raise ValueError(f"section_coefficients: frequencies must be 'auto', 'exact' or 'table', got {frequencies!r}")
+    use_table = frequencies == "table" or (frequencies == "auto" and uniq.size > table_points)
+    name = method if isinstance(method, str) else getattr(method, "__name__", "callable")
+    if not use_table:
+        pos = np.searchsorted(uniq, om)
+        for n, i in enumerate(present):
+            ai, bi = _solve_station(hull_sections[i], uniq, method, rho, g, options, clipped, i)
+            a[i], b[i] = ai[pos], bi[pos]
+            if progress:
+                progress(n + 1, len(present))
+        return SectionCoefficients(om, a, b, name, "exact", 0.0, uniq.size, clipped, time.perf_counter() - t0)
+
+    lo, hi = uniq[0], uniq[-1]
+    if hi <= lo * (1 + 1e-12):
+        hi = lo * 1.01
+    n = int(table_points)
+    probe = sorted({present[len(present) // 4], present[len(present) // 2], present[(3 * len(present)) // 4]})
+    while True:
+        grid = np.geomspace(lo, hi, n)
+        mid = np.sqrt(grid[:-1] * grid[1:])
+        err = 0.0
+        for i in probe:
+            ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, [], i)
+            am, bm = _solve_station(hull_sections[i], mid, method, rho, g, options, [], i)
+            lg, lm = np.log(grid), np.log(mid)
+            ea = np.abs(PchipInterpolator(lg, ag)(lm) - am).max() / np.abs(ag).max()
+            eb = np.abs(PchipInterpolator(lg, bg)(lm) - bm).max() / max(np.abs(bg).max(), 1e-300)
+            err = max(err, ea, eb)
+        if err <= table_tolerance or n >= 8 * table_points:
+            break
+        n = 2 * n - 1
+    if err > table_tolerance:
+        raise RuntimeError(f"section_coefficients: frequency-table interpolation error {err:.2e} exceeds "
+                           f"{table_tolerance:.1e} with {n} points; use frequencies='exact'")
+    lg, lo_ = np.log(grid), np.log(om)
+    for k, i in enumerate(present):
+        ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i)
+        a[i] = PchipInterpolator(lg, ag)(lo_)
+        b[i] = PchipInterpolator(lg, bg)(lo_)
+        if progress:
+            progress(k + 1, len(present))
+    return SectionCoefficients(om, a, b, name, "table", float(err), n, sorted(set(clipped)),
+                               time.perf_counter() - t0)
+
+
+__all__ = ["SectionCoefficients", "section_coefficients", "TABLE_TOLERANCE", "TABLE_POINTS", "OMEGA_FLOOR"]

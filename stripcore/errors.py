@@ -1,0 +1,74 @@
+"""Exceptions of the strip-theory engine.
+
+Every error about user input is a :class:`ValueError` subclass whose message
+names the file (if any), the station and the point concerned and the rule that
+was broken, e.g.::
+
+    offsets.csv, station 7 (x = -12.19 m from midship), point 3 (line 42):
+    half-breadth y = -0.2 m is negative [rule: negative-half-breadth]
+
+The same items are available as attributes for programs.
+"""
+from __future__ import annotations
+
+
+class HullInputError(ValueError):
+    """Bad hull, offsets, mass or case input.
+
+    Parameters
+    ----------
+    message : str
+        What is wrong (without the location prefix).
+    rule : str
+        Short machine-readable name of the rule broken (``"negative-half-breadth"``,
+        ``"unsorted-x"``, ``"mass-mismatch"``, ...).
+    file : str, optional
+        Name of the input file.
+    station : str or int, optional
+        Label of the station (as written in the file, or its index).
+    point : int, optional
+        Index of the point within the station (0-based, as given in the file).
+    line : int, optional
+        Line number in the file (1-based).
+    x : float, optional
+        Station position [m], midship axes.
+    """
+
+    def __init__(self, message: str, rule: str, *, file=None, station=None, point=None,
+                 line=None, x=None):
+        self.rule = rule
+        self.file = None if file is None else str(file)
+        self.station = station
+        self.point = point
+        self.line = line
+        self.x = x
+        self.detail = message
+        parts = []
+        if file is not None:
+            parts.append(str(file))
+        if station is not None:
+            s = f"station {station}"
+            if x is not None:
+                s += f" (x = {x:.6g} m from midship)"
+            parts.append(s)
+        if point is not None:
+            parts.append(f"point {point}")
+        if line is not None:
+            parts.append(f"line {line}")
+        where = ", ".join(parts)
+        super().__init__(f"{where}: {message} [rule: {rule}]" if where else f"{message} [rule: {rule}]")
+
+
+class OffsetsError(HullInputError):
+    """An offsets file (or offsets arrays) that cannot describe a hull."""
+
+
+class MassError(HullInputError):
+    """A mass distribution inconsistent with the hull (the ship would not float level)."""
+
+
+class CaseError(HullInputError):
+    """A bad run request: headings, speeds, frequencies, cuts, options or case file."""
+
+
+__all__ = ["HullInputError", "OffsetsError", "MassError", "CaseError"]

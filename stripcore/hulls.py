@@ -1,0 +1,236 @@
+"""Embedded hulls: Series 60 parents (Todd 1963), the Wigley models I–IV, KCS.
+
+The data are package data under ``stripcore/data/`` (see ``stripcore/data/SOURCE.md``).
+Every function accepts the mass options of :func:`stripcore.mass.mass_distribution`
+(``pitch_gyradius`` [m], default 0.25 L; ``kg`` [m above the baseline], default KB;
+``lcg``; ``mass_per_length`` with ``mass_x``), ``rho``, ``g`` and ``n_stations``
+(resampling, denser toward the ends).
+"""
+from __future__ import annotations
+
+import csv
+from importlib import resources
+
+import numpy as np
+
+from sections import Section
+
+from .hull import Hull, WaterlineOffsets
+from .quadrature import station_positions
+from .readers import read_offsets_csv, read_series60_table
+
+#: Series 60 parents: Cb -> (model, L/B, B/T), Todd (1963) proportions.
+SERIES60_PARENTS = {
+    0.60: ("4210W", 7.50, 2.50),
+    0.65: ("4211W", 7.25, 2.50),
+    0.70: ("4212W", 7.00, 2.50),
+    0.75: ("4213W", 6.75, 2.50),
+    0.80: ("4214W", 6.50, 2.50),
+}
+
+#: Default length of the Series 60 hulls [m] (400 ft, the customary ship scale).
+SERIES60_LENGTH = 121.92
+
+
+def _data(*parts):
+    return resources.files("stripcore").joinpath("data", *parts)
+
+
+def _series60_table(cb):
+    model = SERIES60_PARENTS[cb][0]
+    return _data("series60", f"series60_cb0{int(round(cb * 100))}_{model}_offsets_fraction.csv")
+
+
+def series60(block_coefficient: float = 0.70, length: float = SERIES60_LENGTH, *, beam=None, draft=None,
+             n_stations=None, rho=1025.0, g=9.81, smooth=True, **mass) -> Hull:
+    """Series 60 hull (Todd 1963, DTMB 1712) scaled to ``length``.
+
+    Parameters
+    ----------
+    block_coefficient : float, default 0.70
+        Nominal :math:`C_b` in [0.60, 0.80]. The five parents (0.60, 0.65, 0.70,
+        0.75, 0.80) are Todd's tables exactly; in between, the absolute
+        half-breadths :math:`y/(B/2)` and L/B are interpolated linearly between
+        the two neighbouring parents (an approximation of the series, noted in
+        ``hull.notes``).
+    length : float
+        L between perpendiculars [m]; default 121.92 m (400 ft).
+    beam, draft : float, optional
+        Default Todd's proportions: :math:`B=L/(L/B)`, :math:`T=B/2.5`
+        (L/B = 7.5, 7.25, 7.0, 6.75, 6.5 for Cb 0.60 ... 0.80).
+    n_stations : int, optional
+        Resample to this many stations, denser toward the ends; default the
+        table's 25 stations (0, 0.5, 1, 1.5, 2, 3, ..., 18, 18.5, 19, 19.5, 20).
+    rho, g : float
+        Water density [kg/m³], gravity [m/s²].
+    smooth : bool, default True
+        Shape-preserving cubic through the offsets of each section.
+    **mass
+        Mass options (``pitch_gyradius=``, ``kg=``, ``lcg=``, ...).
+
+    Returns
+    -------
+    Hull
+    """
+    cb = float(block_coefficient)
+    if not (0.60 - 1e-12 <= cb <= 0.80 + 1e-12):
+        raise ValueError(f"series60: block_coefficient must be in [0.60, 0.80], got {block_coefficient!r}")
+    parents = sorted(SERIES60_PARENTS)
+    exact = [p for p in parents if abs(p - cb) < 1e-9]
+    if exact:
+        lo = hi = exact[0]
+        t = 0.0
+    else:
+        hi = next(p for p in parents if p > cb)
+        lo = parents[parents.index(hi) - 1]
+        t = (cb - lo) / (hi - lo)
+    lb = (1 - t) * SERIES60_PARENTS[lo][1] + t * SERIES60_PARENTS[hi][1]
+    bt = SERIES60_PARENTS[lo][2]
+    B = length / lb if beam is None else float(beam)
+    T = B / bt if draft is None else float(draft)
+    name = f"Series 60 Cb {cb:.2f}"
+    with _series60_table(lo).open() as fh:
+        h_lo = read_series60_table(fh, length=length, beam=B, draft=T, rho=rho, g=g, name=name, smooth=smooth,
+                                   **mass)
+    if lo == hi:
+        hull = h_lo
+        hull.notes = hull.notes + (f"Todd (1963) parent {SERIES60_PARENTS[lo][0]}, L/B {lb:g}, B/T {bt:g}",)
+    else:
+        with _series60_table(hi).open() as fh:
+            h_hi = read_series60_table(fh, length=length, beam=B, draft=T, rho=rho, g=g, smooth=smooth)
+        a, b = h_lo.offsets, h_hi.offsets
+        y = (1 - t) * a.y + t * b.y
+        grid = WaterlineOffsets(a.x, a.z, y, T, smooth=smooth, name=name)
+        secs = grid.sections(a.x)
+        hull = Hull(a.x, secs, length=length, draft=T, mass=mass, rho=rho, g=g, name=name,
+                    source="stripcore/data/series60",
+                    notes=(f"interpolated {1 - t:.3f} x Cb {lo:.2f} + {t:.3f} x Cb {hi:.2f} parents "
+                           f"(absolute half-breadths), L/B {lb:.4g}, B/T {bt:g}",), offsets=grid,
+                    labels=h_lo.labels)
+    hull.name = name
+    if n_stations is not None:
+        hull = hull.resample(int(n_stations))
+    return hull
+
+
+def _wigley_table():
+    with _data("wigley", "hull_definitions.csv").open() as fh:
+        rows = list(csv.DictReader(fh))
+    return {r["model"]: r for r in rows}
+
+
+def wigley_offsets(x, z, length, beam, draft, c1=0.2, c2=0.0, alpha=1.0):
+    """Half-breadth of a Wigley hull (Journée 1992).
+
+    .. math:: \\frac{2y}{B}=(1-\\zeta^2)(1-\\xi^2)(1+c_1\\xi^2+c_2\\xi^4)+\\alpha\\,\\zeta^2(1-\\zeta^8)(1-\\xi^2)^4,
+              \\qquad \\xi=\\frac{2x}{L},\\ \\zeta=\\frac{z}{T}\\in[-1,0].
+
+    Parameters
+    ----------
+    x, z : array_like (broadcast)
+        Position from midship [m] and height relative to the waterline [m] (<= 0).
+    length, beam, draft : float
+        L, B, T [m].
+    c1, c2, alpha : float
+        Shape coefficients (``alpha`` is Journée's :math:`c_3`).
+    """
+    xi = 2.0 * np.asarray(x, float) / length
+    zeta = np.asarray(z, float) / draft
+    e = 1.0 - xi ** 2
+    eta = (1 - zeta ** 2) * e * (1 + c1 * xi ** 2 + c2 * xi ** 4) + alpha * zeta ** 2 * (1 - zeta ** 8) * e ** 4
+    return 0.5 * beam * np.clip(eta, 0.0, None)
+
+
+def wigley(variant="I", *, length=None, beam=None, draft=None, coefficients=None, n_stations=41, points=41,
+           clustering=0.5, rho=None, g=9.81, **mass) -> Hull:
+    """Wigley hull I–IV (Journée 1992, Delft report 909) or any coefficients.
+
+    Parameters
+    ----------
+    variant : {"I", "II", "III", "IV"}
+        Model of ``stripcore/data/wigley/hull_definitions.csv`` (L 3 m; B 0.3 or
+        0.6 m; T 0.1875 m; :math:`c_3` = 1 for I, II and 0 for III, IV).
+    length, beam, draft : float, optional
+        Override the model's dimensions [m].
+    coefficients : tuple (c1, c2, alpha), optional
+        Override the shape coefficients (see :func:`wigley_offsets`).
+    n_stations : int, default 41
+        Stations, denser toward the ends (the end stations have zero area).
+    points : int, default 41
+        Offsets per section (cosine-spaced in depth).
+    rho : float, optional
+        Default 1000 kg/m³ (the models were tested in fresh water).
+    **mass
+        Mass options; the table's :math:`k_{yy}` (0.25 L) is the default gyradius.
+    """
+    tab = _wigley_table()
+    if variant not in tab:
+        raise ValueError(f"wigley: variant must be one of {sorted(tab)}, got {variant!r}")
+    r = tab[variant]
+    L = float(r["L_m"]) if length is None else float(length)
+    B = float(r["B_m"]) if beam is None else float(beam)
+    T = float(r["d_m"]) if draft is None else float(draft)
+    c1, c2, alpha = ((float(r["c1"]), float(r["c2"]), float(r["alpha_c3"])) if coefficients is None
+                     else tuple(float(c) for c in coefficients))
+    if rho is None:
+        rho = 1000.0
+    if "pitch_gyradius" not in mass and length is None:
+        mass["pitch_gyradius"] = float(r["kyy_m"])
+    xs = station_positions(n_stations, -0.5 * L, 0.5 * L, clustering)
+    t = np.linspace(0.0, 1.0, int(points))
+    zz = -T * np.cos(0.5 * np.pi * t)       # keel -> waterline, dense at the waterline
+    zz[-1] = 0.0
+    secs = []
+    for xv in xs:
+        y = wigley_offsets(xv, zz, L, B, T, c1, c2, alpha)
+        if y[-1] <= 0.0:
+            secs.append(None)
+            continue
+        y[0] = 0.0
+        secs.append(Section(y, zz, name=f"x={xv:.4g} m"))
+    return Hull(xs, secs, length=L, draft=T, mass=mass, rho=rho, g=g, name=f"Wigley {variant}",
+                source="stripcore/data/wigley (Journee 1992 formula)",
+                notes=(f"Wigley c1={c1:g}, c2={c2:g}, c3={alpha:g}, L={L:g} m, B={B:g} m, T={T:g} m",))
+
+
+#: KCS particulars (NMRI readhull.txt).
+KCS_LENGTH = 230.0
+KCS_BEAM = 32.2
+KCS_DRAFT = 10.8
+
+
+def kcs(*, n_stations=None, scale=1.0, rho=1025.0, g=9.81, **mass) -> Hull:
+    """KCS container ship (KRISO, NMRI offsets), full scale L 230 m, B 32.2 m, T 10.8 m.
+
+    The offsets run from x = -6 m (transom, aft of the AP) to 236.9 m (bulb)
+    from the AP; they are converted to midship axes on entry. Note that the
+    Lewis route misrepresents the bulbous-bow sections (THEORY §5.10); prefer
+    ``section_method="conformal"`` or ``"frank"`` for this hull.
+
+    Parameters
+    ----------
+    n_stations : int, optional
+        Resample (denser toward the ends); default the 57 given stations.
+    scale : float, default 1
+        Geometric scale factor (lengths divided by ``scale``).
+    **mass
+        Mass options (no official KG or k_yy is embedded: defaults KB, 0.25 L).
+    """
+    with resources.as_file(_data("kcs", "kcs_offsets_body_plan.csv")) as p:
+        hull = read_offsets_csv(p, length=KCS_LENGTH, draft=KCS_DRAFT, x_origin="AP", rho=rho, g=g,
+                                name="KCS", detached="bridge", **({} if scale != 1.0 else mass))
+    if scale != 1.0:
+        s = float(scale)
+        secs = [None if sec is None else Section(np.asarray(sec.y) / s, np.asarray(sec.z) / s, name=sec.name)
+                for sec in hull.sections]
+        off = hull.offsets
+        grid = WaterlineOffsets(off.x / s, off.z / s, off.y / s, off.draft / s, name="KCS")
+        hull = Hull(hull.x / s, secs, length=KCS_LENGTH / s, draft=KCS_DRAFT / s, mass=mass, rho=rho, g=g,
+                    name=f"KCS 1:{s:g}", source=hull.source, notes=hull.notes + (f"scaled 1:{s:g}",),
+                    offsets=grid, labels=hull.labels)
+    if n_stations is not None:
+        hull = hull.resample(int(n_stations))
+    return hull
+
+
+__all__ = ["series60", "wigley", "wigley_offsets", "kcs", "SERIES60_PARENTS", "SERIES60_LENGTH"]

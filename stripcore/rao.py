@@ -1,0 +1,253 @@
+"""Orchestration: speeds × headings × frequencies -> the RAO Dataset of DESIGN.md (THEORY App. A.3).
+
+1. :math:`k=\\omega^2/g`, :math:`\\omega_e=\\omega-kU\\cos\\mu` for the whole grid.
+2. Section coefficients :math:`a_{33}, b_{33}` of every station at the needed
+   :math:`|\\omega_e|`, computed **once** before any speed/heading loop
+   (:func:`stripcore.coefficients.section_coefficients`).
+3. All cases are then solved at once (:func:`stripcore.fukuda.run`): the 2×2
+   heave–pitch system, motions at the output positions, shear force and
+   bending moment at the same positions, and the closure diagnostic.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import xarray as xr
+
+from . import __version__
+from .coefficients import OMEGA_FLOOR, section_coefficients
+from .errors import CaseError
+from .fukuda import THEORIES, StripModel, run
+from .waves import froude_number as _froude, omega_from_wavelength, speed_from_froude
+
+CONVENTIONS = (
+    "SI units. Body axes: origin at midship (half LBP), in the still waterline, on the centreline; "
+    "x forward, y to port, z up. Complex amplitudes per unit incident wave amplitude, "
+    "x(t) = Re(X exp(+i omega_e t)) with the signed encounter frequency omega_e = omega - k U cos(mu); "
+    "phases relative to the incident wave elevation at midship. Heave of G positive up; pitch positive "
+    "bow down (right-handed about +y); vertical displacement at x = heave - (x - x_G) pitch. "
+    "wave_direction mu = direction of propagation relative to +x: pi head seas, 0 following, "
+    "pi/2 beam seas from starboard. Vertical bending moment positive hogging, about an axis in the still "
+    "waterline; vertical shear force = d(moment)/dx (THEORY 5.7: minus Q integrated from the stern). "
+    "relative_motion = vertical displacement minus the undisturbed wave elevation on the centreline. "
+    "Capytaine's exp(-i omega t) convention: stripcore.io.to_capytaine (complex conjugate)."
+)
+
+#: Encounter frequencies below this non-dimensional value omega_e sqrt(L/g) are flagged.
+LOW_ENCOUNTER_THRESHOLD = 0.5
+
+
+def _as_1d(name, v, *, positive=False, nonneg=False):
+    arr = np.atleast_1d(np.asarray(v, dtype=float))
+    if arr.ndim != 1 or arr.size == 0:
+        raise CaseError(f"{name} must be a scalar or a non-empty 1-D array", "shape")
+    bad = ~np.isfinite(arr)
+    if bad.any():
+        raise CaseError(f"{name}[{int(np.argmax(bad))}] is not finite", "not-finite")
+    if positive and np.any(arr <= 0):
+        i = int(np.argmax(arr <= 0))
+        raise CaseError(f"{name}[{i}] = {arr[i]!r} must be > 0", "not-positive")
+    if nonneg and np.any(arr < 0):
+        i = int(np.argmax(arr < 0))
+        raise CaseError(f"{name}[{i}] = {arr[i]!r} must be >= 0 (the ship moves along +x; use the heading "
+                        "for following seas)", "negative-speed")
+    return arr
+
+
+def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength_over_length=None,
+        froude_number=None, x=None, section_method="lewis", theory="ordinary", end_terms=True,
+        frequencies="auto", section_options=None, progress=None) -> xr.Dataset:
+    """Heave, pitch, motions and vertical loads of ``hull`` in regular waves (strip theory, THEORY §5).
+
+    Parameters
+    ----------
+    hull : Hull
+    omega : array_like, optional
+        Wave frequencies [rad/s], > 0. Alternatively ``wavelength_over_length``.
+    wave_direction : float or array_like, default pi (head seas)
+        Direction of propagation :math:`\\mu` [rad] in :math:`[0, 2\\pi]`.
+    forward_speed : float or array_like, default 0
+        Ship speed U [m/s], >= 0. Alternatively ``froude_number``.
+    wavelength_over_length : array_like, optional
+        :math:`\\lambda/L` (deep water), converted to :math:`\\omega`.
+    froude_number : array_like, optional
+        :math:`F_n=U/\\sqrt{gL}`, converted to U.
+    x : array_like, optional
+        Output positions [m], midship axes, for motions and loads; default
+        the stations. Loads are zero outside the hull.
+    section_method : str or callable, default "lewis"
+        Section route of :func:`sections.radiation` (``"lewis"``,
+        ``"conformal"``, ``"frank"``, ``"auto"``) or a provider callable.
+    theory : {"ordinary", "modified"}
+        Ordinary (Korvin-Kroukovsky/Fukuda/Watanabe, Gerritsma–Beukelman) or
+        modified (Tasai/Söding) strip theory (THEORY §5.3, §5.8).
+    end_terms : bool, default True
+        Keep the transom end terms (STF) or drop them (KKJ) (THEORY §5.8).
+    frequencies : {"auto", "exact", "table"}
+        How the section coefficients are evaluated over :math:`|\\omega_e|`
+        (:mod:`stripcore.coefficients`).
+    section_options : dict, optional
+        Passed to :func:`sections.radiation`.
+    progress : callable, optional
+        ``progress(done, total)`` during the section solves.
+
+    Returns
+    -------
+    xarray.Dataset
+        Dims ``(forward_speed, wave_direction, omega[, x])``; complex variables
+        ``heave`` [m/m], ``pitch`` [rad/m], ``vertical_displacement`` [m/m],
+        ``vertical_velocity`` [m/s/m], ``vertical_acceleration`` [m/s²/m],
+        ``relative_motion`` [m/m], ``vertical_shear_force`` [N/m],
+        ``vertical_bending_moment`` [N m/m]; diagnostics ``load_closure`` and
+        ``low_encounter_frequency``; coords ``encounter_omega``,
+        ``wavenumber``, ``wavelength``, ``period``, ``froude_number``;
+        attributes with the conventions, hull particulars, method and version.
+
+    Raises
+    ------
+    CaseError
+        Bad frequencies, headings (outside :math:`[0,2\\pi]`, e.g. degrees), negative
+        speeds, both or neither of a pair of alternatives, bad options.
+    """
+    t_start = time.perf_counter()
+    g, rho, L = hull.g, hull.rho, hull.length
+    if (omega is None) == (wavelength_over_length is None):
+        raise CaseError("give exactly one of omega and wavelength_over_length", "frequencies")
+    if omega is None:
+        lam = _as_1d("wavelength_over_length", wavelength_over_length, positive=True)
+        omega = omega_from_wavelength(lam * L, g)
+    omega = _as_1d("omega", omega, positive=True)
+    mu = _as_1d("wave_direction", wave_direction)
+    if np.any((mu < 0) | (mu > 2 * np.pi + 1e-12)):
+        i = int(np.argmax((mu < 0) | (mu > 2 * np.pi + 1e-12)))
+        hint = " (it looks like degrees: convert with numpy.radians)" if mu.max() > 2 * np.pi else ""
+        raise CaseError(f"wave_direction[{i}] = {mu[i]!r} rad is outside [0, 2 pi]{hint}", "heading-range")
+    if froude_number is not None:
+        if not np.all(np.asarray(forward_speed) == 0.0):
+            raise CaseError("give forward_speed or froude_number, not both", "speeds")
+        U = speed_from_froude(_as_1d("froude_number", froude_number, nonneg=True), L, g)
+    else:
+        U = _as_1d("forward_speed", forward_speed, nonneg=True)
+    if theory not in THEORIES:
+        raise CaseError(f"theory must be one of {THEORIES}, got {theory!r}", "theory")
+    xo = np.asarray(hull.x, float) if x is None else _as_1d("x", x)
+
+    k = omega ** 2 / g
+    UU, MM, WW = np.meshgrid(U, mu, omega, indexing="ij")
+    KK = WW ** 2 / g
+    WE = WW - KK * UU * np.cos(MM)
+    shape = WE.shape
+
+    coef = section_coefficients(hull.sections, np.abs(WE).ravel(), section_method, rho=rho, g=g,
+                                frequencies=frequencies, progress=progress, **(section_options or {}))
+    model = StripModel.from_hull(hull)
+    a33 = coef.added_mass.T
+    b33 = coef.damping.T
+    we_eval = np.where(np.abs(WE) < OMEGA_FLOOR, np.where(WE < 0, -OMEGA_FLOOR, OMEGA_FLOOR), WE).ravel()
+    t_num = time.perf_counter()
+    res = run(model, a33, b33, WW.ravel(), KK.ravel(), we_eval, MM.ravel(), UU.ravel(), xo,
+              theory=theory, end_terms=end_terms)
+    heave = res["heave"].reshape(shape)
+    pitch = res["pitch"].reshape(shape)
+    xg = model.x_g
+    disp = heave[..., None] - (xo - xg) * pitch[..., None]
+    iwe = 1j * we_eval.reshape(shape)[..., None]
+    wave_at_x = np.exp(-1j * KK[..., None] * xo * np.cos(MM[..., None]))
+    nx = xo.size
+    Q = res["Q"].reshape(shape + (nx,))
+    M = res["M"].reshape(shape + (nx,))
+    t_num = time.perf_counter() - t_num
+
+    hs = hull.hydrostatics()
+    lam = 2 * np.pi / k
+    dims3 = ("forward_speed", "wave_direction", "omega")
+    dims4 = dims3 + ("x",)
+    ds = xr.Dataset(
+        {
+            "heave": (dims3, heave, {"units": "m/m", "long_name": "heave of G (up) per unit wave amplitude"}),
+            "pitch": (dims3, pitch, {"units": "rad/m", "long_name": "pitch (bow down) per unit wave amplitude"}),
+            "vertical_displacement": (dims4, disp, {"units": "m/m", "long_name": "vertical displacement at x"}),
+            "vertical_velocity": (dims4, iwe * disp, {"units": "(m/s)/m", "long_name": "vertical velocity at x"}),
+            "vertical_acceleration": (dims4, iwe ** 2 * disp,
+                                      {"units": "(m/s2)/m", "long_name": "vertical acceleration at x"}),
+            "relative_motion": (dims4, disp - wave_at_x,
+                                {"units": "m/m", "long_name": "vertical motion relative to the undisturbed wave"}),
+            "vertical_shear_force": (dims4, -Q, {"units": "N/m", "long_name": "vertical shear force, "
+                                                 "hogging-consistent sign (= -Q of THEORY 5.7)"}),
+            "vertical_bending_moment": (dims4, -M, {"units": "N m/m", "long_name": "vertical bending moment, "
+                                                    "hogging positive (= -M of THEORY 5.7)"}),
+            "load_closure": (dims3, res["closure"].reshape(shape),
+                             {"units": "1", "long_name": "max(|Q(x_F)|/max|Q|, |M(x_F)|/max|M|), ~1e-14 expected"}),
+            "low_encounter_frequency": (dims3, np.abs(WE) * np.sqrt(L / g) < LOW_ENCOUNTER_THRESHOLD,
+                                        {"long_name": f"|omega_e| sqrt(L/g) < {LOW_ENCOUNTER_THRESHOLD}: strip "
+                                         "theory unreliable (2-D heave added mass diverges as omega_e -> 0)"}),
+        },
+        coords={
+            "forward_speed": ("forward_speed", U, {"units": "m/s"}),
+            "wave_direction": ("wave_direction", mu, {"units": "rad", "long_name": "direction of propagation, "
+                                                      "pi = head seas"}),
+            "omega": ("omega", omega, {"units": "rad/s", "long_name": "wave frequency"}),
+            "x": ("x", xo, {"units": "m", "long_name": "position from midship, + forward"}),
+            "encounter_omega": (dims3, WE, {"units": "rad/s", "long_name": "signed encounter frequency"}),
+            "wavenumber": ("omega", k, {"units": "rad/m"}),
+            "wavelength": ("omega", lam, {"units": "m"}),
+            "period": ("omega", 2 * np.pi / omega, {"units": "s"}),
+            "froude_number": ("forward_speed", _froude(U, L, g), {"units": "1"}),
+        },
+        attrs={
+            "title": f"strip-theory RAOs of {hull.name}",
+            "conventions": CONVENTIONS,
+            "time_convention": "exp(+i omega_e t)",
+            "theory": theory,
+            "end_terms": int(bool(end_terms)),
+            "section_method": coef.method,
+            "section_frequencies": coef.frequencies,
+            "section_table_error": coef.table_error,
+            "section_frequencies_solved": coef.n_solved,
+            "lewis_clipped_stations": ", ".join(str(hull.labels[i]) for i in coef.clipped) or "none",
+            "section_seconds": coef.seconds,
+            "strip_seconds": t_num,
+            "total_seconds": time.perf_counter() - t_start,
+            "hull_name": hull.name,
+            "hull_source": str(hull.source),
+            "hull_notes": "; ".join(hull.notes),
+            "n_stations": hull.n_stations,
+            "stations_x": np.asarray(hull.x),
+            "rho": rho, "g": g, "length": L, "beam": hs.beam, "draft": hs.draft,
+            "displacement": hs.displacement, "volume": hs.volume, "lcb": hs.lcb, "lcf": hs.lcf, "kb": hs.kb,
+            "gm_l": hs.gm_l, "block_coefficient": hs.block_coefficient,
+            "lcg": hull.mass.lcg, "kg": hull.mass.kg, "pitch_gyradius": hull.mass.pitch_gyradius,
+            "mass_distribution": hull.mass.kind,
+            "stripcore_version": __version__,
+            "max_load_closure": float(res["closure"].max()),
+        },
+    )
+    return ds
+
+
+def nondimensional(ds: xr.Dataset) -> xr.Dataset:
+    """Customary non-dimensional amplitudes (THEORY §6).
+
+    Returns a Dataset of real magnitudes: ``heave`` :math:`|\\hat z|/\\zeta_a`,
+    ``pitch`` :math:`|\\hat\\theta|/(k\\zeta_a)`, ``vertical_shear_force``
+    :math:`|Q|/(\\rho gBL\\zeta_a)`, ``vertical_bending_moment``
+    :math:`|M|/(\\rho gBL^2\\zeta_a)`, with B, L, rho, g from the attributes.
+    """
+    rho, g, B, L = (float(ds.attrs[a]) for a in ("rho", "g", "beam", "length"))
+    out = xr.Dataset({
+        "heave": np.abs(ds.heave),
+        "pitch": np.abs(ds.pitch) / ds.wavenumber,
+        "vertical_shear_force": np.abs(ds.vertical_shear_force) / (rho * g * B * L),
+        "vertical_bending_moment": np.abs(ds.vertical_bending_moment) / (rho * g * B * L ** 2),
+    })
+    out["wavelength_over_length"] = ds.wavelength / L
+    out["heave"].attrs["long_name"] = "|heave|/zeta_a"
+    out["pitch"].attrs["long_name"] = "|pitch|/(k zeta_a)"
+    out["vertical_shear_force"].attrs["long_name"] = "|Q|/(rho g B L zeta_a)"
+    out["vertical_bending_moment"].attrs["long_name"] = "|M|/(rho g B L^2 zeta_a)"
+    out.attrs = dict(ds.attrs)
+    return out
+
+
+__all__ = ["rao", "nondimensional", "CONVENTIONS", "LOW_ENCOUNTER_THRESHOLD"]

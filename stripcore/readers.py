@@ -1,0 +1,459 @@
+"""Offsets readers: long-format CSV, Series 60 fractional table, TOML case file.
+
+Every reader validates its input and raises :class:`~stripcore.errors.OffsetsError`
+(a ``ValueError``) naming the file, the station, the point (and line) and the rule.
+
+Long-format CSV
+---------------
+One row per offset point, stations in order from aft to forward, points of a
+station from the keel up (z above the baseline; points above the waterline
+are cut off)::
+
+    # length = 121.92          length between perpendiculars [m] (or pass length=)
+    # draft = 6.967            height of the still waterline above the baseline [m]
+    # x_origin = AP            AP (x from the aft perpendicular, converted to midship axes) or midship
+    # units = m                m or mm (converted to m on entry)
+    station,x,y,z
+    1,0.0,0.0,0.0
+    ...
+
+Columns (case-insensitive, any order, extra columns ignored): ``station``
+(label; consecutive integers if numeric), ``x`` (station position), ``y``
+(half-breadth >= 0), ``z`` (height above the baseline). The KCS file's names
+(``station_index, x_from_AP_m, y_half_breadth_m, z_above_baseline_m``) are
+accepted; ``x_from_AP_m`` implies ``x_origin = AP``.
+
+Series 60 fractional table
+--------------------------
+Todd's layout (``validation/series60_todd1963_offsets``): header
+``station,wl_0.000(Tan),wl_0.075,...,sectional_area_ratio``; rows = stations
+(0 = FP ... 20 = AP); values = half-breadth as a fraction of the waterline's
+maximum half-breadth; last row ``max_halfbreadth_frac_of_B2`` = those maxima as
+fractions of B/2. Needs ``length``, ``beam`` and ``draft``. x = (10 - station)/20 L
+(midship axes). The Tan column is the flat of bottom at the baseline.
+Sections are rebuilt with a shape-preserving cubic through the offsets
+(closer to the faired bilge than straight lines).
+"""
+from __future__ import annotations
+
+import csv
+import io
+import os
+import re
+
+import numpy as np
+
+from sections import InvalidSectionError, Section, ZeroAreaSectionError
+
+from .errors import OffsetsError
+from .hull import Hull, WaterlineOffsets, _section_from_levels, wrap_section_error
+
+_ALIASES = {
+    "station": ("station", "station_index", "station_label"),
+    "x": ("x", "x_m", "x_from_ap_m", "x_from_midship_m"),
+    "y": ("y", "y_m", "y_half_breadth_m", "half_breadth"),
+    "z": ("z", "z_m", "z_above_baseline_m"),
+}
+
+#: Largest plausible half-breadth and height, as fractions of L (beyond: mixed units).
+MAX_HALF_BREADTH_OVER_L = 0.5
+MAX_HEIGHT_OVER_L = 0.5
+
+
+def _metadata(lines):
+    meta = {}
+    for ln in lines:
+        s = ln.strip()
+        if not s.startswith("#"):
+            continue
+        m = re.match(r"#\s*([A-Za-z_]+)\s*[=:]\s*([^#\s]+)", s)
+        if m:
+            meta[m.group(1).lower()] = m.group(2)
+    return meta
+
+
+def _num(meta, key, given, file, required=True):
+    if given is not None:
+        return float(given)
+    if key in meta:
+        try:
+            return float(meta[key])
+        except ValueError:
+            raise OffsetsError(f"header value {key} = {meta[key]!r} is not a number", "header", file=file)
+    if required:
+        raise OffsetsError(f"{key} is not given (header line '# {key} = ...' or argument {key}=)",
+                           "missing-parameter", file=file)
+    return None
+
+
+def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None, n_stations=None,
+                     rho=1025.0, g=9.81, name=None, detached="error", neck=None, **mass):
+    """Read a long-format offsets CSV (module docstring) into a :class:`~stripcore.Hull`.
+
+    Parameters
+    ----------
+    path : str or path-like
+    length, draft : float, optional
+        L between perpendiculars and waterline height above the baseline [m]
+        (override the header).
+    x_origin : {"AP", "midship"}, optional
+        Origin of x (overrides the header; default ``midship`` unless the
+        header or column name says AP).
+    units : {"m", "mm"}, optional
+    n_stations : int, optional
+        Resample to this many stations, denser toward the ends.
+    rho, g : float
+    detached : {"error", "drop", "bridge"}
+        What to do with a station whose contour returns to the centreline
+        below the waterline (a shaft boss below the stern, a bulb ahead of
+        the stem): raise; keep only the surface-piercing part above the last
+        centreline point; or join the parts by a thin neck (half-breadth
+        ``neck`` [m], default 1e-4 L) so that the area counts. Noted in
+        ``hull.notes``.
+    **mass
+        Mass options (``pitch_gyradius``, ``kg``, ``lcg``, ``mass_per_length``, ``mass_x``).
+
+    Raises
+    ------
+    OffsetsError
+        Empty file, wrong columns, non-numeric/NaN values, missing or
+        duplicated or unsorted stations, negative half-breadths, mixed units,
+        stations above the waterline inside the hull, bad section shapes.
+    """
+    file = os.path.basename(str(path))
+    try:
+        with open(path, newline="") as fh:
+            text = fh.read()
+    except OSError as e:
+        raise OffsetsError(f"cannot read the file: {e.strerror}", "unreadable", file=file) from None
+    lines = text.splitlines()
+    if not any(ln.strip() and not ln.strip().startswith("#") for ln in lines):
+        raise OffsetsError("the file is empty (no header, no offsets)", "empty-file", file=file, line=1)
+    meta = _metadata(lines)
+    L = _num(meta, "length", length, file)
+    T = _num(meta, "draft", draft, file)
+    if not (L > 0 and np.isfinite(L)):
+        raise OffsetsError(f"length must be positive, got {L}", "header", file=file)
+    if not (T > 0 and np.isfinite(T)):
+        raise OffsetsError(f"draft must be positive, got {T}", "header", file=file)
+    units = (units or meta.get("units", "m")).lower()
+    if units not in ("m", "mm"):
+        raise OffsetsError(f"units must be 'm' or 'mm', got {units!r}", "header", file=file)
+    scale = 1e-3 if units == "mm" else 1.0
+
+    data_lines = [(i + 1, ln) for i, ln in enumerate(lines) if ln.strip() and not ln.strip().startswith("#")]
+    header_line, header = data_lines[0]
+    cols = [c.strip().lower() for c in next(csv.reader([header]))]
+    idx = {}
+    for key, names in _ALIASES.items():
+        for nm in names:
+            if nm in cols:
+                idx[key] = cols.index(nm)
+                break
+    missing = [k for k in _ALIASES if k not in idx]
+    if missing:
+        raise OffsetsError(f"wrong columns: need station, x, y, z; found {cols} (missing {missing})",
+                           "wrong-columns", file=file, line=header_line)
+    if x_origin is None:
+        x_origin = meta.get("x_origin", "AP" if cols[idx["x"]] == "x_from_ap_m" else "midship")
+    if x_origin.lower() not in ("ap", "midship"):
+        raise OffsetsError(f"x_origin must be AP or midship, got {x_origin!r}", "header", file=file)
+    from_ap = x_origin.lower() == "ap"
+
+    stations = []      # list of dicts: label, x, y[], z[], lines[]
+    seen = {}
+    for lineno, ln in data_lines[1:]:
+        row = next(csv.reader([ln]))
+        if len(row) < len(cols):
+            raise OffsetsError(f"{len(row)} fields, the header has {len(cols)}", "wrong-columns", file=file,
+                               line=lineno)
+        label = row[idx["station"]].strip()
+        if not stations or stations[-1]["label"] != label:
+            if label in seen:
+                raise OffsetsError(f"rows of this station are not contiguous (it appeared before, line "
+                                   f"{seen[label]})", "non-contiguous-station", file=file, station=label,
+                                   line=lineno)
+            seen[label] = lineno
+            stations.append({"label": label, "x": [], "y": [], "z": [], "lines": []})
+        st = stations[-1]
+        point = len(st["y"])
+        vals = []
+        for key in ("x", "y", "z"):
+            s = row[idx[key]].strip()
+            try:
+                v = float(s)
+            except ValueError:
+                raise OffsetsError(f"{key} = {s!r} is not a number", "not-a-number", file=file, station=label,
+                                   point=point, line=lineno) from None
+            if not np.isfinite(v):
+                raise OffsetsError(f"{key} = {s} is not finite (NaN or inf)", "not-finite", file=file,
+                                   station=label, point=point, line=lineno)
+            vals.append(v * scale)
+        st["x"].append(vals[0])
+        st["y"].append(vals[1])
+        st["z"].append(vals[2])
+        st["lines"].append(lineno)
+    if not stations:
+        raise OffsetsError("no offsets after the header", "empty-file", file=file, line=header_line)
+
+    # station labels: consecutive integers if numeric
+    try:
+        nums = [float(s["label"]) for s in stations]
+        numeric = True
+    except ValueError:
+        numeric = False
+    if numeric and all(float(n).is_integer() for n in nums):
+        for a, b, st in zip(nums[:-1], nums[1:], stations[1:]):
+            if b != a + 1 and b != a - 1:
+                if abs(b - a) > 1 and np.sign(b - a) == np.sign(nums[1] - nums[0]):
+                    raise OffsetsError(f"missing stations: labels jump from {int(a)} to {int(b)}",
+                                       "missing-stations", file=file, station=st["label"], line=st["lines"][0])
+    xs = []
+    for st in stations:
+        xv = np.asarray(st["x"])
+        if np.any(xv != xv[0]):
+            p = int(np.argmax(xv != xv[0]))
+            raise OffsetsError(f"x = {xv[p]:g} differs from the station's x = {xv[0]:g}", "x-not-constant",
+                               file=file, station=st["label"], point=p, line=st["lines"][p])
+        xs.append(xv[0] - (0.5 * L if from_ap else 0.0))
+    xs = np.asarray(xs)
+    for i in range(1, xs.size):
+        if xs[i] == xs[i - 1]:
+            raise OffsetsError(f"duplicated station: same x as station {stations[i - 1]['label']}",
+                               "duplicated-station", file=file, station=stations[i]["label"], x=xs[i], point=0,
+                               line=stations[i]["lines"][0])
+        if xs[i] < xs[i - 1]:
+            raise OffsetsError(f"stations not sorted aft to forward: x decreases from {xs[i - 1]:.6g} m "
+                               f"(station {stations[i - 1]['label']})", "unsorted-x", file=file,
+                               station=stations[i]["label"], x=xs[i], point=0, line=stations[i]["lines"][0])
+    if xs.size < 3:
+        raise OffsetsError(f"only {xs.size} station(s); a hull needs at least 3", "missing-stations", file=file)
+    if xs[0] > -0.4 * L or xs[-1] < 0.4 * L:
+        raise OffsetsError(f"missing stations: the stations span x = {xs[0]:.4g} .. {xs[-1]:.4g} m (midship "
+                           f"axes) but L = {L:g} m; the hull must reach both ends (check x_origin and length)",
+                           "missing-stations", file=file)
+    secs = []
+    dropped = []
+    for i, st in enumerate(stations):
+        y = np.asarray(st["y"])
+        z = np.asarray(st["z"])
+        lab, xi = st["label"], xs[i]
+        neg = y < 0
+        if neg.any():
+            p = int(np.argmax(neg))
+            raise OffsetsError(f"half-breadth y = {y[p]:g} m is negative", "negative-half-breadth", file=file,
+                               station=lab, point=p, line=st["lines"][p], x=xi)
+        big = (y > MAX_HALF_BREADTH_OVER_L * L) | (np.abs(z) > MAX_HEIGHT_OVER_L * L)
+        if big.any():
+            p = int(np.argmax(big))
+            raise OffsetsError(f"offset (y = {y[p]:g}, z = {z[p]:g}) is implausibly large for L = {L:g} m "
+                               "(mixed units? e.g. mm among m)", "mixed-units", file=file, station=lab, point=p,
+                               line=st["lines"][p], x=xi)
+        if y.size < 2:
+            raise OffsetsError(f"a station needs at least 2 points, got {y.size}", "too-few-points", file=file,
+                               station=lab, point=0, line=st["lines"][0], x=xi)
+        dz = np.diff(z)
+        if np.any(dz < 0):
+            p = int(np.argmax(dz < 0)) + 1
+            raise OffsetsError(f"z = {z[p]:g} m is below the previous point z = {z[p - 1]:g} m; points must run "
+                               "from the keel up", "non-monotonic-depth", file=file, station=lab, point=p,
+                               line=st["lines"][p], x=xi)
+        if detached in ("drop", "bridge"):
+            below = np.nonzero((np.abs(y) <= 0.0) & (z < T))[0]
+            if below.size:
+                k = int(below[-1])
+                if np.any(y[:k] > 0):
+                    dropped.append(lab)
+                    if detached == "drop":
+                        y, z = y[k:], z[k:]
+                        st = dict(st, lines=st["lines"][k:])
+                    else:
+                        first = int(np.argmax(y > 0))
+                        y = y.copy()
+                        inner = np.arange(y.size)
+                        mask = (inner > first) & (y <= 0.0)
+                        y[mask] = 1e-4 * L if neck is None else float(neck)
+        elif detached != "error":
+            raise ValueError(f"read_offsets_csv: detached must be 'error', 'drop' or 'bridge', got {detached!r}")
+        secs.append(_station_section(y, z, T, file=file, label=lab, x=xi, lines=st["lines"]))
+    # mixed units, the other way round: a station far smaller than both neighbours
+    beams = np.array([s.half_breadth if s is not None else 0.0 for s in secs])
+    for i in range(1, len(secs) - 1):
+        nb = min(beams[i - 1], beams[i + 1])
+        if secs[i] is not None and nb > 0 and beams[i] < 1e-2 * nb:
+            raise OffsetsError(f"half-breadth {beams[i]:g} m is less than 1 % of both neighbours' "
+                               f"({beams[i - 1]:g}, {beams[i + 1]:g} m): mixed units?", "mixed-units", file=file,
+                               station=stations[i]["label"], x=xs[i], point=int(np.argmax(stations[i]["y"])),
+                               line=stations[i]["lines"][0])
+    notes = [f"offsets read from {file} (units {units})"]
+    if dropped:
+        what = "dropped" if detached == "drop" else "joined to the hull by a thin neck"
+        notes.append(f"contour parts detached from the hull (shaft boss, bulb) {what} at stations {', '.join(dropped)}")
+    if from_ap:
+        notes.append("x given from the AP, converted to midship axes (x - L/2)")
+    pts = [(np.asarray(st["y"]), np.asarray(st["z"])) for st in stations]
+    grid = WaterlineOffsets.from_sections_points(xs, pts, T, name=name or file)
+    hull = Hull(xs, secs, length=L, draft=T, mass=mass, rho=rho, g=g, name=name or os.path.splitext(file)[0],
+                source=str(path), notes=notes, offsets=grid, file=file, labels=[s["label"] for s in stations])
+    if n_stations is not None:
+        hull = hull.resample(int(n_stations))
+    return hull
+
+
+def _station_section(y, z, draft, *, file, label, x, lines=None, smooth=False):
+    """Section of one station from raw offsets (z above the baseline); None for a zero-area end."""
+    tol = 1e-9 * max(np.abs(y).max(initial=0.0), np.abs(z).max(initial=0.0), 1e-300)
+    on_cl = np.abs(y) <= tol
+    # dropped leading centreline points (from_offsets keeps the last one)
+    first_off = int(np.argmax(~on_cl)) if (~on_cl).any() else y.size
+    offset = max(first_off - 1, 0)
+    # repeated points would be rejected; duplicates on the centreline below the keel are harmless
+    try:
+        sec = Section.from_offsets(y, z, waterline=draft, name=f"station {label}")
+    except ZeroAreaSectionError:
+        return None
+    except InvalidSectionError as err:
+        raise wrap_section_error(err, file=file, station=label, x=x, point_offset=offset,
+                                 line_of_point=lines) from None
+    if smooth and sec.n_points >= 3:
+        sec = sec.resample(41, interpolation="pchip", waterline_clustering=0.0)
+    return sec
+
+
+# --------------------------------------------------------------------------- Series 60 table
+def read_series60_table(path, *, length, beam, draft, n_stations=None, rho=1025.0, g=9.81, name=None,
+                        smooth=True, **mass):
+    """Read a Series 60 fractional offsets table (Todd 1963 layout, module docstring).
+
+    Parameters
+    ----------
+    path : str, path-like or file-like
+    length, beam, draft : float
+        L between perpendiculars, B and T [m].
+    n_stations : int, optional
+        Resample to this many stations (denser toward the ends); default the
+        table's own stations (0, 0.5, 1, 1.5, 2, 3, ..., 18, 18.5, 19, 19.5, 20).
+    smooth : bool, default True
+        Shape-preserving cubic through the offsets of each section (bilge).
+    **mass
+        Mass options.
+    """
+    file = os.path.basename(str(getattr(path, "name", path)))
+    if hasattr(path, "read"):
+        text = path.read()
+    else:
+        try:
+            with open(path) as fh:
+                text = fh.read()
+        except OSError as e:
+            raise OffsetsError(f"cannot read the file: {e.strerror}", "unreadable", file=file) from None
+    for key, v in (("length", length), ("beam", beam), ("draft", draft)):
+        if v is None or not (np.isfinite(v) and v > 0):
+            raise OffsetsError(f"{key} must be a positive number for a fractional table, got {v!r}",
+                               "missing-parameter", file=file)
+    rows = [(i + 1, r) for i, r in enumerate(csv.reader(io.StringIO(text)))
+            if r and not r[0].lstrip().startswith("#")]
+    if not rows:
+        raise OffsetsError("the file is empty", "empty-file", file=file, line=1)
+    hline, header = rows[0]
+    wl_cols = [j for j, c in enumerate(header) if c.strip().lower().startswith("wl_")]
+    if header[0].strip().lower() != "station" or not wl_cols:
+        raise OffsetsError(f"wrong columns for a Series 60 table: {header}", "wrong-columns", file=file,
+                           line=hline)
+    levels = []
+    for j in wl_cols:
+        m = re.match(r"wl_([0-9.]+)", header[j].strip().lower())
+        levels.append(float(m.group(1)))
+    levels = np.asarray(levels)
+    labels, fr, lines, maxrow = [], [], [], None
+    for lineno, r in rows[1:]:
+        lab = r[0].strip()
+        vals = []
+        for p, j in enumerate(wl_cols):
+            s = r[j].strip() if j < len(r) else ""
+            try:
+                v = float(s)
+            except ValueError:
+                raise OffsetsError(f"half-breadth fraction {s!r} at waterline {levels[p]:g} T is not a number",
+                                   "not-a-number", file=file, station=lab, point=p, line=lineno) from None
+            if not np.isfinite(v):
+                raise OffsetsError(f"value {s} is not finite", "not-finite", file=file, station=lab, point=p,
+                                   line=lineno)
+            if v < 0:
+                raise OffsetsError(f"half-breadth fraction {v:g} is negative", "negative-half-breadth", file=file,
+                                   station=lab, point=p, line=lineno)
+            vals.append(v)
+        if lab.lower().startswith("max"):
+            maxrow = np.asarray(vals)
+            continue
+        labels.append(lab)
+        fr.append(vals)
+        lines.append(lineno)
+    if maxrow is None:
+        raise OffsetsError("no 'max_halfbreadth_frac_of_B2' row", "wrong-columns", file=file)
+    try:
+        st = np.asarray([float(s) for s in labels])
+    except ValueError:
+        bad = next(s for s in labels if not _isfloat(s))
+        raise OffsetsError(f"station label {bad!r} is not a number", "not-a-number", file=file, station=bad)
+    order_ok = np.all(np.diff(st) > 0)
+    if not order_ok:
+        i = int(np.argmax(np.diff(st) <= 0)) + 1
+        rule = "duplicated-station" if st[i] == st[i - 1] else "unsorted-x"
+        raise OffsetsError(f"station numbers must increase from FP (0) to AP (20); {st[i]:g} follows "
+                           f"{st[i - 1]:g}", rule, file=file, station=labels[i], line=lines[i], point=0)
+    y = np.asarray(fr) * maxrow[None, :] * (0.5 * beam)
+    # reverse to aft -> forward, x midship axes
+    x = (10.0 - st[::-1]) / 20.0 * length
+    y = y[::-1]
+    labs = labels[::-1]
+    lns = lines[::-1]
+    z = levels * draft
+    grid = WaterlineOffsets(x, z, y, draft, smooth=smooth, name=name or file)
+    secs = []
+    for i in range(x.size):
+        try:
+            secs.append(_section_from_levels(y[i], z, draft, name=f"station {labs[i]}", smooth=smooth))
+        except InvalidSectionError as err:
+            raise wrap_section_error(err, file=file, station=labs[i], x=x[i]) from None
+    notes = [f"Series 60 fractional table {file}: x = (10 - station)/20 L (station 0 = FP, 20 = AP)",
+             "sections: shape-preserving cubic through the offsets" if smooth else "sections: straight lines"]
+    hull = Hull(x, secs, length=length, draft=draft, mass=mass, rho=rho, g=g, name=name or "series60",
+                source=str(path), notes=notes, offsets=grid, file=file, labels=labs)
+    if n_stations is not None:
+        hull = hull.resample(int(n_stations))
+    return hull
+
+
+def _isfloat(s):
+    try:
+        float(s)
+        return True
+    except ValueError:
+        return False
+
+
+def read_hull(path, **options):
+    """Read a hull from ``path``, recognising the format from the content.
+
+    ``.toml`` -> case file (:func:`stripcore.case.read_case`, its hull);
+    a CSV whose header starts ``station,wl_`` -> Series 60 table
+    (:func:`read_series60_table`); any other CSV -> long format
+    (:func:`read_offsets_csv`).
+    """
+    p = str(path)
+    file = os.path.basename(p)
+    if p.lower().endswith(".toml"):
+        from .case import read_case
+        return read_case(path).hull
+    try:
+        with open(p) as fh:
+            head = [ln for ln in fh.read(65536).splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    except OSError as e:
+        raise OffsetsError(f"cannot read the file: {e.strerror}", "unreadable", file=file) from None
+    if head and head[0].replace(" ", "").lower().startswith("station,wl_"):
+        return read_series60_table(p, **options)
+    return read_offsets_csv(p, **options)
+
+
+__all__ = ["read_offsets_csv", "read_series60_table", "read_hull"]
