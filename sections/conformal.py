@@ -677,6 +677,9 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
             failures.append(("residual", f"the contour strays {gap[i]:.4g} m = {gap[i] / size:.3%} of "
                              f"max(y_w, T) from the offset polyline (at y={py[i]:.4g} m, d={pd[i]:.4g} m) "
                              f"> {max_relative_deviation:.3%}"))
+    if np.isfinite(rms_start) and rms_cur > rms_start * (1.0 + 1e-9):
+        failures.append(("residual", f"the rms distance grew from {rms_start:.4g} m at the start to "
+                         f"{rms_cur:.4g} m"))
     if growth >= 5:
         failures.append(("residual", f"residual grew in {growth} consecutive sweeps "
                          f"(rms {rms_cur:.4g} m)"))
