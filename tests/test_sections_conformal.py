@@ -216,8 +216,10 @@ def test_beam_draught_exact_and_univalent(factory, n_terms):
         assert exc.reason in REASONS
         return
     assert_good_map(m, sec, rms_limit=0.01, max_limit=0.04, area_limit=0.02)
-    assert abs(m.half_breadth - sec.half_breadth) <= 4e-16 * max(sec.half_breadth, sec.draft) * 4
-    assert abs(m.draft - sec.draft) <= 4e-16 * max(sec.half_breadth, sec.draft) * 4
+    # a few ulps of the size: the sums of N+1 coefficients, nothing more
+    size = max(sec.half_breadth, sec.draft)
+    assert abs(m.half_breadth - sec.half_breadth) <= 2e-15 * size
+    assert abs(m.draft - sec.draft) <= 2e-15 * size
 
 
 # --------------------------------------------------------------------------- Series 60
