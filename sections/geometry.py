@@ -364,9 +364,11 @@ class Section:
         """Build a section from offsets that may extend above the waterline.
 
         Leading points on the centreline (profile below a cut-up stern) are
-        dropped except the last, the contour is cut at ``z = waterline`` (the
-        cut point is interpolated) and ``z`` is shifted so that the waterline
-        becomes ``z = 0``.
+        dropped except the last; offsets whose first point lies off the
+        centreline (a flat of bottom given by its half-width, as in Todd's
+        Series 60 tables) get a keel point ``(0, z[0])`` prepended; the contour
+        is cut at ``z = waterline`` (the cut point is interpolated) and ``z``
+        is shifted so that the waterline becomes ``z = 0``.
 
         Parameters
         ----------
@@ -412,8 +414,11 @@ class Section:
             raise ZeroAreaSectionError(f"section offsets{' of ' + name if name else ''}: all points on the "
                                        "centreline [rule: zero-area]", "zero-area")
         first_off = int(np.argmax(~on_cl))
-        start = max(first_off - 1, 0)
-        return cls(y[start:], z[start:], name=name)
+        if first_off == 0:
+            # offsets that start at the bottom off the centreline (flat of bottom,
+            # as in Todd's tables): close the contour with a flat keel
+            return cls(np.append(0.0, y), np.append(z[0], z), name=name)
+        return cls(y[first_off - 1:], z[first_off - 1:], name=name)
 
     @classmethod
     def semicircle(cls, radius: float, n: int = 33) -> "Section":

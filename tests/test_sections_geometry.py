@@ -108,6 +108,10 @@ def test_from_offsets_cuts_at_waterline_and_drops_profile_points():
     np.testing.assert_allclose(sec.z, [-2.0, -1.5, -0.5, 0.0])
     with pytest.raises(ZeroAreaSectionError):
         Section.from_offsets([0.0, 1.0], [3.5, 4.0], waterline=3.0)
+    # a flat of bottom given by its half-width gets a keel point on the centreline
+    flat = Section.from_offsets([1.5, 2.0, 2.0], [0.0, 1.0, 2.0], waterline=2.0)
+    np.testing.assert_allclose(flat.y, [0.0, 1.5, 2.0, 2.0])
+    np.testing.assert_allclose(flat.z, [-2.0, -2.0, -1.0, 0.0])
 
 
 def test_factories_reject_bad_dimensions():
