@@ -1,0 +1,6 @@
+"""``python -m stripcore`` = the ``stripcore`` command line."""
+import sys
+
+from .cli import main
+
+sys.exit(main())

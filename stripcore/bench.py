@@ -1,0 +1,107 @@
+"""``stripcore bench``: wall time of the standard case (issue 4, DESIGN.md "Validation and benchmarks").
+
+Standard case: Series 60 Cb 0.70 (L = 121.92 m), 21 stations (denser toward
+the ends), 30 wave frequencies (λ/L 0.3–3), 7 headings (90°–180°), 3 speeds
+(Fn 0, 0.15, 0.25), motions and loads at 21 cuts, section method
+``"frank"`` (with the irregular-frequency lid) when that route exists,
+otherwise the best available one (printed).
+
+Three timings:
+
+* **cold**: a fresh interpreter with an empty numba cache (imports, JIT
+  compilation, hull, section solves, strip theory);
+* **cold, cache filled**: a fresh interpreter re-using that numba cache;
+* **warm**: the case again in an interpreter that has run it once.
+
+and the share of the warm time spent in the section hydrodynamics.
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+STANDARD = dict(block_coefficient=0.70, n_stations=21, n_omega=30, headings_deg=np.arange(90, 181, 15).tolist(),
+                froude=[0.0, 0.15, 0.25], n_cuts=21)
+
+
+def available_method(preferred="frank"):
+    """The section method used: ``preferred`` if registered in :mod:`sections`, else lewis."""
+    from sections.radiation import ROUTES
+    return preferred if preferred in ROUTES else "lewis"
+
+
+def standard_case(method=None):
+    """Run the standard case once; returns ``(dataset, seconds, section_seconds, method)``."""
+    import stripcore
+
+    method = method or available_method()
+    opts = {"lid": True} if method == "frank" else {}
+    t0 = time.perf_counter()
+    hull = stripcore.hulls.series60(STANDARD["block_coefficient"], n_stations=STANDARD["n_stations"])
+    L = hull.length
+    cuts = np.linspace(hull.x[0], hull.x[-1], STANDARD["n_cuts"])
+    ds = stripcore.rao(hull, wavelength_over_length=np.linspace(0.3, 3.0, STANDARD["n_omega"]),
+                       wave_direction=np.radians(STANDARD["headings_deg"]), froude_number=STANDARD["froude"],
+                       x=cuts, section_method=method, section_options=opts)
+    dt = time.perf_counter() - t0
+    assert ds.heave.shape == (3, 7, 30) and L > 0
+    return ds, dt, float(ds.attrs["section_seconds"]), method
+
+
+def _child(method):
+    t0 = time.perf_counter()
+    import stripcore  # noqa: F401  (import time is part of cold)
+    ds, dt, sec, m = standard_case(method)
+    print(json.dumps({"total": time.perf_counter() - t0, "run": dt, "section": sec, "method": m,
+                      "closure": float(ds.attrs["max_load_closure"])}))
+
+
+def _spawn(method, cache_dir):
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
+    code = f"from stripcore.bench import _child; _child({method!r})"
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def main(repeat=3, cold=True, method=None, stream=sys.stdout):
+    """Print the benchmark table; returns the figures as a dict."""
+    method = method or available_method()
+    res = {"method": method}
+    if cold:
+        with tempfile.TemporaryDirectory(prefix="stripcore-numba-") as cache:
+            res["cold"] = _spawn(method, cache)
+            res["cold_cached"] = _spawn(method, cache)
+    standard_case(method)
+    warm = []
+    secs = []
+    for _ in range(max(1, int(repeat))):
+        ds, dt, sec, _m = standard_case(method)
+        warm.append(dt)
+        secs.append(sec)
+    i = int(np.argmin(warm))
+    res["warm"] = warm[i]
+    res["warm_section"] = secs[i]
+    res["closure"] = float(ds.attrs["max_load_closure"])
+    p = lambda s: print(s, file=stream)  # noqa: E731
+    p("stripcore bench — standard case: Series 60 Cb 0.70, 21 stations, 30 frequencies, 7 headings, "
+      "3 speeds, 21 cuts")
+    p(f"section method: {method}" + ("" if method == "frank" else "  (frank not available in sections yet)"))
+    p(f"section frequencies: {ds.attrs['section_frequencies']} ({ds.attrs['section_frequencies_solved']} per "
+      f"station, measured table error {ds.attrs['section_table_error']:.1e})")
+    if cold:
+        c, cc = res["cold"], res["cold_cached"]
+        p(f"cold (fresh interpreter, empty numba cache): {c['total']:8.3f} s   (run {c['run']:.3f} s)")
+        p(f"cold (fresh interpreter, numba cache filled):{cc['total']:8.3f} s   (run {cc['run']:.3f} s)")
+    p(f"warm (best of {len(warm)}):                       {res['warm']:8.3f} s")
+    p(f"share in section hydrodynamics (warm):        {100 * res['warm_section'] / res['warm']:7.1f} %")
+    p(f"load closure max |Q(xF)|,|M(xF)| / max:       {res['closure']:.1e}")
+    return res
+
+
+__all__ = ["main", "standard_case", "STANDARD", "available_method"]
