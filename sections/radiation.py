@@ -99,6 +99,18 @@ def radiation(section, omega, method: str = "conformal", *, rho: float = DEFAULT
     return ROUTES[method](section, omega, rho=float(rho), g=float(g), **options)
 
 
+def _contour_deviation(mapping, section):
+    """Largest distance of the offsets from the mapped contour, over max(y_w, T).
+
+    A Lewis form matches B, T and A by construction but may misrepresent the
+    shape (bulbs, V forms); THEORY §5.10 asks to check the contour distance.
+    """
+    theta = np.linspace(0.0, 0.5 * np.pi, 1025)
+    y, d = mapping.contour(theta)
+    dist = np.hypot(y[None, :] - section.y[:, None], d[None, :] - section.depth[:, None]).min(axis=1)
+    return float(dist.max() / max(section.half_breadth, section.draft))
+
+
 def _mapping_for(section, method, clip, n_terms, fit_options):
     """The conformal map a mapping route works on, and attributes describing it."""
     from . import conformal, lewis
@@ -109,7 +121,8 @@ def _mapping_for(section, method, clip, n_terms, fit_options):
         mapping = lewis.section_lewis_map(section, clip=clip)
         return mapping, {"mapping": "lewis", "lewis_clipped": mapping.info["clipped"],
                          "sigma_requested": mapping.info["sigma_requested"],
-                         "sigma_used": mapping.info["sigma"]}
+                         "sigma_used": mapping.info["sigma"],
+                         "lewis_contour_deviation": _contour_deviation(mapping, section)}
     if n_terms is None:
         mapping = conformal.fit_best(section, **fit_options)
     else:
@@ -176,6 +189,76 @@ def _mapped_route(method):
 
 ROUTES["lewis"] = _mapped_route("lewis")
 ROUTES["conformal"] = _mapped_route("conformal")
+
+#: ``method="auto"`` takes the conformal route only if the close fit is this good
+#: (relative to max(y_w, T)): rms distance of the offsets, and largest distance of the
+#: contour from the offset polyline. Looser fits go to Frank, which uses the offsets.
+AUTO_MAX_RELATIVE_RMS = 0.005
+AUTO_MAX_RELATIVE_DEVIATION = 0.02
+
+
+def auto_route(section, omega, *, rho, g, tolerance=None, dofs=None, frank_options=None):
+    """Route ``method="auto"``: conformal where the close fit is valid and converged, else Frank.
+
+    The rule, in order (the choice and its reason are recorded in the
+    attributes ``auto_choice`` and ``auto_reason``):
+
+    1. fit the N-term close-fit map (:func:`sections.conformal.fit_best`);
+       a :class:`~sections.errors.MappingFitError` (looped map, poor fit, no
+       decay) sends the section to Frank;
+    2. a fit whose rms offset distance exceeds :data:`AUTO_MAX_RELATIVE_RMS`
+       or whose contour strays more than :data:`AUTO_MAX_RELATIVE_DEVIATION`
+       from the offsets (both relative to max(y_w, T)) goes to Frank — a map
+       that misrepresents the shape gives wrong added mass however well the
+       multipoles converge (THEORY §5.10);
+    3. the multipoles must reach ``tolerance`` (strict); a
+       :class:`~sections.errors.ConvergenceError` goes to Frank;
+    4. otherwise the conformal result stands: it has no irregular frequencies.
+
+    ``tolerance`` is the multipole misfit tolerance; ``frank_options`` (a
+    dict) go to the Frank route when it is chosen.
+    """
+    from . import conformal
+    from .errors import ConvergenceError, MappingFitError
+
+    if not isinstance(section, Section):
+        raise TypeError("radiation(method='auto') needs a Section (offsets), not a mapping")
+    reason = None
+    try:
+        mapping = conformal.fit_best(section)
+        rms = mapping.info.get("relative_rms_residual", 0.0)
+        size = max(section.half_breadth, section.draft)
+        deviation = mapping.info.get("max_contour_deviation", 0.0) / size
+        if rms > AUTO_MAX_RELATIVE_RMS or deviation > AUTO_MAX_RELATIVE_DEVIATION:
+            reason = (f"close fit too loose for hydrodynamics (rms {rms:.2%}, contour deviation "
+                      f"{deviation:.2%} of max(y_w, T))")
+        else:
+            ds = ROUTES["conformal"](mapping, omega, rho=rho, g=g, tolerance=tolerance, dofs=dofs)
+            ds.attrs.update(method="auto", auto_choice="conformal",
+                            auto_reason=f"close fit valid (rms {rms:.2%}) and multipoles converged",
+                            beam=section.beam, draft=section.draft, area=section.area,
+                            area_coefficient=section.area_coefficient, mapping="conformal")
+            return ds
+    except MappingFitError as err:
+        reason = f"conformal fit failed ({err.reason}): {err}"
+    except ConvergenceError as err:
+        reason = f"multipoles did not converge: {err}"
+    if "frank" not in ROUTES:  # pragma: no cover - frank registers on import of sections
+        raise RuntimeError(f"method='auto' needs the Frank route for this section ({reason})")
+    ds = ROUTES["frank"](section, omega, rho=rho, g=g, **dict(frank_options or {}))
+    if dofs is not None:
+        ds = ds.sel(influenced_dof=list(_ordered(dofs)), radiating_dof=list(_ordered(dofs)))
+    ds.attrs.update(method="auto", auto_choice="frank", auto_reason=reason)
+    return ds
+
+
+def _ordered(dofs):
+    from .multipole import _dof_selection
+
+    return _dof_selection(dofs)
+
+
+ROUTES["auto"] = auto_route
 
 
 __all__ = ["radiation", "ROUTES", "register", "validate_omega", "DEFAULT_RHO", "DEFAULT_G"]

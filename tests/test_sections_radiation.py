@@ -99,6 +99,22 @@ def test_lewis_out_of_range_raises_or_clips_and_records():
     assert ds.attrs["sigma_used"] > 0.5
 
 
+def test_lewis_records_how_far_the_form_is_from_the_offsets():
+    """THEORY §5.10: the Lewis form keeps B, T, A but may miss the shape; the route says by how
+    much. A box (sigma = 1) is far from its Lewis form; a Lewis form's own offsets are on it."""
+    box = sections.radiation(Section.rectangle(10.0, 4.0), 1.0, method="lewis")
+    own = sections.radiation(Section.lewis_form(10.0, 4.0, 0.9, n=201), 1.0, method="lewis")
+    assert box.attrs["lewis_contour_deviation"] > 0.03
+    assert own.attrs["lewis_contour_deviation"] < 1e-3
+
+
+def test_auto_prefers_the_close_fit_when_it_is_good():
+    """method='auto' documents its choice; a smooth rounded box fits and goes conformal."""
+    ds = sections.radiation(Section.rectangle(10.0, 4.0, n=40, bilge_radius=1.0), [0.5, 1.0], method="auto")
+    assert ds.attrs["auto_choice"] == "conformal" and ds.attrs["method"] == "auto"
+    assert "rms" in ds.attrs["auto_reason"]
+
+
 def test_move_roll_axis_on_dataset():
     ds = sections.radiation(Section.lewis_form(10.0, 4.0, 0.9), [0.5, 1.0], method="lewis")
     moved = move_roll_axis(ds, -1.0)
