@@ -39,10 +39,18 @@ def _segments_intersect(p, q):
             t[..., 0] - o[..., 0]
         )
 
-    d1 = orient(c, d, a)
-    d2 = orient(c, d, b)
-    d3 = orient(a, b, c)
-    d4 = orient(a, b, d)
+    # orientations within round-off of zero count as zero: collinear points
+    # (a straight side) must not be read as crossings
+    scale = max(np.abs(p).max(), np.abs(q).max(), 1e-300)
+    eps = 1e-12 * scale * scale
+
+    def sign(v):
+        return np.where(np.abs(v) <= eps, 0.0, np.sign(v))
+
+    d1 = sign(orient(c, d, a))
+    d2 = sign(orient(c, d, b))
+    d3 = sign(orient(a, b, c))
+    d4 = sign(orient(a, b, d))
     return ((d1 * d2) < 0) & ((d3 * d4) < 0)
 
 

@@ -90,7 +90,8 @@ def convex_sections(draw):
 @given(case=convex_sections())
 def test_random_convex_sections_are_physical(case):
     """Random convex sections through the conformal route: either a documented MappingFitError,
-    or finite coefficients with added mass > 0 and damping >= 0 (hypothesis property test)."""
+    or finite coefficients with added mass > 0 and damping >= 0 within the solver's accuracy
+    (hypothesis property test; truth: positivity of the radiated energy)."""
     sec, omega = case
     try:
         ds = sections.radiation(sec, omega, method="conformal", strict=False)
@@ -100,7 +101,13 @@ def test_random_convex_sections_are_physical(case):
         return
     for var in ("added_mass", "radiation_damping", "wave_amplitude_ratio"):
         assert np.all(np.isfinite(ds[var].values))
-    for dof in ("Heave", "Sway"):
-        assert _diag(ds, "added_mass", dof)[0] > 0
-        assert _diag(ds, "radiation_damping", dof)[0] >= 0
-    assert _diag(ds, "radiation_damping", "Roll")[0] >= -1e-9 * abs(_diag(ds, "radiation_damping", "Sway")[0])
+    # damping >= 0 up to the solver's accuracy: the complex coefficient a - i b/omega is
+    # resolved to about the misfit (module notes of sections.multipole), so a damping that is
+    # physically ~0 (heave of a deep thin section, e^{-KT} ~ 1e-12) may come out at
+    # -misfit * omega * a; anything more negative is a real failure.
+    misfit = np.maximum(ds.boundary_residual.values[0], 2e-4)
+    for j, dof in enumerate(("Sway", "Heave", "Roll")):
+        a = _diag(ds, "added_mass", dof)[0]
+        if dof != "Roll":
+            assert a > 0
+        assert _diag(ds, "radiation_damping", dof)[0] >= -5 * misfit[j] * omega * abs(a)

@@ -90,6 +90,14 @@ def test_backtracking_along_a_horizontal_run_is_self_intersection():
     Section([0.0, 1.0, 2.0, 2.0], [-1.0, -1.0, -1.0, 0.0])  # a straight run is fine
 
 
+def test_straight_sides_are_not_crossings():
+    """Collinear offsets (a wedge side through 41 points, p = q = 1 superellipse) are valid:
+    orientation tests within round-off of zero must not report a crossing."""
+    s = np.linspace(0.0, 1.0, 41)
+    for beam, draft in ((2.0, 1.0), (37.3, 11.1), (1e-3, 7e-4)):
+        Section(0.5 * beam * s, -draft * (1 - s))
+
+
 def test_zero_area_is_its_own_error():
     """A flat plate on the waterline is a hull end: ZeroAreaSectionError (an InvalidSectionError)."""
     with pytest.raises(ZeroAreaSectionError):
