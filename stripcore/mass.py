@@ -136,9 +136,16 @@ def mass_distribution(hull, *, mass_per_length=None, mass_x=None, lcg=None, pitc
         s3 = float(w @ (rho_a * xi ** 3))
         q = xi ** 2 - (s3 / s2) * xi - s2 / s0
         denom = float(w @ (rho_a * q * xi ** 2))
-        c = (disp * k * k - s2) / denom
         qm = q[hull.area > 0]
-        cmin, cmax = -1.0 / qm.max(), -1.0 / qm.min()
+        if not abs(denom) > 1e-12 * disp * L ** 4 or qm.max() <= 0 or qm.min() >= 0:
+            # fewer than three stations carry buoyancy: only the buoyancy's own gyradius is possible
+            c, cmin, cmax = 0.0, 0.0, 0.0
+            if pitch_gyradius is not None and abs(np.sqrt(s2 / disp) - k) > 1e-9 * L:
+                raise MassError(f"pitch gyradius {k:.6g} m cannot be reached with buoyancy at fewer than three "
+                                "stations; give a weight curve", "gyradius-unattainable", file=file)
+        else:
+            c = (disp * k * k - s2) / denom
+            cmin, cmax = -1.0 / qm.max(), -1.0 / qm.min()
         if not (cmin <= c <= cmax):
             kmin = np.sqrt(max(s2 + cmin * denom, 0.0) / disp)
             kmax = np.sqrt((s2 + cmax * denom) / disp)
