@@ -26,10 +26,14 @@ switches the lid off (for study; results are then wrong near the interior
 eigenfrequencies, and the output flags frequencies within 2 % of the
 rectangle estimate of the first ones).
 
-**Panelling.** :meth:`Section.resample` redistributes the offsets along the
-arc length with the density clustered toward the waterline and toward high
-curvature (bilge), keeping corners (chines) exactly; smooth offsets are
-interpolated with PCHIP, polygonal ones stay polygonal.
+**Panelling.** Smooth offsets are interpolated with PCHIP between corners
+(:meth:`Section.resample`), polygonal ones stay polygonal; the nodes follow an
+N-independent arc-length density clustered toward the waterline, the bilge
+(curvature) and the corners (chines), with every corner a node
+(:func:`panelling`). Because the density does not depend on N, the
+panellings for N and 2N sample one smooth map and the error expands cleanly
+in powers of 1/N (the snapping of :meth:`Section.resample` to corners does
+not have this property, so it is not used for the final nodes).
 
 **Accuracy and the automatic panel count.** With flat panels the
 coefficients converge like :math:`O(1/N)` (§4.6; the waterline corner and
@@ -66,11 +70,11 @@ import numpy as np
 from .dataset import DOFS, radiation_dataset
 from .errors import InvalidSectionError
 from .geometry import Section
-from .green import TWO_PI, fast_table, g_fast, rankine_panel_integrals
+from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table, rankine_panel_integrals
 from .radiation import register, validate_omega
 
 #: Default relative tolerance of the coefficients (normalised, see :func:`choose_panel_count`).
-DEFAULT_TOLERANCE = 2e-3
+DEFAULT_TOLERANCE = 1e-3
 #: Pilot panel count of the automatic choice.
 PILOT_PANELS = 16
 #: Bounds of the automatic panel count per half-section.
@@ -251,27 +255,119 @@ def _lid_nodes(half_breadth, first_width, max_width):
     return y
 
 
+#: Width (fraction of the arc length) of the waterline and corner clustering.
+_WATERLINE_WIDTH = 0.15
+_CORNER_WIDTH = 0.08
+
+
+def _dense_contour(section, interpolation):
+    """A fine polyline of the contour (corners kept) and its arc length."""
+    if interpolation == "linear" or (interpolation == "auto" and section.n_points < 5):
+        y, z = section.y, section.z
+    else:
+        n = max(400, 10 * section.n_points)
+        try:
+            d = section.resample(n, interpolation="pchip", waterline_clustering=0.0, bilge_clustering=0.0)
+        except InvalidSectionError:
+            if interpolation == "pchip":
+                raise
+            d = section
+        y, z = d.y, d.z
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(z)))])
+    return y, z, s
+
+
+def _node_arclengths(y, z, s, counts_or_n, waterline_clustering, bilge_clustering,
+                     corner_angle=np.radians(25.0)):
+    """Arc-length positions of the panel nodes, and the per-piece panel counts.
+
+    Density along the arc (N-independent, so that panellings of different
+    N are samples of one smooth map and the error expands in powers of 1/N):
+
+    .. math:: \\rho(s)=1+c_b\\frac{L}{\\pi/2}\\tilde\\kappa(s)
+              +c_w\\frac{e^{-(L-s)/(0.15L)}}{0.15}
+              +c_b\\sum_{\\rm corners}\\frac{\\Delta\\theta_c}{\\pi/2}\\frac{e^{-|s-s_c|/(0.08L)}}{0.08},
+
+    :math:`\\tilde\\kappa` the curvature (turning per length, corners
+    excluded) smoothed over :math:`L/12`. Corners split the contour into
+    pieces that receive panel counts in proportion to their share of
+    :math:`\\int\\rho`; inside a piece the nodes are equally spaced in the
+    cumulative density.
+    """
+    L = s[-1]
+    heading = np.unwrap(np.arctan2(np.diff(z), np.diff(y)))
+    turn = np.abs(np.diff(heading))
+    is_corner = turn > corner_angle
+    s_vert = s[1:-1]
+    grid = np.linspace(0.0, L, 2049)
+    h = grid[1] - grid[0]
+    # smoothed curvature by binning the turning angles and convolving with a Gaussian
+    bins = np.clip(np.rint(s_vert / h).astype(int), 0, grid.size - 1)
+    kap = np.bincount(bins, weights=np.where(is_corner, 0.0, turn), minlength=grid.size) / h
+    width = L / 12.0
+    t = np.arange(-int(4 * width / h) - 1, int(4 * width / h) + 2) * h
+    kern = np.exp(-0.5 * (t / width) ** 2)
+    kern /= kern.sum()
+    kap = np.convolve(kap, kern, mode="same")
+    dens = 1.0 + bilge_clustering * L / (0.5 * np.pi) * kap
+    dens += waterline_clustering / _WATERLINE_WIDTH * np.exp(-(L - grid) / (_WATERLINE_WIDTH * L))
+    corners = s_vert[is_corner]
+    for sc, tc in zip(corners, turn[is_corner]):
+        dens += bilge_clustering * tc / (0.5 * np.pi) / _CORNER_WIDTH * np.exp(-np.abs(grid - sc) / (_CORNER_WIDTH * L))
+    cdf = np.concatenate([[0.0], np.cumsum(0.5 * (dens[1:] + dens[:-1]) * h)])
+    breaks = np.concatenate([[0.0], corners, [L]])
+    cb = np.interp(breaks, grid, cdf)
+    if np.ndim(counts_or_n) == 0:
+        n = int(counts_or_n)
+        share = np.diff(cb) / cb[-1] * n
+        counts = np.maximum(np.floor(share).astype(int), 1)
+        while counts.sum() < n:
+            counts[np.argmax(share - counts)] += 1
+        while counts.sum() > n and (counts > 1).any():
+            k = np.argmax(np.where(counts > 1, counts - share, -np.inf))
+            counts[k] -= 1
+    else:
+        counts = np.asarray(counts_or_n, dtype=int)
+    nodes = [0.0]
+    for p, c in enumerate(counts):
+        targets = np.linspace(cb[p], cb[p + 1], c + 1)[1:]
+        nodes.extend(np.interp(targets, cdf, grid))
+    nodes = np.array(nodes)
+    nodes[-1] = L
+    for sc in corners:                       # exact corners (interp round-off)
+        nodes[np.argmin(np.abs(nodes - sc))] = sc
+    return nodes, counts
+
+
 def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_clustering=1.0,
-              interpolation="auto", lid_max_width=None) -> Panelling:
+              interpolation="auto", lid_max_width=None, piece_counts=None) -> Panelling:
     """Panel a half-section (and its interior lid) for the Frank method.
+
+    The nodes follow the N-independent density of :func:`_node_arclengths`
+    (clustered toward the waterline, the bilge and the corners; corners are
+    nodes), placed on a fine PCHIP interpolant of the offsets between corners
+    (``interpolation="auto"`` with >= 5 offsets) or on the offset polygon.
 
     Parameters
     ----------
     section : Section
         Half-section offsets.
     n_panels : int
-        Number of body panels on the half-section (>= 4). The resampling keeps
-        corners, so the count can differ by one or two.
+        Number of body panels on the half-section (>= 4, and at least one per
+        corner-to-corner piece).
     lid : bool
         Add interior lid panels for irregular-frequency removal (THEORY §4.8).
     waterline_clustering, bilge_clustering : float
-        Clustering factors of :meth:`Section.resample` (>= 0).
+        Clustering factors :math:`c_w, c_b` (>= 0).
     interpolation : {"auto", "pchip", "linear"}
         ``"auto"``: PCHIP between corners when the offsets have at least 5
-        points, falling back to linear if the PCHIP curve is not a valid
+        points, falling back to the polygon if the PCHIP curve is not a valid
         section; ``"linear"`` keeps the given polygon.
     lid_max_width : float, optional
         Largest lid panel width [m]; default twice the mean body panel length.
+    piece_counts : sequence of int, optional
+        Panels per corner-to-corner piece (overrides the allocation; used to
+        double a panelling exactly for Richardson extrapolation).
 
     Returns
     -------
@@ -279,25 +375,22 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
     """
     if not isinstance(section, Section):
         raise TypeError(f"frank: section must be a sections.Section, got {type(section).__name__}")
-    if int(n_panels) != n_panels or n_panels < 4:
+    if isinstance(n_panels, bool) or int(n_panels) != n_panels or n_panels < 4:
         raise FrankInputError(f"frank: panels must be an integer >= 4, got {n_panels!r}")
     for name, v in (("waterline_clustering", waterline_clustering), ("bilge_clustering", bilge_clustering)):
-        if not (np.isfinite(v) and v >= 0):
+        if not (isinstance(v, (int, float)) and np.isfinite(v) and v >= 0):
             raise FrankInputError(f"frank: {name} must be finite and >= 0, got {v!r}")
     if interpolation not in ("auto", "pchip", "linear"):
         raise FrankInputError(f"frank: interpolation must be 'auto', 'pchip' or 'linear', got {interpolation!r}")
-    n_panels = int(n_panels)
-    kw = dict(waterline_clustering=waterline_clustering, bilge_clustering=bilge_clustering)
-    if interpolation == "linear" or (interpolation == "auto" and section.n_points < 5):
-        sec = section.resample(n_panels + 1, interpolation="linear", **kw)
-    else:
-        try:
-            sec = section.resample(n_panels + 1, interpolation="pchip", **kw)
-        except InvalidSectionError:
-            if interpolation == "pchip":
-                raise
-            sec = section.resample(n_panels + 1, interpolation="linear", **kw)
-    body = sec.y + 1j * sec.z
+    y, z, s = _dense_contour(section, interpolation)
+    arc, counts = _node_arclengths(y, z, s, int(n_panels) if piece_counts is None else piece_counts,
+                                   float(waterline_clustering), float(bilge_clustering))
+    body = np.interp(arc, s, y) + 1j * np.interp(arc, s, z)
+    body[0] = complex(0.0, body[0].imag)
+    body[-1] = complex(body[-1].real, 0.0)
+    keep = np.concatenate([[True], np.abs(np.diff(body)) > 1e-12 * section.arc_length])
+    body = body[keep]
+    sec = Section(body.real.clip(0.0, None), np.minimum(body.imag, 0.0), name=section.name)
     nb = body.size - 1
     if lid:
         seg = np.abs(np.diff(body))
@@ -310,7 +403,9 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
     else:
         nodes = body
         nl = 0
-    return Panelling(sec, nodes, nb, nl)
+    pm = Panelling(sec, nodes, nb, nl)
+    pm.piece_counts = tuple(int(c) for c in counts)
+    return pm
 
 
 # =============================================================================================
@@ -328,14 +423,31 @@ def _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym):
     gk = np.empty((n_f, n_nodes), dtype=np.complex128)
     gpk = np.empty((n_f, n_nodes), dtype=np.complex128)
     ek = np.empty((n_f, n_nodes), dtype=np.complex128)
+    lo, hi = TABLE_LOG_RANGE
     for i in range(n_f):
         Ei = np.exp(-1j * K * pf[i])
+        # whole row inside the table's range: the branch-free evaluation
+        lw_min = np.inf
+        lw_max = -np.inf
         for k in range(n_nodes):
-            eu = Ei * Fq[k]
-            g, gp = g_fast(K * W[i, k], lnK + LW[i, k], eu, centres, coef, series, asym)
-            gk[i, k] = g
-            gpk[i, k] = gp
-            ek[i, k] = eu
+            v = LW[i, k].real
+            if v < lw_min:
+                lw_min = v
+            if v > lw_max:
+                lw_max = v
+        if lnK + lw_min >= lo and lnK + lw_max < hi:
+            for k in range(n_nodes):
+                g, gp = g_table(K * W[i, k], lnK + LW[i, k], centres, coef)
+                gk[i, k] = g
+                gpk[i, k] = gp
+                ek[i, k] = Ei * Fq[k]
+        else:
+            for k in range(n_nodes):
+                eu = Ei * Fq[k]
+                g, gp = g_fast(K * W[i, k], lnK + LW[i, k], eu, centres, coef, series, asym)
+                gk[i, k] = g
+                gpk[i, k] = gp
+                ek[i, k] = eu
     return gk, gpk, ek
 
 
@@ -718,3 +830,499 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
     out = _solve_all(K, *_kernel_args(pm), bool(singular_values), bool(potentials))
     Z_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
     return FrankSolution(pm, K, *out, Z_inf)
+
+
+# =============================================================================================
+# Accuracy control
+# =============================================================================================
+_PILOT_LEVELS = (12, 24, 48)
+
+
+def _normalised_errors(dZ, Z, half_breadth):
+    """max over (omega) of |dZ_jk| / S_jk for heave, sway, roll, sway-roll (see choose_panel_count)."""
+    s2 = np.abs(Z[:, 0, 0])
+    s3 = np.abs(Z[:, 1, 1])
+    s4 = np.maximum(np.abs(Z[:, 2, 2]), 0.1 * s2 * half_breadth**2)
+    tiny = 1e-300
+    e = np.stack([np.abs(dZ[:, 1, 1]) / (s3 + tiny), np.abs(dZ[:, 0, 0]) / (s2 + tiny),
+                  np.abs(dZ[:, 2, 2]) / (s4 + tiny),
+                  np.abs(dZ[:, 0, 2]) / (np.sqrt(s2 * s4) + tiny)], axis=1)
+    return float(np.max(e))
+
+
+def _probe_wavenumbers(K):
+    K = np.unique(np.asarray(K, dtype=float))
+    if K.size <= 3:
+        return K
+    return np.array([K[0], math.sqrt(K[0] * K[-1]), K[-1]])
+
+
+def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, richardson=True,
+                       **panel_options):
+    """Number of body panels per half-section that meets ``tolerance`` (THEORY §4.6).
+
+    The complex coefficients :math:`Z_{jk}=a_{jk}-\\frac{i}{\\omega}b_{jk}`
+    converge like :math:`f_N=f+C/N+D/N^2`. Pilot solves at :math:`N=12, 24, 48`
+    at up to three probe wave numbers of ``K`` (smallest, geometric mean,
+    largest) give the Richardson values :math:`R_{12}=2f_{24}-f_{12}` and
+    :math:`R_{24}=2f_{48}-f_{24}`, hence :math:`D=-\\tfrac83\\,12^2(R_{12}-R_{24})`,
+    and the error of the Richardson value from :math:`(N, 2N)` panels,
+    :math:`|D|/(2N^2)=\\tfrac43|R_{12}-R_{24}|(12/N)^2`. Without Richardson the
+    plain error is :math:`|C|/N=48|f_{24}-f_{48}|/N`. Errors are measured
+    relative to :math:`|Z_{22}|` (sway), :math:`|Z_{33}|` (heave),
+    :math:`S_4=\\max(|Z_{44}|, 0.1|Z_{22}|y_w^2)` (roll) and :math:`\\sqrt{S_2S_4}`
+    (sway–roll), maximised over the probes.
+
+    Parameters
+    ----------
+    section : Section
+    K : array_like
+        Wave numbers of the request [1/m].
+    tolerance : float
+        Target relative error (default 1e-3).
+    lid, richardson : bool
+        As in the ``"frank"`` route.
+    **panel_options
+        Passed to :func:`panelling`.
+
+    Returns
+    -------
+    (int, float)
+        Panel count :math:`N` (clamped to [16, 160]) and the estimated error at that count.
+    """
+    Kp = _probe_wavenumbers(K)
+    f = []
+    base = panelling(section, _PILOT_LEVELS[0], lid=lid, **panel_options)
+    for n in _PILOT_LEVELS:
+        factor = n // _PILOT_LEVELS[0]
+        pm = panelling(section, n, lid=lid, piece_counts=[factor * c for c in base.piece_counts],
+                       **panel_options)
+        f.append(solve_panelling(pm, Kp).Z)
+    yw = section.half_breadth
+    if richardson:
+        r1 = 2 * f[1] - f[0]
+        r2 = 2 * f[2] - f[1]
+        e12 = 4.0 / 3.0 * _normalised_errors(r1 - r2, r2, yw)
+        n = 12.0 * math.sqrt(e12 / tolerance) if e12 > 0 else MIN_PANELS
+        n = int(min(max(math.ceil(n), MIN_PANELS), MAX_PANELS))
+        return n, e12 * (12.0 / n) ** 2
+    c = 48.0 * _normalised_errors(f[1] - f[2], f[2], yw)
+    n = int(min(max(math.ceil(c / tolerance), MIN_PANELS), MAX_PANELS))
+    return n, c / n
+
+
+# =============================================================================================
+# Public functions and the route
+# =============================================================================================
+_ROUTE_OPTIONS = {"panels", "tolerance", "irregular_frequency_removal", "lid", "richardson",
+                  "singular_values", "waterline_clustering", "bilge_clustering", "interpolation"}
+
+
+def _as_section(section):
+    if isinstance(section, Section):
+        return section
+    from .mapping import ConformalMap
+    if isinstance(section, ConformalMap):
+        return Section.from_mapping(section, 201)
+    raise TypeError(f"frank: section must be a sections.Section (or ConformalMap), got {type(section).__name__}")
+
+
+def _check_options(options):
+    unknown = set(options) - _ROUTE_OPTIONS
+    if unknown:
+        raise FrankInputError(f"frank: unknown option(s) {sorted(unknown)}; allowed: {sorted(_ROUTE_OPTIONS)}")
+
+
+class _Run:
+    """Solve a section on one or two panellings and combine (Richardson)."""
+
+    def __init__(self, section, omega, g, *, panels="auto", tolerance=DEFAULT_TOLERANCE,
+                 irregular_frequency_removal=True, lid=None, richardson=True, singular_values=False,
+                 potentials=False, waterline_clustering=1.0, bilge_clustering=1.0, interpolation="auto"):
+        section = _as_section(section)
+        if not (np.isfinite(g) and g > 0):
+            raise FrankInputError(f"frank: g must be positive and finite, got {g!r}")
+        omega = validate_omega(omega)
+        if lid is None:
+            lid = irregular_frequency_removal
+        lid = bool(lid)
+        if not (isinstance(tolerance, (int, float)) and np.isfinite(tolerance) and 1e-6 <= tolerance <= 0.5):
+            raise FrankInputError(f"frank: tolerance must be a number in [1e-6, 0.5], got {tolerance!r}")
+        K = omega**2 / g
+        pkw = dict(waterline_clustering=waterline_clustering, bilge_clustering=bilge_clustering,
+                   interpolation=interpolation)
+        estimate = np.nan
+        if isinstance(panels, str):
+            if panels != "auto":
+                raise FrankInputError(f"frank: panels must be 'auto' or an integer >= 4, got {panels!r}")
+            n, estimate = choose_panel_count(section, K, tolerance, lid=lid, richardson=richardson, **pkw)
+        else:
+            if isinstance(panels, bool) or int(panels) != panels or panels < 4:
+                raise FrankInputError(f"frank: panels must be 'auto' or an integer >= 4, got {panels!r}")
+            n = int(panels)
+        pm_coarse = panelling(section, n, lid=lid, **pkw)
+        if richardson:
+            pm_fine = panelling(section, 2 * n, lid=lid,
+                                piece_counts=[2 * c for c in pm_coarse.piece_counts], **pkw)
+        else:
+            pm_fine = pm_coarse
+        fine = solve_panelling(pm_fine, K, singular_values=singular_values, potentials=potentials)
+        self.section = section
+        self.omega = omega
+        self.K = K
+        self.g = float(g)
+        self.lid = lid
+        self.richardson = bool(richardson)
+        self.tolerance = float(tolerance)
+        self.error_estimate = float(estimate)
+        self.fine = fine
+        self.panels_requested = n
+        A_f = fine.wave_amplitude_ratio
+        if richardson:
+            coarse = solve_panelling(pm_coarse, K)
+            self.coarse = coarse
+            self.Z = 2 * fine.Z - coarse.Z
+            self.A = np.abs(2 * A_f - coarse.wave_amplitude_ratio)
+            self.fk = 2 * fine.fk - coarse.fk
+            self.fd = 2 * fine.fd - coarse.fd
+            self.fh = 2 * fine.fh - coarse.fh
+            self.Z_inf = 2 * fine.Z_inf - coarse.Z_inf
+            self.panel_counts = (coarse.panelling.n_body, fine.panelling.n_body)
+            self.lid_counts = (coarse.panelling.n_lid, fine.panelling.n_lid)
+        else:
+            self.coarse = None
+            self.Z = fine.Z
+            self.A = A_f
+            self.fk, self.fd, self.fh = fine.fk, fine.fd, fine.fh
+            self.Z_inf = fine.Z_inf
+            self.panel_counts = (fine.panelling.n_body,)
+            self.lid_counts = (fine.panelling.n_lid,)
+        bad = ~(np.isfinite(self.Z).all(axis=(1, 2)) & np.isfinite(self.A).all(axis=1))
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise FloatingPointError(f"frank: non-finite result at omega = {omega[i]!r} rad/s "
+                                     f"(section {section!r}); please report this section")
+
+    def coefficients(self, rho):
+        w = self.omega[:, None, None]
+        a = rho * self.Z.real
+        b = -rho * self.Z.imag * w
+        return a, b
+
+    def flags(self, b, b_far, rho):
+        # absolute floors in the natural scale rho A omega (times y_w^2 for roll), so that a
+        # mode that does not radiate (roll of a circle) is not flagged for round-off
+        sec = self.section
+        flag = np.zeros(self.omega.size, dtype=np.int64)
+        diag = np.stack([b[:, 0, 0], b[:, 1, 1], b[:, 2, 2]], axis=1)
+        floor = rho * sec.area * self.omega[:, None] * np.array([1.0, 1.0, sec.half_breadth**2])[None, :]
+        flag |= np.where((diag < -1e-4 * floor).any(axis=1), 1, 0)
+        mismatch = np.abs(diag - b_far) > 0.05 * np.abs(b_far) + 1e-3 * floor
+        flag |= np.where(mismatch.any(axis=1), 2, 0)
+        if not self.lid:
+            flag |= np.where(near_irregular_frequency(self.section, self.K), 4, 0)
+        return flag
+
+
+def irregular_wavenumbers(section, n_modes=4):
+    """Rectangle estimate of the first irregular wave numbers of a section [1/m] (THEORY §4.8).
+
+    :math:`K_n=\\frac{n\\pi}{B}\\coth\\frac{n\\pi T_e}{B}` with the beam
+    :math:`B` and the area-equivalent draught :math:`T_e=A/B` (exact for a
+    rectangle; 1.86 vs 1.82 for the semicircle's first heave value). Odd
+    :math:`n` are symmetric (heave), even :math:`n` antisymmetric (sway, roll).
+
+    Returns
+    -------
+    ndarray, shape (n_modes,)
+    """
+    B = section.beam
+    Te = section.area / B
+    n = np.arange(1, n_modes + 1)
+    return n * np.pi / B / np.tanh(n * np.pi * Te / B)
+
+
+def near_irregular_frequency(section, K, band=0.02):
+    """True where ``K`` lies within ``band`` (relative) of an estimated irregular wave number."""
+    Kn = irregular_wavenumbers(section, 8)
+    K = np.atleast_1d(K)
+    return (np.abs(K[:, None] / Kn[None, :] - 1.0) < band).any(axis=1)
+
+
+def _attrs(run):
+    return {
+        "panels": int(run.panel_counts[-1]),
+        "panels_coarse": int(run.panel_counts[0]) if run.richardson else None,
+        "lid_panels": int(run.lid_counts[-1]),
+        "irregular_frequency_removal": bool(run.lid),
+        "tolerance": run.tolerance,
+        "richardson": bool(run.richardson),
+        "error_estimate": run.error_estimate if np.isfinite(run.error_estimate) else None,
+        "flag_meaning": "bit 1: negative damping; bit 2: pressure vs far-field damping differ > 5 %; "
+                        "bit 4: within 2 % of an estimated irregular frequency and no lid",
+    }
+
+
+@register("frank")
+def frank_radiation(section, omega, *, rho, g, **options):
+    """``sections.radiation(..., method="frank")``: Frank close-fit panel method (THEORY §4).
+
+    Parameters
+    ----------
+    section : Section or ConformalMap
+        Half-section offsets (a mapping is traced at 201 points).
+    omega : ndarray
+        Radian frequencies [rad/s], > 0 (validated by :func:`sections.radiation`).
+    rho, g : float
+        Density [kg/m³] and gravity [m/s²].
+    panels : "auto" or int, default "auto"
+        Body panels per half-section :math:`N` (the Richardson pair uses
+        :math:`N` and :math:`2N`); ``"auto"`` picks :math:`N` with
+        :func:`choose_panel_count` to meet ``tolerance``.
+    tolerance : float, default 1e-3
+        Target relative error of the coefficients for ``panels="auto"``.
+    irregular_frequency_removal : bool, default True
+        Interior lid with the zero-vertical-velocity condition (§4.8).
+        (``lid=`` is an alias.)
+    richardson : bool, default True
+        Return :math:`2f_{2N}-f_N`; otherwise the plain :math:`N`-panel result.
+    singular_values : bool, default False
+        Add ``min_singular_value`` (omega, symmetry_class) to the output: the
+        smallest singular value of the symmetric / antisymmetric system
+        matrices of the finer panelling (it dips at irregular frequencies).
+    waterline_clustering, bilge_clustering : float, default 1.0
+    interpolation : {"auto", "pchip", "linear"}
+        Panelling options (:func:`panelling`).
+
+    Returns
+    -------
+    xarray.Dataset
+        The schema of :func:`sections.dataset.radiation_dataset`, with
+        ``added_mass_infinite_frequency`` (:math:`K\\to\\infty`,
+        :math:`G=\\ln(r/r_1)`), diagnostics ``radiation_damping_far_field``
+        (omega, radiating_dof) :math:`=\\rho g^2\\bar A^2/\\omega^3` (energy
+        check, §7.5) and ``flag`` (omega), and attributes ``panels``,
+        ``lid_panels``, ``irregular_frequency_removal``, ``tolerance``,
+        ``richardson``, ``error_estimate``.
+
+    Raises
+    ------
+    InvalidSectionError
+        Bad offsets (from :class:`Section`).
+    FrankInputError
+        Bad option values (a ``ValueError``).
+    """
+    _check_options(options)
+    sv = bool(options.pop("singular_values", False))
+    run = _Run(section, omega, g, singular_values=sv, **options)
+    a, b = run.coefficients(rho)
+    w = run.omega
+    b_far = rho * g**2 * run.A**2 / w[:, None] ** 3
+    diagnostics = {"radiation_damping_far_field": (("omega", "radiating_dof"), b_far),
+                   "flag": (("omega",), run.flags(b, b_far, rho))}
+    if sv:
+        diagnostics["min_singular_value"] = (("omega", "symmetry_class"), run.fine.sv)
+    ds = radiation_dataset(w, a, b, run.A, rho=rho, g=g, method="frank", section=run.section,
+                           added_mass_infinite_frequency=rho * run.Z_inf, diagnostics=diagnostics,
+                           attrs=_attrs(run))
+    if sv:
+        ds = ds.assign_coords(symmetry_class=["symmetric", "antisymmetric"])
+    return ds
+
+
+def wave_excitation(section, omega, *, rho=1025.0, g=9.81, **options):
+    """Sectional wave excitation in beam seas (THEORY §4.7), per unit wave amplitude.
+
+    Incident wave travelling toward +y (from starboard, :math:`\\mu=90^\\circ`)
+    with its crest at :math:`O` at :math:`t=0`:
+    :math:`\\varphi_I=\\frac{ig\\zeta_a}{\\omega}e^{Kz}e^{-iKy}`,
+    :math:`\\zeta=\\zeta_ae^{i(\\omega t-Ky)}`. Forces on the body
+    :math:`F_j=i\\omega\\rho\\int_C\\Phi\\,n_j\\,dl` (time factor :math:`e^{i\\omega t}`):
+
+    * Froude–Krylov :math:`F^{FK}_j=i\\omega\\rho\\int_C\\varphi_In_j\\,dl`;
+    * diffraction, direct: :math:`A\\gamma^D=-\\partial_n\\varphi_I`,
+      :math:`F^D_j=i\\omega\\rho\\int_C\\Phi^Dn_j\\,dl`;
+    * diffraction, Haskind: :math:`F^D_j=-i\\omega\\rho\\int_C\\hat\\varphi_j\\partial_n\\varphi_I\\,dl`
+      with the radiation potentials :math:`\\hat\\varphi_j` per unit velocity.
+
+    Parameters
+    ----------
+    section : Section
+    omega : float or array_like
+        Radian frequencies [rad/s], > 0.
+    rho, g : float
+        Density [kg/m³] and gravity [m/s²].
+    **options
+        As for the ``"frank"`` route (``panels``, ``tolerance``,
+        ``irregular_frequency_removal``, ``richardson``...).
+
+    Returns
+    -------
+    xarray.Dataset
+        Dims ``(omega, influenced_dof)``; complex variables
+        ``froude_krylov``, ``diffraction`` (direct), ``diffraction_haskind``,
+        ``excitation`` (= FK + direct diffraction), in N/m per m of wave
+        amplitude (roll: N m/m per m); the far-field Haskind check
+        ``excitation_far_field`` :math:`=\\rho g\\bar A_j/K` (magnitude, the
+        radiated amplitude toward the incoming waves, §4.7). Heave
+        :math:`|F_3|\\to\\rho gB` as :math:`K\\to0`.
+    """
+    import xarray as xr
+
+    _check_options(options)
+    options.pop("singular_values", None)
+    run = _Run(section, omega, g, **options)
+    w = run.omega
+    scale = rho * g
+    data = {
+        "froude_krylov": (("omega", "influenced_dof"), scale * run.fk),
+        "diffraction": (("omega", "influenced_dof"), scale * run.fd),
+        "diffraction_haskind": (("omega", "influenced_dof"), scale * run.fh),
+        "excitation": (("omega", "influenced_dof"), scale * (run.fk + run.fd)),
+        "excitation_far_field": (("omega", "influenced_dof"), rho * g * run.A / run.K[:, None]),
+    }
+    for k in data:
+        data[k] = data[k] + ({"units": "N/m per m (Roll: N m/m per m)"},)
+    attrs = _attrs(run)
+    attrs = {k: v for k, v in attrs.items() if v is not None}
+    attrs.update({"rho": rho, "g": g, "method": "frank",
+                  "wave": "beam sea toward +y: zeta = zeta_a exp(i(omega t - K y)); time factor exp(+i omega t)"})
+    return xr.Dataset(data, coords={"omega": ("omega", w, {"units": "rad/s"}),
+                                    "wavenumber": ("omega", run.K, {"units": "rad/m"}),
+                                    "influenced_dof": list(DOFS)}, attrs=attrs)
+
+
+def radiation_potentials(section, omega, *, g=9.81, panels=None, **options):
+    """Radiation potentials per unit velocity on the section contour (THEORY §4.6, §5.8).
+
+    :math:`\\hat\\varphi_k=\\sum_jP_{ij}\\gamma^{(k)}_j` at the body panel
+    midpoints, for both halves of the contour (port panels are the mirror
+    images: heave even, sway and roll odd), ordered from the port waterline
+    through the keel to the starboard waterline. These are the potentials of
+    one panelling (no Richardson extrapolation is possible pointwise); with
+    ``panels=None`` the finer panelling of the automatic choice is used.
+
+    Parameters
+    ----------
+    section : Section
+    omega : float or array_like
+        Radian frequencies [rad/s] (in strip theory :math:`|\\omega_e|`).
+    g : float
+        Gravity [m/s²].
+    panels : int, optional
+        Body panels per half-section; default twice the automatic count.
+    **options
+        ``tolerance``, ``irregular_frequency_removal``, panelling options.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``potential`` (omega, radiating_dof, panel) complex [m per m/s;
+        roll m² per rad/s]; coordinates ``y``, ``z`` (midpoints) [m],
+        ``normal_y``, ``normal_z`` (into the fluid), ``length`` [m], ``n4``
+        :math:`=yn_z-zn_y` [m]. Integrals over the contour are sums over
+        ``panel`` weighted by ``length``.
+    """
+    import xarray as xr
+
+    _check_options(options)
+    options.pop("singular_values", None)
+    options.pop("richardson", None)
+    if panels is None:
+        sec = _as_section(section)
+        om = validate_omega(omega)
+        n, _ = choose_panel_count(sec, om**2 / g, options.get("tolerance", DEFAULT_TOLERANCE),
+                                  lid=options.get("irregular_frequency_removal", options.get("lid", True)))
+        panels = 2 * n
+    run = _Run(section, omega, g, panels=panels, richardson=False, potentials=True, **options)
+    pm = run.fine.panelling
+    pm_, nc, L, nj = pm.body_arrays()
+    phi = run.fine.phi                                   # (n, 3, nb) starboard
+    sign = np.array([-1.0, 1.0, -1.0])[None, :, None]    # sway odd, heave even, roll odd
+    phi_full = np.concatenate([(sign * phi)[:, :, ::-1], phi], axis=2)
+    y = np.concatenate([-pm_.real[::-1], pm_.real])
+    z = np.concatenate([pm_.imag[::-1], pm_.imag])
+    ny = np.concatenate([-nc.real[::-1], nc.real])
+    nz = np.concatenate([nc.imag[::-1], nc.imag])
+    Lf = np.concatenate([L[::-1], L])
+    return xr.Dataset(
+        {"potential": (("omega", "radiating_dof", "panel"), phi_full,
+                       {"units": "m per unit velocity (Roll: m^2 per rad/s)"})},
+        coords={"omega": ("omega", run.omega, {"units": "rad/s"}),
+                "wavenumber": ("omega", run.K, {"units": "rad/m"}),
+                "radiating_dof": list(DOFS), "panel": np.arange(y.size),
+                "y": ("panel", y, {"units": "m"}), "z": ("panel", z, {"units": "m"}),
+                "normal_y": ("panel", ny), "normal_z": ("panel", nz),
+                "length": ("panel", Lf, {"units": "m"}), "n4": ("panel", y * nz - z * ny, {"units": "m"})},
+        attrs={"method": "frank", "panels": int(pm.n_body), "lid_panels": int(pm.n_lid),
+               "irregular_frequency_removal": int(run.lid), "g": g,
+               "conventions": "time factor exp(+i omega t); normals into the fluid; "
+                              "phi per unit velocity of sway (+y), heave (+z), roll (n4 = y nz - z ny)"})
+
+
+# =============================================================================================
+# Benchmark
+# =============================================================================================
+def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, section=None):
+    """Time the per-frequency work of the Frank solver (for ``python -m sections.bench``).
+
+    One panelling per case (frequency-independent parts excluded from the
+    per-frequency time, reported separately), then ``n_frequencies`` wave
+    numbers :math:`KB/2\\in[0.05, 3]` solved in one batch; the median over
+    ``repeat`` batches divided by ``n_frequencies`` is the time per
+    section-frequency (one core; radiation in heave, sway, roll plus the
+    beam-sea diffraction, no Richardson pair).
+
+    Parameters
+    ----------
+    panels : sequence of int
+        Body panels per half-section.
+    lid : sequence of bool
+        With / without the interior lid.
+    n_frequencies, repeat : int
+    section : Section, optional
+        Default: a rectangle B = 20 m, T = 8 m with a 2 m bilge radius.
+
+    Returns
+    -------
+    list of dict
+        Keys ``panels``, ``lid``, ``lid_panels``, ``us_per_frequency``
+        (median), ``us_per_frequency_min``, ``setup_ms`` (panelling and
+        frequency-independent parts), ``frequencies_per_second``.
+    """
+    sec = section if section is not None else Section.rectangle(20.0, 8.0, n=81, bilge_radius=2.0)
+    K = np.linspace(0.05, 3.0, int(n_frequencies)) * 2.0 / sec.beam
+    rows = []
+    for n in panels:
+        for with_lid in lid:
+            t0 = time.perf_counter()
+            pm = panelling(sec, n, lid=with_lid)
+            setup = time.perf_counter() - t0
+            args = _kernel_args(pm)
+            _solve_all(K[:2], *args, False, False)        # compile / load cache
+            times = []
+            for _ in range(int(repeat)):
+                t0 = time.perf_counter()
+                _solve_all(K, *args, False, False)
+                times.append((time.perf_counter() - t0) / K.size)
+            med = float(np.median(times)) * 1e6
+            rows.append({"panels": int(pm.n_body), "lid": bool(with_lid), "lid_panels": int(pm.n_lid),
+                         "us_per_frequency": med, "us_per_frequency_min": float(np.min(times)) * 1e6,
+                         "setup_ms": setup * 1e3, "frequencies_per_second": 1e6 / med})
+    return rows
+
+
+def print_benchmark(rows=None):
+    """Print :func:`benchmark` rows as a table."""
+    rows = benchmark() if rows is None else rows
+    print("Frank close-fit (sections.frank): time per section-frequency, one core")
+    print(f"{'panels/half':>11} {'lid':>5} {'lid panels':>10} {'median us':>10} {'min us':>8} {'setup ms':>9} {'freq/s':>9}")
+    for r in rows:
+        print(f"{r['panels']:>11d} {str(r['lid']):>5} {r['lid_panels']:>10d} {r['us_per_frequency']:>10.1f} "
+              f"{r['us_per_frequency_min']:>8.1f} {r['setup_ms']:>9.2f} {r['frequencies_per_second']:>9.0f}")
+
+
+__all__ = ["frank_radiation", "wave_excitation", "radiation_potentials", "panelling", "Panelling",
+           "solve_panelling", "FrankSolution", "choose_panel_count", "irregular_wavenumbers",
+           "near_irregular_frequency", "benchmark", "print_benchmark", "FrankInputError",
+           "DEFAULT_TOLERANCE"]

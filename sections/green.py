@@ -47,16 +47,18 @@ TWO_PI = 2.0 * np.pi
 # Fast g(u): series near 0, log-polar Taylor table, asymptotic series far out
 # ---------------------------------------------------------------------------------------------
 #: |u| below which the power series of E1 is used directly.
-FAST_R0 = 0.5
+FAST_R0 = 1e-8
 #: |u| above which the asymptotic series is used.
 FAST_R1 = 50.0
-_N_RHO = 72
+_N_RHO = 360
 _N_THETA = 27
 _N_TAYLOR = 10
 _LOG_R0 = math.log(FAST_R0)
 _LOG_R1 = math.log(FAST_R1)
 _D_RHO = (_LOG_R1 - _LOG_R0) / _N_RHO
 _D_THETA = 0.5 * math.pi / _N_THETA
+#: ln of the range of |u| covered by :func:`g_table`.
+TABLE_LOG_RANGE = (_LOG_R0, _LOG_R1)
 _INV_D_RHO = 1.0 / _D_RHO
 _INV_D_THETA = 1.0 / _D_THETA
 _HALF_PI = 0.5 * math.pi
@@ -121,12 +123,42 @@ def _g_large(uu, lu, asym):
 
 
 @numba.njit(cache=True, inline="always")
+def g_table(u, log_u, centres, coef):
+    """:func:`g_fast` without the range checks: valid only for :math:`10^{-8}\\le|u|<50`.
+
+    For hot loops that have checked the range of a whole batch of arguments
+    (the branch-free path is about twice as fast).
+    """
+    lower = log_u.imag < 0.0
+    uu = complex(u.real, abs(u.imag))
+    lu = complex(log_u.real, abs(log_u.imag))
+    a = int((log_u.real - _LOG_R0) * _INV_D_RHO)
+    if a >= _N_RHO:
+        a = _N_RHO - 1
+    elif a < 0:
+        a = 0
+    b = int((lu.imag - _HALF_PI) * _INV_D_THETA)
+    if b < 0:
+        b = 0
+    elif b >= _N_THETA:
+        b = _N_THETA - 1
+    d = uu - centres[a, b]
+    s = coef[a, b, _N_TAYLOR - 1]
+    for n in range(_N_TAYLOR - 2, -1, -1):
+        s = s * d + coef[a, b, n]
+    if lower:
+        s = s.conjugate()
+        lu = lu.conjugate()
+    return s, s + lu
+
+
+@numba.njit(cache=True, inline="always")
 def g_fast(u, log_u, eu, centres, coef, series, asym):
     """Fast :math:`g(u)=e^uE_1(u)` and :math:`g(u)+\\ln u` for :math:`\\mathrm{Re}\\,u\\le0` (numba).
 
-    Regions: :math:`|u|<0.5` power series of :math:`E_1`; :math:`|u|>50`
+    Regions: :math:`|u|<10^{-8}` power series of :math:`E_1`; :math:`|u|>50`
     asymptotic series (18 terms); in between a Taylor polynomial of degree 9
-    about the nearest node of a log-polar grid (72 x 27 nodes on
+    about the nearest node of a log-polar grid (360 x 27 nodes on
     :math:`\\arg u\\in[\\pi/2,\\pi]`, :math:`|\\delta/c|\\le0.045`), whose
     coefficients come from :func:`sections.special.exp_e1` by the recursion
     :math:`t_n=t_{n-1}/n+(-1)^n/(nc^n)`. The lower half-plane follows from
@@ -385,5 +417,5 @@ def panel_integrals(p, nc, pa, pb, K, self_panel):
     return pot, der
 
 
-__all__ = ["green", "green_gradient", "panel_integrals", "rankine_panel_integrals", "g_fast",
+__all__ = ["green", "green_gradient", "panel_integrals", "rankine_panel_integrals", "g_fast", "g_table",
            "fast_table", "FAST_R0", "FAST_R1", "TWO_PI"]
