@@ -433,6 +433,28 @@ def _isfloat(s):
         return False
 
 
+def write_offsets_csv(hull, path, *, x_origin="midship"):
+    """Write ``hull`` as a long-format offsets CSV (module docstring; z above the baseline).
+
+    Zero-area end stations are written as two centreline points at the
+    baseline and the waterline. The file reads back with :func:`read_offsets_csv`.
+    """
+    L, T = hull.length, hull.draft
+    shift = 0.5 * L if x_origin == "AP" else 0.0
+    lines = ["# stripcore offsets (long format)", f"# length = {float(L)!r}", f"# draft = {float(T)!r}",
+             f"# x_origin = {x_origin}", "# units = m", "station,x,y,z"]
+    for i, (xv, sec) in enumerate(zip(hull.x, hull.sections)):
+        if sec is None:
+            pts = [(0.0, 0.0), (0.0, T)]
+        else:
+            pts = list(zip(np.asarray(sec.y), np.asarray(sec.z) + T))
+        for yv, zv in pts:
+            lines.append(f"{i + 1},{float(xv + shift)!r},{float(yv)!r},{float(zv)!r}")
+    with open(path, "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+    return path
+
+
 def read_hull(path, **options):
     """Read a hull from ``path``, recognising the format from the content.
 
@@ -456,4 +478,4 @@ def read_hull(path, **options):
     return read_offsets_csv(p, **options)
 
 
-__all__ = ["read_offsets_csv", "read_series60_table", "read_hull"]
+__all__ = ["read_offsets_csv", "read_series60_table", "read_hull", "write_offsets_csv"]

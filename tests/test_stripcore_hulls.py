@@ -1,0 +1,79 @@
+"""Embedded hulls (stripcore.hulls).
+
+Sources of truth: Todd (1963) Series 60 parent particulars as listed in
+validation/series60_todd1963_offsets/SOURCE.md (Cb 0.70: Cp 0.710, LCB 0.5 % L fwd);
+the Wigley table shared/data/wigley_hulls/hull_definitions.csv (Journee 1992: volumes, Cm);
+KCS published particulars (NMRI readhull.txt / SOURCE.md: V 52030 m3, Cb 0.6505, LCB -1.48 % L).
+"""
+import numpy as np
+import pytest
+
+import stripcore
+from stripcore import hulls
+
+
+def test_series60_cb070_hydrostatics_vs_todd():
+    """Todd (1963) Cb 0.70 parent: Cb and Cp within 0.5 %, LCB within 0.2 % L (41 stations)."""
+    h = hulls.series60(0.70, n_stations=41)
+    hs = h.hydrostatics()
+    assert hs.length == pytest.approx(121.92) and hs.length / hs.beam == pytest.approx(7.0, rel=1e-3)
+    assert hs.beam / hs.draft == pytest.approx(2.5, rel=1e-9)
+    assert hs.block_coefficient == pytest.approx(0.70, rel=5e-3)
+    assert hs.prismatic_coefficient == pytest.approx(0.710, rel=5e-3)
+    assert abs(hs.lcb / hs.length - 0.005) <= 0.002
+    assert hs.midship_coefficient == pytest.approx(0.986, rel=5e-3)
+
+
+@pytest.mark.parametrize("cb,cp,lcb", [(0.60, 0.614, -0.015), (0.65, 0.661, -0.005), (0.75, 0.758, 0.015),
+                                       (0.80, 0.805, 0.025)])
+def test_series60_other_parents(cb, cp, lcb):
+    """Todd's other parents (SOURCE.md, nominal values): Cb, Cp within 1 %, LCB within 0.2 % L (41 stations)."""
+    hs = hulls.series60(cb, n_stations=41).hydrostatics()
+    assert hs.block_coefficient == pytest.approx(cb, rel=1e-2)
+    assert hs.prismatic_coefficient == pytest.approx(cp, rel=1e-2)
+    assert abs(hs.lcb / hs.length - lcb) <= 0.002
+
+
+def test_series60_intermediate_cb_between_parents():
+    """Interpolated Cb 0.725 lies between the 0.70 and 0.75 parents and says so in its notes."""
+    a = hulls.series60(0.70).hydrostatics().block_coefficient
+    b = hulls.series60(0.75).hydrostatics().block_coefficient
+    h = hulls.series60(0.725)
+    c = h.hydrostatics().block_coefficient
+    assert a < c < b and abs(c - 0.5 * (a + b)) < 0.01
+    assert any("interpolated" in n for n in h.notes)
+    with pytest.raises(ValueError):
+        hulls.series60(0.85)
+
+
+@pytest.mark.parametrize("variant", ["I", "II", "III", "IV"])
+def test_wigley_volume_and_cm(variant):
+    """Journee (1992) table: displaced volume within 0.3 %, Cm to 3 digits (41 stations)."""
+    ref = {"I": (0.0946, 0.909), "II": (0.1892, 0.909), "III": (0.0780, 0.667), "IV": (0.1560, 0.667)}[variant]
+    h = hulls.wigley(variant)
+    hs = h.hydrostatics()
+    assert hs.volume == pytest.approx(ref[0], rel=3e-3)
+    assert hs.midship_coefficient == pytest.approx(ref[1], abs=1.5e-3)
+    assert h.rho == 1000.0 and h.mass.pitch_gyradius == pytest.approx(0.75)
+
+
+def test_kcs_particulars():
+    """KCS (NMRI): V within 0.3 % of 52030 m3, Cb within 0.3 % of 0.6505, LCB within 0.1 % L of -1.48 % L."""
+    h = hulls.kcs()
+    hs = h.hydrostatics()
+    assert hs.volume == pytest.approx(52030.0, rel=3e-3)
+    assert hs.block_coefficient == pytest.approx(0.6505, rel=3e-3)
+    assert abs(hs.lcb / hs.length + 0.0148) < 1e-3
+    assert any("AP" in n for n in h.notes)
+    assert h.x[0] == pytest.approx(-6.0 - 115.0)
+
+
+def test_mass_options_accepted_by_embedded_hulls():
+    """Issue 4 item 3: every embedded hull accepts pitch_gyradius= and kg=."""
+    for make in (lambda **k: hulls.series60(0.7, **k), lambda **k: hulls.wigley("III", **k),
+                 lambda **k: hulls.kcs(**k)):
+        h0 = make()
+        h = make(pitch_gyradius=0.24 * h0.length, kg=h0.draft)
+        assert h.mass.pitch_gyradius == pytest.approx(0.24 * h0.length, rel=1e-9)
+        assert h.mass.kg == pytest.approx(h0.draft)
+        assert h.hydrostatics().gm_l == pytest.approx(h0.hydrostatics().gm_l - (h0.draft - h0.kb), rel=1e-9)
