@@ -22,5 +22,6 @@ __all__ = ["Section", "ConformalMap", "InvalidSectionError", "ZeroAreaSectionErr
 
 from . import lewis, mapping, multipole  # noqa: E402
 from .radiation import radiation  # noqa: E402
+from . import frank  # registers method="frank"  # noqa: E402
 
 __all__ += ["radiation", "lewis", "mapping", "multipole"]
