@@ -1,0 +1,142 @@
+"""rao() orchestration and the result Dataset (stripcore.rao, stripcore.coefficients).
+
+Sources of truth: DESIGN.md 'Public face' (dims, variables, coords, conventions) and 'Data flow'
+(section coefficients once per station, never inside the heading/speed loop); issue 4 (table
+interpolation error <= 0.1 %, bad headings/speeds rejected); DESIGN.md motion conventions
+(vertical displacement = heave - (x - x_G) pitch; hogging positive: a wave crest amidships in
+long head waves hogs the hull).
+"""
+import numpy as np
+import pytest
+
+import stripcore
+from stripcore.coefficients import section_coefficients
+from stripcore.errors import CaseError
+
+
+@pytest.fixture(scope="module")
+def hull():
+    return stripcore.hulls.series60(0.70, n_stations=21)
+
+
+@pytest.fixture(scope="module")
+def ds(hull):
+    return stripcore.rao(hull, wavelength_over_length=np.linspace(0.5, 2.5, 5),
+                         wave_direction=np.radians([0, 45, 90, 135, 180]), froude_number=[0.0, 0.2],
+                         x=np.linspace(-60.96, 60.96, 9))
+
+
+def test_dataset_structure(ds, hull):
+    """DESIGN.md: dims (forward_speed, wave_direction, omega[, x]), variables, coords and attributes."""
+    assert dict(ds.sizes) == {"forward_speed": 2, "wave_direction": 5, "omega": 5, "x": 9}
+    for v in ("heave", "pitch"):
+        assert ds[v].dims == ("forward_speed", "wave_direction", "omega") and np.iscomplexobj(ds[v])
+    for v in ("vertical_displacement", "vertical_acceleration", "relative_motion", "vertical_shear_force",
+              "vertical_bending_moment", "vertical_velocity"):
+        assert ds[v].dims == ("forward_speed", "wave_direction", "omega", "x")
+    for c in ("encounter_omega", "wavenumber", "wavelength", "period", "froude_number"):
+        assert c in ds.coords
+    np.testing.assert_allclose(ds.froude_number, [0.0, 0.2], atol=1e-15)
+    np.testing.assert_allclose(ds.wavelength / hull.length, np.linspace(0.5, 2.5, 5), rtol=1e-12)
+    for a in ("conventions", "section_method", "theory", "stripcore_version", "length", "beam", "draft",
+              "displacement", "kg", "pitch_gyradius", "lcg"):
+        assert a in ds.attrs
+    assert "exp(+i omega_e t)" in ds.attrs["conventions"] and "hogging" in ds.attrs["conventions"]
+    for v in ds.data_vars:
+        assert np.all(np.isfinite(ds[v].values)), v
+    assert ds.attrs["max_load_closure"] < 1e-8
+
+
+def test_motion_kinematics(ds, hull):
+    """DESIGN.md: displacement = heave - (x - x_G) pitch; acceleration = -omega_e^2 displacement."""
+    xg = hull.mass.lcg
+    x = ds.x.values
+    disp = ds.heave.values[..., None] - (x - xg) * ds.pitch.values[..., None]
+    np.testing.assert_allclose(ds.vertical_displacement.values, disp, rtol=1e-13, atol=1e-15)
+    we = ds.encounter_omega.values[..., None]
+    np.testing.assert_allclose(ds.vertical_acceleration.values, -we ** 2 * disp, rtol=1e-12, atol=1e-14)
+    wave = np.exp(-1j * ds.wavenumber.values[None, None, :, None] * x
+                  * np.cos(ds.wave_direction.values)[None, :, None, None])
+    np.testing.assert_allclose(ds.relative_motion.values, disp - wave, rtol=1e-12, atol=1e-14)
+    # loads vanish at the free ends (outside or at the ends of the hull)
+    assert np.abs(ds.vertical_bending_moment.values[..., -1]).max() < 1e-8 * np.abs(ds.vertical_bending_moment).max()
+
+
+def test_hogging_positive_with_crest_amidships(hull):
+    """DESIGN.md sign: long head waves, V = 0, crest amidships at t = 0 -> hogging, VBM(0) real part > 0."""
+    r = stripcore.rao(hull, wavelength_over_length=[1.5, 2.0, 3.0], wave_direction=np.pi, x=[0.0])
+    m = r.vertical_bending_moment.values[0, 0, :, 0]
+    assert np.all(m.real > 0) and np.all(np.abs(np.angle(m)) < np.radians(30))
+
+
+def test_nondimensional(ds):
+    """THEORY §6: heave/zeta, pitch/(k zeta), Q/(rho g B L), M/(rho g B L^2)."""
+    nd = stripcore.nondimensional(ds)
+    rho, g, B, L = (ds.attrs[k] for k in ("rho", "g", "beam", "length"))
+    np.testing.assert_allclose(nd.pitch, np.abs(ds.pitch) / ds.wavenumber)
+    np.testing.assert_allclose(nd.vertical_bending_moment, np.abs(ds.vertical_bending_moment) / (rho * g * B * L * L))
+    peak = nd.vertical_bending_moment.sel(x=0.0, method="nearest").isel(forward_speed=0, wave_direction=-1).max()
+    assert 0.005 < float(peak) < 0.04          # THEORY §6: 0.01-0.03 typical near lambda/L = 1
+
+
+def test_section_solves_once_per_station(hull):
+    """DESIGN.md data flow: the provider is called once per immersed station, whatever the speeds/headings."""
+    calls = []
+
+    def provider(section, omega):
+        calls.append(omega.size)
+        a = 1025 * section.area * (1 + 0 * omega)
+        return a, 0.1 * a * omega
+
+    for nmu, nU in ((1, 1), (4, 3)):
+        calls.clear()
+        stripcore.rao(hull, wavelength_over_length=np.linspace(0.5, 2, 4), wave_direction=np.linspace(0.5, 3, nmu),
+                      forward_speed=np.linspace(0, 5, nU), section_method=provider)
+        assert len(calls) == int(hull.present.sum())
+
+
+def test_table_interpolation_error_measured_and_small(hull):
+    """Issue 4: coefficients on a dense table with measured interpolation error <= 0.1 %; results match exact."""
+    W = np.sqrt(9.81 * 2 * np.pi / (np.linspace(0.4, 3, 40) * hull.length))
+    we = np.abs(W[None, :] + W[None, :] ** 2 / 9.81 * np.array([0.0, 3.0, 6.0])[:, None]).ravel()
+    t = section_coefficients(hull.sections, we, "lewis", frequencies="table")
+    e = section_coefficients(hull.sections, we, "lewis", frequencies="exact")
+    assert t.frequencies == "table" and 0 < t.table_error <= 1e-3
+    sc_a = np.abs(e.added_mass).max(axis=1, keepdims=True) + 1e-300
+    sc_b = np.abs(e.damping).max(axis=1, keepdims=True) + 1e-300
+    assert (np.abs(t.damping - e.damping) / sc_b).max() < 2e-3
+    assert (np.abs(t.added_mass - e.added_mass) / sc_a).max() < 2e-3
+
+
+def test_bad_requests_rejected(hull):
+    """Issue 4: out-of-range headings (e.g. degrees) and negative speeds are rejected with a clear message."""
+    with pytest.raises(CaseError, match="degrees"):
+        stripcore.rao(hull, omega=[0.5], wave_direction=180.0)
+    with pytest.raises(CaseError, match="negative-speed"):
+        stripcore.rao(hull, omega=[0.5], forward_speed=-1.0)
+    with pytest.raises(CaseError, match="not-positive"):
+        stripcore.rao(hull, omega=[0.0, 0.5])
+    with pytest.raises(CaseError, match="exactly one"):
+        stripcore.rao(hull, omega=[0.5], wavelength_over_length=[1.0])
+    with pytest.raises(CaseError, match="theory"):
+        stripcore.rao(hull, omega=[0.5], theory="gerritsma")
+    with pytest.raises(CaseError, match="not-finite"):
+        stripcore.rao(hull, omega=[0.5], forward_speed=np.nan)
+
+
+def test_following_seas_zero_encounter_frequency_flagged(hull):
+    """THEORY §5.1: omega_e -> 0 in following seas is flagged, results stay finite (no silent NaN)."""
+    U = 5.0
+    om0 = 9.81 / U                                   # omega_e = omega - omega^2 U / g = 0
+    r = stripcore.rao(hull, omega=[0.5 * om0, om0, 1.3 * om0], wave_direction=0.0, forward_speed=U)
+    assert r.low_encounter_frequency.values[0, 0, 1]
+    assert r.encounter_omega.values[0, 0, 2] < 0
+    for v in r.data_vars:
+        assert np.all(np.isfinite(r[v].values))
+
+
+def test_lewis_out_of_range_station_is_clipped_and_recorded():
+    """Issue 4 brief: Lewis route outside the Lewis range -> clip=True, recorded in the attributes."""
+    h = stripcore.hulls.series60(0.70)
+    r = stripcore.rao(h, wavelength_over_length=[1.0], wave_direction=np.pi)
+    assert r.attrs["lewis_clipped_stations"] != "none"
