@@ -200,7 +200,7 @@ def _cycles(m0, n_cycles, duration, m2, epsilon):
         if m2 is None:
             raise SpectralInputError("a duration needs m2 (the zero-up-crossing rate)", "need-m2")
         return number_of_cycles(duration, m0, m2)
-    n = _arr("n_cycles", n_cycles, positive=True)
+    n = _arr("n_cycles", n_cycles, nonneg=True)
     if epsilon is not None:
         e = np.clip(np.asarray(epsilon, float), 0, 1)
         q = np.sqrt(1 - e * e)
