@@ -1,0 +1,427 @@
+"""Tests of the Frank close-fit panel method (sections.frank, method="frank").
+
+Each test names its source of truth in its docstring: the converged
+semicircle and Lewis tables of THEORY.md §3.7, analytic limits (§3.7, §7.4),
+conservation laws (energy §7.5, reciprocity §7.6, Haskind §7.7), the
+explicit irregular frequencies of a rectangle (§4.8), the Ursell (1949)
+heave computation and Vugts' (1968) figures in validation/ (SOURCE.md there).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import sections
+from sections import Section, frank
+from sections.errors import InvalidSectionError
+
+RHO, G = 1025.0, 9.81
+DATA = Path(__file__).parents[1] / "validation" / "section2d_semicircle_ursell_vugts"
+
+# THEORY.md §3.7 semicircle table: KR, mu33, nu33, A3, mu22, nu22, A2 (nu33(2.0) = 0.12075 converged)
+SEMICIRCLE = np.array([
+    [0.1, 1.4096, 1.7352, 0.1651, 1.1568, 0.0640, 0.0317],
+    [0.2, 0.9875, 1.3753, 0.2940, 1.2822, 0.2501, 0.1254],
+    [0.4, 0.7004, 0.9537, 0.4896, 1.1742, 0.7216, 0.4259],
+    [0.6, 0.6145, 0.6962, 0.6275, 0.8116, 0.8958, 0.7118],
+    [0.8, 0.5957, 0.5210, 0.7238, 0.5396, 0.8484, 0.9236],
+    [1.0, 0.6050, 0.3965, 0.7892, 0.3820, 0.7472, 1.0835],
+    [1.2, 0.6262, 0.3058, 0.8318, 0.2932, 0.6485, 1.2112],
+    [1.5, 0.6649, 0.2117, 0.8652, 0.2259, 0.5266, 1.3644],
+    [2.0, 0.7266, 0.12075, 0.8716, 0.1887, 0.3844, 1.5545],
+])
+
+
+def _sel(ds, var, i, j):
+    return ds[var].sel(influenced_dof=i, radiating_dof=j).values
+
+
+def _semicircle():
+    return Section.semicircle(1.0, n=65)
+
+
+@pytest.fixture(scope="module")
+def semicircle_default():
+    sec = _semicircle()
+    omega = np.sqrt(G * SEMICIRCLE[:, 0])
+    return sec, omega, sections.radiation(sec, omega, method="frank")
+
+
+def test_semicircle_table_default_accuracy(semicircle_default):
+    """Semicircle heave and sway within 0.5 % of THEORY §3.7 (Ursell–Tasai/extrapolated Frank) at the
+    default setting (panels='auto', tolerance 1e-3, Richardson N/2N, lid on)."""
+    sec, omega, ds = semicircle_default
+    A = sec.area
+    got = np.stack([
+        _sel(ds, "added_mass", "Heave", "Heave") / (RHO * A),
+        _sel(ds, "radiation_damping", "Heave", "Heave") / (RHO * A * omega),
+        ds.wave_amplitude_ratio.sel(radiating_dof="Heave").values,
+        _sel(ds, "added_mass", "Sway", "Sway") / (RHO * A),
+        _sel(ds, "radiation_damping", "Sway", "Sway") / (RHO * A * omega),
+        ds.wave_amplitude_ratio.sel(radiating_dof="Sway").values,
+    ], axis=1)
+    err = np.abs(got / SEMICIRCLE[:, 1:] - 1)
+    print(f"\nsemicircle, panels {ds.attrs['panels_coarse']}/{ds.attrs['panels']} (+{ds.attrs['lid_panels']} lid): "
+          f"max rel. error mu33 nu33 A3 mu22 nu22 A2 = {np.round(err.max(axis=0) * 100, 3)} %")
+    assert err.max() < 5e-3
+    assert ds.attrs["irregular_frequency_removal"] == 1
+    assert ds.attrs["panels"] <= 80          # the automatic count stays moderate here
+
+
+def test_schema_matches_radiation_dataset(semicircle_default):
+    """Route output has the radiation_dataset schema (sections.dataset) plus Frank attributes."""
+    sec, omega, ds = semicircle_default
+    assert ds.added_mass.dims == ("omega", "influenced_dof", "radiating_dof")
+    assert list(ds.influenced_dof.values) == ["Sway", "Heave", "Roll"]
+    assert ds.wave_amplitude_ratio.dims == ("omega", "radiating_dof")
+    assert ds.added_mass_infinite_frequency.dims == ("influenced_dof", "radiating_dof")
+    for key in ("panels", "lid_panels", "irregular_frequency_removal", "tolerance", "method"):
+        assert key in ds.attrs
+    assert ds.attrs["method"] == "frank"
+    assert np.isfinite(ds.added_mass).all() and np.isfinite(ds.radiation_damping).all()
+
+
+def test_semicircle_roll_about_O_vanishes(semicircle_default):
+    """Roll of a semicircle about O is identically zero (normals pass through O; THEORY §3.7)."""
+    sec, omega, ds = semicircle_default
+    scale = RHO * sec.area * sec.half_breadth**2
+    # 1e-5: the PCHIP interpolant of the 65 offsets is a circle only to about that accuracy
+    for i, j in (("Roll", "Roll"), ("Sway", "Roll")):
+        assert np.abs(_sel(ds, "added_mass", i, j)).max() < 1e-5 * scale
+        assert np.abs(_sel(ds, "radiation_damping", i, j) / omega).max() < 1e-5 * scale
+
+
+def test_semicircle_infinite_frequency_limits(semicircle_default):
+    """mu33(inf) = 1 and mu22(inf) = 4/pi^2 (THEORY §3.7, exact)."""
+    sec, omega, ds = semicircle_default
+    a = ds.added_mass_infinite_frequency / (RHO * sec.area)
+    assert float(a.sel(influenced_dof="Heave", radiating_dof="Heave")) == pytest.approx(1.0, rel=1e-3)
+    assert float(a.sel(influenced_dof="Sway", radiating_dof="Sway")) == pytest.approx(4 / np.pi**2, rel=2e-3)
+
+
+def test_first_order_convergence():
+    """Flat panels converge like O(1/N) (THEORY §4.6): plain mu33(KR=1) errors halve when N doubles
+    and 2 f_2N - f_N recovers the table value (0.6050) to 4 digits."""
+    sec = _semicircle()
+    f = {}
+    for n in (16, 32, 64):
+        ds = sections.radiation(sec, np.sqrt(G), method="frank", panels=n, richardson=False)
+        f[n] = float(_sel(ds, "added_mass", "Heave", "Heave")[0]) / (RHO * sec.area)
+    e = {n: f[n] - 0.6050 for n in f}
+    print("\nplain mu33(KR=1):", {n: round(v, 5) for n, v in f.items()})
+    assert e[16] > e[32] > e[64] > 0
+    for n in (16, 32):
+        assert 1.6 < e[n] / e[2 * n] < 2.5
+    assert abs(2 * f[64] - f[32] - 0.6050) < 2e-4
+
+
+def _second_difference_ok(x, y, c=5.0):
+    """|second difference|/h^2 <= c (1 + 1/x^2): the coefficients' physical curvature grows like 1/x^2
+    toward x -> 0 (logarithmic added mass), an irregular-frequency spike exceeds it many times."""
+    d2 = np.abs(np.diff(y, 2)) / np.diff(x)[:-1] ** 2
+    ratio = d2 / (c * (1.0 + 1.0 / x[1:-1] ** 2))
+    return ratio.max() < 1.0, ratio.max()
+
+
+def test_semicircle_no_irregular_frequencies_with_lid():
+    """With the lid, no trace of the semicircle's irregular frequencies (heave KR ~ 1.82, sway ~ 3.25,
+    THEORY §4.8): smooth coefficients (bounded second differences) and b >= 0 up to KR = 6; the minimum
+    singular value has no dip. Without the lid the heave dip is there (the test is sensitive)."""
+    sec = _semicircle()
+    KR = np.linspace(0.2, 6.0, 117)
+    omega = np.sqrt(G * KR)
+    ds = sections.radiation(sec, omega, method="frank", panels=20, singular_values=True)
+    A = sec.area
+    for dof in ("Heave", "Sway"):
+        mu = _sel(ds, "added_mass", dof, dof) / (RHO * A)
+        nu = _sel(ds, "radiation_damping", dof, dof) / (RHO * A * omega)
+        assert (nu > 0).all()
+        for y in (mu, nu):
+            ok, m = _second_difference_ok(KR, y)
+            assert ok, (dof, m)
+    sv = ds.min_singular_value.values
+    for c, k0 in ((0, 1.82), (1, 3.25)):
+        near = np.abs(KR - k0) < 0.15
+        assert sv[near, c].min() > 0.5 * np.median(sv[:, c])
+    plain = frank.solve_panelling(frank.panelling(sec, 40, lid=False), KR[(KR > 1.6) & (KR < 2.1)],
+                                  singular_values=True)
+    assert plain.sv[:, 0].min() < 0.1 * np.median(sv[:, 0])
+
+
+def test_rectangle_irregular_frequencies():
+    """Rectangle B/T = 2 (THEORY §4.8, explicit interior eigenvalues): without the lid the minimum singular
+    value dips at omega^2 B/2g = 1.7127 (symmetric/heave) and 3.1533 (antisymmetric/sway); with the lid
+    the coefficients are smooth (bounded second differences) and damping >= 0 over [0.05, 6]; without
+    the lid the same smoothness test fails (it is sensitive)."""
+    sec = Section.rectangle(2.0, 1.0, n=41)
+    x = np.linspace(0.05, 6.0, 239)               # omega^2 B / 2g = K for B = 2
+    omega = np.sqrt(G * x)
+    plain = frank.solve_panelling(frank.panelling(sec, 32, lid=False), x, singular_values=True)
+    for c, x0 in ((0, 1.7127), (1, 3.1533)):
+        window = np.abs(x - x0) < 0.4
+        i = np.argmin(np.where(window, plain.sv[:, c], np.inf))
+        assert abs(x[i] - x0) < 0.02 * x0, (c, x[i])
+        assert plain.sv[i, c] < 0.1 * np.median(plain.sv[:, c])
+    ds = sections.radiation(sec, omega, method="frank", panels=16, singular_values=True)
+    A = sec.area
+    for dof in ("Heave", "Sway"):
+        a = _sel(ds, "added_mass", dof, dof) / (RHO * A)
+        b = _sel(ds, "radiation_damping", dof, dof) / (RHO * A * omega)
+        # b >= 0 to 1e-5 rho A omega: the heave damping at omega^2 B/2g = 6 is itself only ~3e-6
+        assert (b >= -1e-5).all(), dof
+        for y in (a, b):
+            ok, m = _second_difference_ok(x, y)
+            assert ok, (dof, m)
+    assert ds.min_singular_value.values.min() > 0.3 * np.median(ds.min_singular_value.values)
+    nolid = sections.radiation(sec, omega, method="frank", panels=16, irregular_frequency_removal=False)
+    assert not _second_difference_ok(x, _sel(nolid, "added_mass", "Heave", "Heave") / (RHO * A))[0]
+    assert not _second_difference_ok(x, _sel(nolid, "added_mass", "Sway", "Sway") / (RHO * A))[0]
+    assert (nolid.flag.values & 4).any()
+
+
+@pytest.mark.parametrize("name", ["semicircle", "lewis", "rectangle-bilge", "wedge"])
+def test_energy_pressure_vs_far_field(name):
+    """Damping from the pressure equals rho g^2 A^2/omega^3 from the radiated waves (THEORY §7.5), 1 %."""
+    sec = {"semicircle": _semicircle(), "lewis": Section.lewis_form(3.2, 1.0, 0.92),
+           "rectangle-bilge": Section.rectangle(20.0, 8.0, bilge_radius=2.0), "wedge": Section.wedge(2.0, 1.2)}[name]
+    omega = np.sqrt(G * np.array([0.1, 0.5, 1.0, 2.0]) * 2 / sec.beam)
+    ds = sections.radiation(sec, omega, method="frank", panels=24)
+    for k, dof in enumerate(("Sway", "Heave", "Roll")):
+        b = _sel(ds, "radiation_damping", dof, dof)
+        bf = ds.radiation_damping_far_field.sel(radiating_dof=dof).values
+        scale = RHO * sec.area * omega * (sec.half_breadth**2 if dof == "Roll" else 1.0)
+        assert np.all(np.abs(b - bf) <= 0.01 * np.abs(bf) + 1e-4 * scale), dof
+    assert (ds.flag.values == 0).all()
+
+
+@pytest.mark.parametrize("name", ["lewis", "rectangle-bilge", "chine"])
+def test_reciprocity(name):
+    """a24 = a42 and b24 = b42 (THEORY §7.6) at the default accuracy, 0.3 % (the collocation operator is
+    not exactly symmetric; the asymmetry falls with N: 0.5 %, 0.25 %, 0.07 % at N = 16, 24, 48)."""
+    sec = {"lewis": Section.lewis_form(3.2, 1.0, 0.92), "rectangle-bilge": Section.rectangle(20.0, 8.0, bilge_radius=2.0),
+           "chine": Section([0.0, 0.8, 1.0, 1.1], [-1.0, -0.7, -0.3, 0.0])}[name]
+    omega = np.sqrt(G * np.array([0.2, 0.8, 1.5]) * 2 / sec.beam)
+    ds = sections.radiation(sec, omega, method="frank")
+    for var in ("added_mass", "radiation_damping"):
+        x, y = _sel(ds, var, "Sway", "Roll"), _sel(ds, var, "Roll", "Sway")
+        assert np.all(np.abs(x - y) <= 3e-3 * np.maximum(np.abs(x), np.abs(y))), (var, x, y)
+    ainf = ds.added_mass_infinite_frequency.values
+    assert abs(ainf[0, 2] - ainf[2, 0]) <= 3e-3 * abs(ainf[0, 2])
+
+
+@pytest.mark.parametrize("name", ["semicircle", "lewis", "rectangle-bilge"])
+def test_haskind_vs_direct_diffraction(name):
+    """Diffraction force by Haskind (radiation potentials) equals the direct diffraction solve within
+    0.3 % of its magnitude (THEORY §4.7, §7.7), and |F_FK + F_D| = rho g A_j/K from the far field (2-D Haskind), 1 %."""
+    sec = {"semicircle": _semicircle(), "lewis": Section.lewis_form(3.2, 1.0, 0.92),
+           "rectangle-bilge": Section.rectangle(20.0, 8.0, bilge_radius=2.0)}[name]
+    omega = np.sqrt(G * np.array([0.1, 0.5, 1.0, 1.5]) * 2 / sec.beam)
+    ex = frank.wave_excitation(sec, omega)
+    dofs = ["Sway", "Heave"] + (["Roll"] if name != "semicircle" else [])
+    for dof in dofs:
+        d = ex.diffraction.sel(influenced_dof=dof).values
+        h = ex.diffraction_haskind.sel(influenced_dof=dof).values
+        # relative to the largest diffraction force of the set: the sway force passes near zero
+        assert np.all(np.abs(d - h) <= 3e-3 * np.abs(d).max()), (dof, d, h)
+        tot = np.abs(ex.excitation.sel(influenced_dof=dof).values)
+        far = ex.excitation_far_field.sel(influenced_dof=dof).values
+        assert np.all(np.abs(tot / far - 1) < 1e-2), dof
+
+
+def test_heave_excitation_long_wave_limit():
+    """|F3| -> rho g B zeta_a as K -> 0 (THEORY §7.4): the deviation shrinks with K and is < 0.1 %
+    at KB/2 = 1e-4."""
+    for sec in (_semicircle(), Section.rectangle(2.0, 1.0, bilge_radius=0.2), Section.lewis_form(3.2, 1.0, 0.92)):
+        kb = np.array([1e-3, 1e-4, 1e-5])
+        ex = frank.wave_excitation(sec, np.sqrt(G * kb * 2 / sec.beam), panels=16)
+        dev = np.abs(np.abs(ex.excitation.sel(influenced_dof="Heave").values) / (RHO * G * sec.beam) - 1)
+        assert dev[0] > dev[1] > dev[2]
+        assert dev[1] < 1e-3
+
+
+def test_lewis_test_vector():
+    """Lewis form H0 = 1.6, sigma = 0.92 (THEORY §3.7 table, roll about O): within 0.5 %, or half a unit
+    in the table's last digit for the small roll damping values."""
+    sec = Section.lewis_form(3.2, 1.0, 0.92, n=81)
+    yw, A = sec.half_breadth, sec.area
+    x = np.array([0.25, 0.5, 1.0, 1.5])
+    omega = np.sqrt(G * x / yw)
+    ref = np.array([[1.4664, 1.7428, 0.8953, 0.1964, 0.1027, 0.0092],
+                    [1.1241, 1.1632, 0.8034, 0.5380, 0.0944, 0.0195],
+                    [1.0360, 0.5860, 0.3509, 0.6317, 0.0794, 0.0137],
+                    [1.1075, 0.3141, 0.1649, 0.4959, 0.0780, 0.0065]])
+    ds = sections.radiation(sec, omega, method="frank")
+    got = np.stack([_sel(ds, "added_mass", "Heave", "Heave") / (RHO * A),
+                    _sel(ds, "radiation_damping", "Heave", "Heave") / (RHO * A * omega),
+                    _sel(ds, "added_mass", "Sway", "Sway") / (RHO * A),
+                    _sel(ds, "radiation_damping", "Sway", "Sway") / (RHO * A * omega),
+                    _sel(ds, "added_mass", "Roll", "Roll") / (RHO * A * yw**2),
+                    _sel(ds, "radiation_damping", "Roll", "Roll") / (RHO * A * yw**2 * omega)], axis=1)
+    tol = np.maximum(5e-3 * np.abs(ref), 5e-5 + 1e-6)
+    print("\nLewis test vector, panels", ds.attrs["panels_coarse"], "/", ds.attrs["panels"],
+          "deviation (%):\n", np.round((got / ref - 1) * 100, 3))
+    assert np.all(np.abs(got - ref) <= tol)
+
+
+# ------------------------------------------------------------------------------------ reference files
+def _csv(name):
+    return np.loadtxt(DATA / name, delimiter=",", skiprows=1)
+
+
+def test_ursell_1949_heave_file():
+    """Ursell (1949) heave (6-multipole computation, validation/.../ursell1949_semicircle_heave_computed.csv):
+    a33* within 0.5 % (file trusted to 0.02 %); b33* within 0.5 % plus the file's documented high bias
+    above Ka = 1 (+0.05 % at 1 ... +0.50 % at 2.5, SOURCE.md); Abar within 0.5 % plus half that bias."""
+    d = _csv("ursell1949_semicircle_heave_computed.csv")[::4]
+    ws, Ka, a_ref, b_ref, A_ref = d.T
+    sec = _semicircle()
+    omega = ws * np.sqrt(G / 1.0)
+    ds = sections.radiation(sec, omega, method="frank")
+    a = _sel(ds, "added_mass", "Heave", "Heave") / (RHO * sec.area)
+    b = _sel(ds, "radiation_damping", "Heave", "Heave") / (RHO * sec.area) * np.sqrt(1.0 / G)
+    Ab = ds.wave_amplitude_ratio.sel(radiating_dof="Heave").values
+    bias = np.interp(Ka, [0.0, 1.0, 1.5, 2.0, 2.5], [0.0, 5e-4, 1.3e-3, 2.8e-3, 5e-3])
+    ea, eb, eA = a / a_ref - 1, b / b_ref - 1, Ab / A_ref - 1
+    print(f"\nUrsell file: max |dev| a33* {np.abs(ea).max()*100:.3f} %, b33* {np.abs(eb).max()*100:.3f} % "
+          f"(b33* - bias: {np.abs(eb + bias).max()*100:.3f} %), Abar {np.abs(eA).max()*100:.3f} %")
+    assert np.all(np.abs(ea) < 5e-3)
+    assert np.all(np.abs(eb + bias) < 5e-3)
+    assert np.all(np.abs(eA + bias / 2) < 5e-3)
+
+
+VUGTS = {  # quantity -> (function of the Frank results, analytical tolerance, experimental tolerance)
+    "azz": "a33", "bzz": "b33", "axx": "a22", "bxx": "b22", "wz": "A3", "wx": "A2", "fz": "F3", "fx": "F2",
+}
+
+
+@pytest.fixture(scope="module")
+def vugts_frank():
+    sec = _semicircle()
+    ws = np.linspace(0.05, 1.65, 161)
+    omega = ws * np.sqrt(G / 1.0)
+    ds = sections.radiation(sec, omega, method="frank")
+    ex = frank.wave_excitation(sec, omega)
+    A, K = sec.area, omega**2 / G
+    q = {
+        "a33": _sel(ds, "added_mass", "Heave", "Heave") / (RHO * A),
+        "b33": _sel(ds, "radiation_damping", "Heave", "Heave") / (RHO * A) * np.sqrt(1 / G),
+        "a22": _sel(ds, "added_mass", "Sway", "Sway") / (RHO * A),
+        "b22": _sel(ds, "radiation_damping", "Sway", "Sway") / (RHO * A) * np.sqrt(1 / G),
+        "A3": ds.wave_amplitude_ratio.sel(radiating_dof="Heave").values,
+        "A2": ds.wave_amplitude_ratio.sel(radiating_dof="Sway").values,
+        "F3": np.abs(ex.excitation.sel(influenced_dof="Heave").values) / (RHO * G * 2.0),
+        "F2": np.abs(ex.excitation.sel(influenced_dof="Sway").values) / (RHO * G * K * A),
+    }
+    return ws, q
+
+
+@pytest.mark.parametrize("kind", ["analytical", "experimental"])
+def test_vugts_digitised(vugts_frank, kind):
+    """Vugts (1968) circle, digitised figures (validation/.../vugts_digitised, SOURCE.md normalisation).
+    Tolerance = digitising error: theory curves 4 % of the curve's full scale (+2 % of the value);
+    measurements: that plus the measurement's distance from Vugts' own theory curve plus 4 % scatter,
+    heave only for omega* >= 0.4 (below it Vugts' finite tank depth, SOURCE.md, puts the measured heave
+    added mass up to 1.5 and the damping ~25 % under the theory)."""
+    ws, q = vugts_frank
+    report = []
+    for name, key in VUGTS.items():
+        d = _csv(f"vugts_digitised/{name}_{kind}.csv")
+        x, ref = d[:, 0], d[:, 1]
+        keep = (x >= 0.05) & (x <= 1.65)
+        if kind == "experimental" and name in ("azz", "bzz", "wz"):
+            keep &= x >= 0.4
+        x, ref = x[keep], ref[keep]
+        got = np.interp(x, ws, q[key])
+        full = np.abs(d[:, 1]).max()
+        tol = 0.04 * full + 0.02 * np.abs(ref)
+        if kind == "experimental":
+            # a measurement may be as far from Frank as it is from Vugts' own theory curve, plus scatter
+            th = _csv(f"vugts_digitised/{name}_analytical.csv")
+            tol = tol + np.abs(np.interp(x, th[:, 0], th[:, 1]) - ref) + 0.04 * full
+        dev = got - ref
+        report.append(f"{name}: max|dev| {np.abs(dev).max():.3f} (full scale {full:.2f}), "
+                      f"median {np.median(np.abs(dev)):.3f}")
+        assert np.all(np.abs(dev) <= tol), (name, x[np.abs(dev) > tol], dev[np.abs(dev) > tol])
+    print(f"\nVugts {kind}:\n  " + "\n  ".join(report))
+
+
+# ------------------------------------------------------------------------------------ robustness
+def test_bad_options_raise_value_errors():
+    """Documented errors: FrankInputError (a ValueError) for bad options, never NaN or a numba traceback."""
+    sec = _semicircle()
+    for kw in ({"panels": 2}, {"panels": "many"}, {"panels": 10.5}, {"tolerance": -1.0},
+               {"tolerance": float("nan")}, {"waterline_clustering": -1.0}, {"interpolation": "cubic"},
+               {"bogus": 1}):
+        with pytest.raises(ValueError):
+            sections.radiation(sec, 1.0, method="frank", **kw)
+    for om in (0.0, -1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError):
+            sections.radiation(sec, om, method="frank")
+    with pytest.raises(ValueError):
+        frank.wave_excitation(sec, [1.0, -2.0])
+
+
+def test_malformed_offsets_give_clear_errors():
+    """Malformed offsets fail at Section construction with InvalidSectionError naming the rule
+    (the same errors as for the conformal route, sections.geometry)."""
+    cases = [([0, 1, 1], [-1, -1]), ([0, 1, np.nan], [-1, -1, 0]), ([0, -1, 1], [-1, -0.5, 0]),
+             ([0, 1, 1], [-1, -0.5, 0.5]), ([0.5, 1, 1], [-1, -0.5, 0]), ([0, 1, 1], [-1, -0.5, -0.1]),
+             ([0, 1, 1, 1], [-1, -0.5, -0.5, 0]), ([0, 1, 0.8, 1], [-1, -0.5, -0.8, 0]),
+             ([0, 1, 0, 1], [-1, -0.6, -0.4, 0])]
+    for y, z in cases:
+        with pytest.raises(InvalidSectionError):
+            sections.radiation(Section(y, z), 1.0, method="frank")
+
+
+hypothesis = pytest.importorskip("hypothesis")
+from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
+
+
+@st.composite
+def ship_sections(draw):
+    """Random half-sections: flat bottoms, chines (polygons), bulbs, skegs, tumblehome, V and U forms."""
+    yw = draw(st.floats(0.3, 3.0))
+    T = draw(st.floats(0.2, 3.0))
+    n = draw(st.integers(4, 25))
+    t = np.linspace(0.0, 1.0, n)
+    power = draw(st.floats(0.15, 3.0))           # U (small) ... V (large) forms
+    y = yw * t**(1.0 / power) if draw(st.booleans()) else yw * np.sin(0.5 * np.pi * t) ** (1 / power)
+    z = -T * (1.0 - t)
+    if draw(st.booleans()):                      # flat bottom
+        k = draw(st.integers(1, max(1, n // 3)))
+        z[:k + 1] = -T
+        y[:k + 1] = np.linspace(0.0, y[k] if y[k] > 0 else 0.3 * yw, k + 1)
+    if draw(st.booleans()):                      # bulb near the keel
+        c, w, h = draw(st.floats(0.05, 0.5)), draw(st.floats(0.05, 0.3)), draw(st.floats(0.1, 0.8))
+        y = y + h * yw * np.exp(-((t - c) / w) ** 2) * (t > 0)
+    if draw(st.booleans()):                      # skeg: thin lowest part
+        k = draw(st.integers(1, max(1, n // 4)))
+        y[1:k + 1] = np.minimum(y[1:k + 1], 0.03 * yw)
+    if draw(st.booleans()):                      # tumblehome above the maximum breadth
+        f = draw(st.floats(0.0, 0.3))
+        y = y * (1.0 - f * np.clip((t - 0.7) / 0.3, 0, 1) ** 2)
+    y[0] = 0.0
+    y[1:] = np.maximum(y[1:], 1e-3 * yw)
+    return y, z
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(ship_sections(), st.booleans())
+def test_fuzz_random_sections(yz, lid):
+    """Random sections with bulbs, skegs, chines, flat bottoms and tumblehome: results finite, damping >= 0
+    or the frequency flagged, and no exception other than the documented ValueErrors (DESIGN 'Bad input')."""
+    y, z = yz
+    try:
+        sec = Section(y, z)
+    except InvalidSectionError:
+        return
+    omega = np.sqrt(G * np.array([0.1, 1.0, 3.0]) * 2 / sec.beam)
+    ds = sections.radiation(sec, omega, method="frank", panels=12, irregular_frequency_removal=lid)
+    for var in ("added_mass", "radiation_damping", "wave_amplitude_ratio", "added_mass_infinite_frequency"):
+        assert np.isfinite(ds[var].values).all()
+    b = np.stack([_sel(ds, "radiation_damping", d, d) for d in ("Sway", "Heave", "Roll")], axis=1)
+    scale = RHO * sec.area * omega[:, None] * np.array([1.0, 1.0, sec.half_breadth**2])
+    negative = (b < -1e-4 * scale).any(axis=1)
+    assert np.all(~negative | (ds.flag.values & 1 == 1))
