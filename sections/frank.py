@@ -18,10 +18,10 @@ collocated at the panel midpoints, with the closed-form panel integrals of
 lid: source panels on the interior waterline :math:`z=0,\\ |y|<y_w` with the
 rows :math:`\\gamma_i-K\\sum_jP_{ij}\\gamma_j=0` (zero vertical velocity just
 below the lid). The lid panel at the waterline corner is no wider than the
-adjacent body panel and the lid panels grow geometrically (ratio 1.5)
-toward the centreline, up to twice the mean body panel length (about
-:math:`N/2.5` lid panels; the coefficients change by < 1e-4 between this and
-a lid twice as fine). ``lid=False``
+adjacent body panel and the lid panels grow geometrically (ratio 2)
+toward the centreline, up to four times the mean body panel length (about
+:math:`N/4` lid panels; the coefficients change by < 1e-4, and the minimum
+singular values by < 10 %, between this and a lid three times as fine). ``lid=False``
 switches the lid off (for study; results are then wrong near the interior
 eigenfrequencies, and the output flags frequencies within 2 % of the
 rectangle estimate of the first ones).
@@ -81,7 +81,7 @@ PILOT_PANELS = 16
 MIN_PANELS = 16
 MAX_PANELS = 160
 #: Growth ratio of the lid panels away from the waterline corner.
-LID_GROWTH = 1.5
+LID_GROWTH = 2.0
 
 
 class FrankInputError(ValueError):
@@ -364,7 +364,7 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
         points, falling back to the polygon if the PCHIP curve is not a valid
         section; ``"linear"`` keeps the given polygon.
     lid_max_width : float, optional
-        Largest lid panel width [m]; default twice the mean body panel length.
+        Largest lid panel width [m]; default four times the mean body panel length.
     piece_counts : sequence of int, optional
         Panels per corner-to-corner piece (overrides the allocation; used to
         double a panelling exactly for Richardson extrapolation).
@@ -395,7 +395,7 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
     if lid:
         seg = np.abs(np.diff(body))
         first = min(seg[-1], 0.5 * sec.half_breadth)
-        wmax = lid_max_width if lid_max_width is not None else 2.0 * seg.mean()
+        wmax = lid_max_width if lid_max_width is not None else 4.0 * seg.mean()
         wmax = max(wmax, first)
         ly = _lid_nodes(sec.half_breadth, first, wmax)
         nodes = np.concatenate([body, ly[1:] + 0j])
@@ -470,6 +470,7 @@ def _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, s
             eb = dirs[m, j].conjugate()
             inv_eb[m, j] = 1.0 / eb
             inv_ieb[m, j] = 1.0 / (1j * K * eb)
+    two_pi_k = TWO_PI / K
     for i in range(n_f):
         Ei = np.exp(-1j * K * pf[i])
         nc = normals[i]
@@ -486,28 +487,22 @@ def _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, s
                 gb = gk[i, b]
                 la = gpk[i, a]
                 lb = gpk[i, b]
-                if sd > 0:
+                if sd > 0 and (on_cut[i, a] or on_cut[i, b]):
                     if on_cut[i, a]:
                         ga = ga.conjugate()
                         la = la.conjugate()
                     if on_cut[i, b]:
                         gb = gb.conjugate()
                         lb = lb.conjugate()
-                de = ek[i, b] - ek[i, a]
-                pot = RP[i, m, j] - 2.0 * ((lb - la) * inv_ieb[m, j]).real
-                Z = de * inv_eb[m, j]
-                if sd > 0:
-                    pot += TWO_PI / K * Z
-                else:
-                    pot -= TWO_PI / K * Z.conjugate()
-                P[i, m, j] = pot
+                fs = float(sd)
+                Z = (ek[i, b] - ek[i, a]) * inv_eb[m, j]
+                # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
+                Zs = fs * complex(Z.real, fs * Z.imag)
+                P[i, m, j] = RP[i, m, j] - 2.0 * ((lb - la) * inv_ieb[m, j]).real + two_pi_k * Zs
                 if body:
-                    der = RD[i, m, j] + 2.0 * (nc * (gb - ga) * inv_eb[m, j]).real
-                    if sd > 0:
-                        der += -TWO_PI * 1j * nc * Z
-                    else:
-                        der += -TWO_PI * 1j * (nc * Z).conjugate()
-                    D[i, m, j] = der
+                    W1 = nc * Z
+                    D[i, m, j] = (RD[i, m, j] + 2.0 * (nc * (gb - ga) * inv_eb[m, j]).real
+                                  - TWO_PI * 1j * complex(W1.real, fs * W1.imag))
         # panels split at the field point's abscissa
         for s in range(s_start[i], s_start[i + 1]):
             m = s_m[s]

@@ -407,7 +407,7 @@ def ship_sections(draw):
     return y, z
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(ship_sections(), st.booleans())
 def test_fuzz_random_sections(yz, lid):
     """Random sections with bulbs, skegs, chines, flat bottoms and tumblehome: results finite, damping >= 0

@@ -35,6 +35,11 @@ def _quad(p, nc, pa, pb, K):
     return (vals * WG).sum() * L / 2, (der * WG).sum() * L / 2
 
 
+def _distance(p, pa, pb):
+    t = np.clip(((p - pa) * np.conj(pb - pa)).real / abs(pb - pa) ** 2, 0.0, 1.0)
+    return abs(p - (pa + t * (pb - pa)))
+
+
 def _rel(a, b):
     return abs(a - b) / max(1.0, abs(b))
 
@@ -133,8 +138,7 @@ def test_green_infinite_frequency_limit():
 @pytest.mark.parametrize("case", ["random", "waterline", "lid", "vertical-on-cut", "straddle"])
 def test_panel_integrals_match_quadrature(case):
     """Closed-form panel integrals vs 200-point Gauss quadrature of G and dG/dn (THEORY §4.4: 1e-8)."""
-    rng = np.random.default_rng(hash(case) % 2**32)
-    worst = 0.0
+    rng = np.random.default_rng(["random", "waterline", "lid", "vertical-on-cut", "straddle"].index(case) + 10)
     for _ in range(60):
         K = 10 ** rng.uniform(-1.5, 1.2)
         nc = np.exp(1j * rng.uniform(0, 2 * np.pi))
@@ -167,10 +171,12 @@ def test_panel_integrals_match_quadrature(case):
             pa = complex(y - rng.uniform(0.1, 0.5), -rng.uniform(0.2, 1.5))
             pb = complex(y + rng.uniform(0.1, 0.5), -rng.uniform(0.0, 1.5))
             p = complex(y, -rng.uniform(0.05, 1.5))
+        if _distance(p, pa, pb) < 0.05 * abs(pb - pa) and case != "vertical-on-cut":
+            continue                       # Gauss quadrature itself is inaccurate that close
         a = G.panel_integrals(p, nc, pa, pb, K, False)
         q = _quad(p, nc, pa, pb, K)
-        worst = max(worst, _rel(a[0], q[0]), _rel(a[1], q[1]))
-    assert worst < 1e-8
+        err = max(_rel(a[0], q[0]), _rel(a[1], q[1]))
+        assert err < 1e-8, (p, pa, pb, K, a, q)
 
 
 def test_self_panel_values_are_the_fluid_side_limits():
