@@ -47,7 +47,7 @@ import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
 
-from .response import check_rao_dataset, response_variables, with_relative_velocity
+from .response import check_rao_dataset, response_variables, sorted_by_omega, with_relative_velocity
 from .spectra import SpectralInputError, spectrum_values, spreading_weights
 from .statistics import EULER_GAMMA
 
@@ -542,10 +542,12 @@ def short_term_moments(ds, scatter: ScatterDiagram, variables=None, *, spectrum=
     -------
     xarray.Dataset
         ``v_m0``, ``v_m2`` with dims (sea_state, forward_speed, wave_direction[, x]);
-        coords ``hs``, ``tz``, ``probability``, ``hs_index`` on ``sea_state``.
+        coords ``hs``, ``tz``, ``probability``, ``hs_index``, ``wave_variance_captured`` on
+        ``sea_state`` (fraction of Hs²/16 inside the RAO frequency range: the long-term result
+        misses what lies outside); attribute ``wave_variance_captured_weighted``.
     """
     g = check_rao_dataset(ds)
-    ds = with_relative_velocity(ds)
+    ds = with_relative_velocity(sorted_by_omega(ds))
     names = response_variables(ds) if variables is None else list(variables)
     w = np.asarray(ds.omega, float)
     hs, tz, p, hi = scatter.cells()
@@ -572,6 +574,9 @@ def short_term_moments(ds, scatter: ScatterDiagram, variables=None, *, spectrum=
                 m = np.moveaxis(np.tensordot(Wsp, m, axes=(1, 2)), 0, 2)
             dims = ("sea_state", "forward_speed", "wave_direction") + tuple(d for d in v.dims[3:])
             out[f"{n}_m{order}"] = (dims, m)
+    captured = np.trapezoid(S, w, axis=1) / (hs ** 2 / 16)
+    out = out.assign_coords(wave_variance_captured=("sea_state", captured, {"long_name": "trapezoidal integral of "
+                                                    "the wave spectrum over the RAO frequencies / (Hs^2/16)"}))
     out = out.assign_coords(sea_state=np.arange(hs.size), hs=("sea_state", hs), tz=("sea_state", tz),
                             probability=("sea_state", p), hs_index=("sea_state", hi),
                             forward_speed=ds.forward_speed, wave_direction=ds.wave_direction)
@@ -579,7 +584,8 @@ def short_term_moments(ds, scatter: ScatterDiagram, variables=None, *, spectrum=
         out = out.assign_coords(x=ds.x)
     out.attrs = {"spectrum": spectrum, "gamma": float(gamma) if spectrum == "jonswap" else np.nan,
                  "spreading": np.nan if spreading is None else float(spreading), "g": g,
-                 "responses": ", ".join(names)}
+                 "responses": ", ".join(names),
+                 "wave_variance_captured_weighted": float(np.sum(p * captured))}
     return out
 
 

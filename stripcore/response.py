@@ -157,7 +157,8 @@ def _rao_units_to_response(units):
 def check_rao_dataset(ds):
     """Validate an RAO Dataset for spectral analysis; return ``g`` [m/s²].
 
-    Requires the dims ``omega`` (strictly increasing, > 0), ``forward_speed``
+    Requires the dims ``omega`` (strictly monotonic, > 0; callers sort it
+    ascending with :func:`sorted_by_omega`), ``forward_speed``
     (>= 0) and ``wave_direction`` [rad]; if the coordinate ``encounter_omega``
     is present it must equal the deep-water :math:`\\omega-\\omega^2U\\cos\\mu/g`
     (the encounter transformation here is deep water).
@@ -177,8 +178,9 @@ def check_rao_dataset(ds):
         if d not in ds.coords:
             raise SpectralInputError(f"RAO Dataset has no '{d}' coordinate values", "missing-coordinate")
     w = np.asarray(ds.omega, float)
-    if w.size < 2 or not np.all(np.isfinite(w)) or np.any(w <= 0) or np.any(np.diff(w) <= 0):
-        raise SpectralInputError("RAO 'omega' must hold at least two finite, positive, strictly increasing "
+    if w.size < 2 or not np.all(np.isfinite(w)) or np.any(w <= 0) or not (np.all(np.diff(w) > 0) or
+                                                                           np.all(np.diff(w) < 0)):
+        raise SpectralInputError("RAO 'omega' must hold at least two finite, positive, strictly monotonic "
                                  "frequencies [rad/s]", "omega-grid")
     U = np.asarray(ds.forward_speed, float)
     if np.any(~np.isfinite(U)) or np.any(U < 0):
@@ -198,6 +200,12 @@ def check_rao_dataset(ds):
                                      f"{err:.1e} (relative): finite depth is not supported by the encounter "
                                      "transformation", "encounter-not-deep-water")
     return g
+
+
+def sorted_by_omega(ds):
+    """``ds`` with ``omega`` ascending (the RAO engine may store it descending, e.g. from lambda/L)."""
+    w = np.asarray(ds.omega, float)
+    return ds if np.all(np.diff(w) > 0) else ds.sortby("omega")
 
 
 def response_variables(ds):
@@ -242,6 +250,7 @@ def _spectrum_on(ds_omega, spectrum):
         if "omega" not in spectrum.dims or spectrum.ndim != 1:
             raise SpectralInputError("the wave spectrum must be a 1-D DataArray on 'omega' [rad/s] (or a callable)",
                                      "spectrum-dims")
+        spectrum = spectrum.sortby("omega")
         sw = np.asarray(spectrum.omega, float)
         if sw.shape == w.shape and np.allclose(sw, w, rtol=1e-12, atol=0):
             S = np.asarray(spectrum.values, float)
@@ -419,7 +428,7 @@ def response_spectra(ds, spectrum, variables=None, *, edges=None, n_bins=None):
         Bad RAO Dataset (e.g. no ``omega``), unknown variable, bad spectrum.
     """
     g = check_rao_dataset(ds)
-    ds = with_relative_velocity(ds)
+    ds = with_relative_velocity(sorted_by_omega(ds))
     names = response_variables(ds) if variables is None else list(variables)
     for n in names:
         if n not in ds:
@@ -523,4 +532,4 @@ def short_crested(spectra, principal_directions=None, s=1.0, kind="cosine", symm
 
 __all__ = ["response_spectrum", "response_spectra", "encounter_spectrum", "encounter_moments",
            "encounter_remap_matrix", "encounter_edges", "encounter_frequency_deep", "short_crested",
-           "check_rao_dataset", "response_variables", "with_relative_velocity", "NON_RESPONSES"]
+           "check_rao_dataset", "sorted_by_omega", "response_variables", "with_relative_velocity", "NON_RESPONSES"]

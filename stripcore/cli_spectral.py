@@ -1,0 +1,278 @@
+"""Command-line pieces for the spectral analysis: ``stripcore stats`` and ``stripcore longterm``.
+
+::
+
+    stripcore stats rao.nc --spectrum jonswap --hs 5 --tp 10 [--spreading 1] [--duration 3]
+                    [--station X --draft T --freeboard F] [-o spectra.nc]
+    stripcore longterm rao.nc scatter.csv --years 25 [--spreading 1 | --long-crested]
+    stripcore longterm rao.nc rec34 --years 25          # the shipped IACS Rec. 34 table
+
+The main ``stripcore`` parser wires them with::
+
+    from .cli_spectral import add_longterm_parser, add_stats_parser
+    add_stats_parser(sub); add_longterm_parser(sub)
+
+Both read the RAO netCDF with :func:`stripcore.io.read` (complex-safe) and write
+their netCDF with :func:`stripcore.io.write` (atomic). Headings are printed in
+degrees (180 = head seas); everything inside is SI and radians.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+import numpy as np
+
+EPILOG_STATS = """\
+Periods: give one of --tp, --tz, --t1, --te (for JONSWAP a period other than Tp is converted
+exactly for the given gamma). --spreading S makes the sea short-crested with the spreading
+D ~ cos^(2S)(theta - theta0) on a half plane (S = 1 is the ITTC/ISSC cos^2; --spreading-kind cos2s
+selects the full-circle Longuet-Higgins cos^(2S)((theta - theta0)/2)); the RAO headings are then
+the principal wave directions. Significant amplitude = 2 sqrt(m0); most probable largest =
+sqrt(2 m0 ln N) with N = duration / Tz (encounter). With --station, --draft and --freeboard the
+Ochi bow-emergence, slamming (threshold 0.093 sqrt(g L)) and deck-wetness rates are printed.
+"""
+
+EPILOG_LONGTERM = """\
+SCATTER is a CSV (header: label, Tz values [s]; rows: Hs [m], cells = counts or probabilities) or
+one of the shipped tables: rec34 (IACS Rec. 34 North Atlantic), dnv-worldwide. Each cell is a
+two-parameter Pierson-Moskowitz sea (Hs, Tz) by default, short-crested with cos^2 spreading (IACS
+Rec. 34) unless --long-crested; speeds and headings of the RAO file are equally likely. Printed
+per response: the most probable largest value in --years (Q = 1/N), the level at probability
+1e-8 per cycle, the Weibull fit of the long-term exceedance and the Gumbel lifetime maximum.
+"""
+
+
+def _read_rao(path):
+    from . import io
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: no such file")
+    return io.read(path)
+
+
+def _units(ds, name):
+    u = ds[name].attrs.get("units", "") if name in ds else ""
+    if u.endswith("/m"):
+        u = u[:-2].strip()
+        if u.startswith("(") and u.endswith(")"):
+            u = u[1:-1]
+    return u
+
+
+def _fmt(v):
+    return f"{v:11.4g}"
+
+
+def add_stats_parser(subparsers):
+    """Add the ``stats`` sub-command to an :mod:`argparse` sub-parsers object; returns the parser."""
+    p = subparsers.add_parser("stats", help="short-term statistics of every response in a sea state",
+                              description="Response spectra (wave and encounter frequency), significant values "
+                              "and most probable maxima of every response of an RAO netCDF file in a sea state.",
+                              epilog=EPILOG_STATS, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("rao", help="RAO netCDF written by 'stripcore rao' (stripcore.io.write)")
+    p.add_argument("--spectrum", default="jonswap", choices=["jonswap", "pm", "bretschneider", "issc", "ittc"],
+                   help="wave spectrum (default jonswap)")
+    p.add_argument("--hs", type=float, required=True, help="significant wave height [m]")
+    g = p.add_mutually_exclusive_group(required=True)
+    g.add_argument("--tp", type=float, help="peak period [s]")
+    g.add_argument("--tz", type=float, help="mean zero-up-crossing period [s]")
+    g.add_argument("--t1", type=float, help="mean period 2 pi m0/m1 [s]")
+    g.add_argument("--te", type=float, help="energy period 2 pi m-1/m0 [s]")
+    p.add_argument("--gamma", type=float, default=3.3, help="JONSWAP peak enhancement (default 3.3)")
+    p.add_argument("--spreading", type=float, help="short-crested: spreading exponent s (1 = cos^2)")
+    p.add_argument("--spreading-kind", default="cosine", choices=["cosine", "cos2s"],
+                   help="cosine: cos^2s on a half plane (default); cos2s: Longuet-Higgins full circle")
+    p.add_argument("--duration", type=float, default=3.0, help="storm duration for the maxima [h] (default 3)")
+    p.add_argument("--station", type=float, help="station x [m, midship axes] for slamming / deck wetness")
+    p.add_argument("--draft", type=float, help="draft at the station [m]")
+    p.add_argument("--freeboard", type=float, help="freeboard at the station [m]")
+    p.add_argument("--threshold-velocity", type=float, help="slamming threshold velocity [m/s] "
+                   "(default 0.093 sqrt(g L))")
+    p.add_argument("-o", "--output", default="response_spectra.nc",
+                   help="netCDF of the response spectra and statistics (default response_spectra.nc; '' for none)")
+    p.add_argument("-q", "--quiet", action="store_true", help="print nothing")
+    p.set_defaults(func=cmd_stats)
+    return p
+
+
+def cmd_stats(args):
+    """Run ``stripcore stats`` (see :func:`add_stats_parser`); returns the exit status."""
+    import xarray as xr
+
+    from . import io
+    from .response import response_spectra, short_crested
+    from .slamming import slamming_statistics
+    from .spectra import wave_spectrum
+    from .statistics import short_term_statistics
+
+    ds = _read_rao(args.rao)
+    S = wave_spectrum(ds.omega.values, args.spectrum, args.hs, tp=args.tp, tz=args.tz, t1=args.t1, te=args.te,
+                      gamma=args.gamma)
+    sp = response_spectra(ds, S)
+    if args.spreading is not None:
+        sp = short_crested(sp, s=args.spreading, kind=args.spreading_kind)
+        hdim = "principal_direction"
+    else:
+        hdim = "wave_direction"
+    st = short_term_statistics(sp, duration=args.duration * 3600.0)
+    slam = None
+    if args.station is not None:
+        if args.draft is None or args.freeboard is None:
+            raise ValueError("--station needs --draft and --freeboard")
+        slam = slamming_statistics(sp, args.station, args.draft, args.freeboard,
+                                   length=ds.attrs.get("length"), threshold_velocity=args.threshold_velocity)
+    if not args.quiet:
+        a = S.attrs
+        crest = (f"short-crested, {args.spreading_kind} s = {args.spreading:g}" if args.spreading is not None
+                 else "long-crested")
+        print(f"stripcore stats: {ds.attrs.get('title', args.rao)}")
+        print(f"  sea: {a['spectrum']} Hs {a['hs']:g} m, Tp {a['tp']:.3f} s, Tz {a['tz']:.3f} s, T1 {a['t1']:.3f} s"
+              + (f", gamma {a['gamma']:g}" if "gamma" in a else "") + f"; {crest}; duration {args.duration:g} h")
+        cap = sp.attrs.get("wave_variance_captured", np.nan)
+        print(f"  wave variance on the RAO frequencies: {100 * cap:.1f} % of Hs^2/16"
+              + ("  (WARNING: the RAO frequency range misses part of the sea)" if cap < 0.95 else ""))
+        names = [n[: -len("_significant_amplitude")] for n in st.data_vars if n.endswith("_significant_amplitude")]
+        print(f"  {'response':<26}{'U m/s':>7}{'dir deg':>8}{'x m':>8}{'sig.ampl':>11}{'Tz s':>8}"
+              f"{'MPLV':>11}{'exp.max':>11}  units")
+        for n in names:
+            sa = st[f"{n}_significant_amplitude"]
+            for iu, U in enumerate(st.forward_speed.values):
+                for ih, h in enumerate(st[hdim].values):
+                    sel = {"forward_speed": iu, hdim: ih}
+                    s1 = sa.isel(sel)
+                    if "x" in s1.dims:
+                        ix = int(np.nanargmax(s1.values)) if np.any(np.isfinite(s1.values)) else 0
+                        sel["x"] = ix
+                        xs = f"{float(st.x[ix]):8.2f}"
+                    else:
+                        xs = f"{'':8}"
+                    vals = [float(st[f"{n}_{k}"].isel(sel)) for k in ("significant_amplitude", "tz",
+                                                                      "most_probable_largest", "expected_largest")]
+                    print(f"  {n:<26}{U:7.3f}{np.degrees(h):8.1f}{xs}{_fmt(vals[0])}{vals[1]:8.3f}"
+                          f"{_fmt(vals[2])}{_fmt(vals[3])}  {sa.attrs.get('units', '')}")
+        if slam is not None:
+            print(f"  slamming at x = {slam.attrs['x']:g} m: draft {args.draft:g} m, freeboard {args.freeboard:g} m, "
+                  f"threshold {slam.attrs['threshold_velocity']:.3f} m/s (per hour; per cycle)")
+            for iu, U in enumerate(slam.forward_speed.values):
+                for ih, h in enumerate(slam[hdim].values):
+                    s = slam.isel({"forward_speed": iu, hdim: ih})
+                    print(f"    U {U:6.3f} m/s dir {np.degrees(h):6.1f} deg: emergence {float(s.emergence_per_hour):9.3g}/h "
+                          f"({float(s.emergence_probability):.3g}), slamming {float(s.slamming_per_hour):9.3g}/h "
+                          f"({float(s.slamming_probability):.3g}), deck wetness {float(s.deck_wetness_per_hour):9.3g}/h "
+                          f"({float(s.deck_wetness_probability):.3g})")
+    if args.output:
+        out = xr.merge([sp, st], compat="override", combine_attrs="override")
+        if slam is not None:
+            out = xr.merge([out, slam.rename({k: f"station_{k}" for k in slam.data_vars})], compat="override",
+                           combine_attrs="override")
+        out.attrs = {k: v for k, v in sp.attrs.items() if v is not None}
+        out.attrs["duration"] = args.duration * 3600.0
+        io.write(out, args.output)
+        if not args.quiet:
+            print(f"  wrote {args.output}")
+    return 0
+
+
+def add_longterm_parser(subparsers):
+    """Add the ``longterm`` sub-command to an :mod:`argparse` sub-parsers object; returns the parser."""
+    p = subparsers.add_parser("longterm", help="long-term extremes over a scatter diagram",
+                              description="Long-term exceedance, return levels, Weibull fit and Gumbel lifetime "
+                              "maximum of every response of an RAO netCDF file over a scatter diagram.",
+                              epilog=EPILOG_LONGTERM, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("rao", help="RAO netCDF written by 'stripcore rao'")
+    p.add_argument("scatter", help="scatter-diagram CSV, or 'rec34' / 'dnv-worldwide' (shipped tables)")
+    p.add_argument("--years", type=float, default=25.0, help="exposure / return period [years] (default 25)")
+    p.add_argument("--spectrum", default="pm", choices=["pm", "jonswap"], help="spectrum of a cell (default pm)")
+    p.add_argument("--gamma", type=float, default=3.3, help="JONSWAP gamma (with --spectrum jonswap)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--spreading", type=float, default=1.0, help="spreading exponent s (default 1: cos^2)")
+    g.add_argument("--long-crested", action="store_true", help="no spreading")
+    p.add_argument("--total", help="number of sea states the CSV cells count ('auto' default, or a number)")
+    p.add_argument("-o", "--output", default="longterm.nc", help="netCDF output (default longterm.nc; '' for none)")
+    p.add_argument("-q", "--quiet", action="store_true")
+    p.set_defaults(func=cmd_longterm)
+    return p
+
+
+def _scatter(spec, total):
+    from .longterm import dnv_worldwide, iacs_rec34, read_scatter
+    key = spec.lower()
+    if key in ("rec34", "iacs-rec34", "iacs_rec34"):
+        return iacs_rec34()
+    if key in ("dnv-worldwide", "dnv_worldwide"):
+        return dnv_worldwide()
+    if not os.path.exists(spec):
+        raise FileNotFoundError(f"{spec}: no such file (and not a shipped table: rec34, dnv-worldwide)")
+    t = "auto" if total in (None, "auto") else float(total)
+    return read_scatter(spec, total=t)
+
+
+def cmd_longterm(args):
+    """Run ``stripcore longterm`` (see :func:`add_longterm_parser`); returns the exit status."""
+    from . import io
+    from .longterm import long_term
+
+    ds = _read_rao(args.rao)
+    sd = _scatter(args.scatter, args.total)
+    spreading = None if args.long_crested else args.spreading
+    res = long_term(ds, sd, years=args.years, spectrum=args.spectrum, gamma=args.gamma, spreading=spreading)
+    if not args.quiet:
+        print(f"stripcore longterm: {ds.attrs.get('title', args.rao)}")
+        print(f"  scatter: {sd.name} ({sd.hs.size} x {sd.tz.size} cells), {args.spectrum} spectrum, "
+              + ("long-crested" if spreading is None else f"cos^{2 * spreading:g} spreading")
+              + f"; {ds.sizes['forward_speed']} speeds x {ds.sizes['wave_direction']} headings equally likely; "
+              f"{args.years:g} years")
+        cap = res.attrs.get("wave_variance_captured_weighted", np.nan)
+        print(f"  wave variance on the RAO frequencies, probability-weighted over the cells: {100 * cap:.1f} %"
+              + ("  (WARNING: extend the RAO frequency range)" if cap < 0.95 else ""))
+        print(f"  {'response':<26}{'x m':>8}{'N cycles':>11}{'MPLV':>11}{'Q=1e-8':>11}{'Weib h':>8}{'Weib q':>11}"
+              f"{'Gumbel u':>11}{'beta':>11}  units")
+        names = [n[: -len("_most_probable_largest")] for n in res.data_vars if n.endswith("_most_probable_largest")]
+        for n in names:
+            v = res[f"{n}_most_probable_largest"]
+            sel = {}
+            xs = f"{'':8}"
+            if "x" in v.dims:
+                if np.all(np.isnan(v.values)):
+                    continue
+                ix = int(np.nanargmax(v.values))
+                sel = {"x": ix}
+                xs = f"{float(res.x[ix]):8.2f}"
+            get = lambda k: float(res[f"{n}_{k}"].isel(sel))
+            l8 = float(res[f"{n}_level"].isel(sel).sel(probability=1e-8, method="nearest"))
+            print(f"  {n:<26}{xs}{get('n_cycles'):11.4g}{_fmt(get('most_probable_largest'))}{_fmt(l8)}"
+                  f"{get('weibull_shape'):8.3f}{_fmt(get('weibull_scale'))}{_fmt(get('gumbel_location'))}"
+                  f"{_fmt(get('gumbel_scale'))}  {res[f'{n}_most_probable_largest'].attrs.get('units', '')}")
+    if args.output:
+        io.write(res, args.output)
+        if not args.quiet:
+            print(f"  wrote {args.output}")
+    return 0
+
+
+def build_parser():
+    """A stand-alone parser with the two sub-commands (``python -m stripcore.cli_spectral``)."""
+    p = argparse.ArgumentParser(prog="stripcore", description="Spectral analysis of stripcore RAOs.")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    add_stats_parser(sub)
+    add_longterm_parser(sub)
+    return p
+
+
+def main(argv=None):
+    """Entry point for ``python -m stripcore.cli_spectral``; errors print one line (exit 2)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return args.func(args)
+    except (ValueError, FileNotFoundError, ImportError) as e:
+        print(f"stripcore: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
