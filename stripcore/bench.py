@@ -65,8 +65,11 @@ def _child(method):
 def _spawn(method, cache_dir):
     env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
     code = f"from stripcore.bench import _child; _child({method!r})"
+    t0 = time.perf_counter()
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
-    return json.loads(out.stdout.strip().splitlines()[-1])
+    res = json.loads(out.stdout.strip().splitlines()[-1])
+    res["wall"] = time.perf_counter() - t0          # interpreter start + imports + run
+    return res
 
 
 def main(repeat=3, cold=True, method=None, stream=sys.stdout):
@@ -87,19 +90,23 @@ def main(repeat=3, cold=True, method=None, stream=sys.stdout):
     i = int(np.argmin(warm))
     res["warm"] = warm[i]
     res["warm_section"] = secs[i]
+    res["warm_strip"] = float(ds.attrs["strip_seconds"])
     res["closure"] = float(ds.attrs["max_load_closure"])
     p = lambda s: print(s, file=stream)  # noqa: E731
     p("stripcore bench — standard case: Series 60 Cb 0.70, 21 stations, 30 frequencies, 7 headings, "
       "3 speeds, 21 cuts")
-    p(f"section method: {method}" + ("" if method == "frank" else "  (frank not available in sections yet)"))
+    from sections.radiation import ROUTES
+    p(f"section method: {method}" + ("" if method == "frank" or "frank" in ROUTES
+                                     else "  (frank not available in sections yet)"))
     p(f"section frequencies: {ds.attrs['section_frequencies']} ({ds.attrs['section_frequencies_solved']} per "
       f"station, measured table error {ds.attrs['section_table_error']:.1e})")
     if cold:
         c, cc = res["cold"], res["cold_cached"]
-        p(f"cold (fresh interpreter, empty numba cache): {c['total']:8.3f} s   (run {c['run']:.3f} s)")
-        p(f"cold (fresh interpreter, numba cache filled):{cc['total']:8.3f} s   (run {cc['run']:.3f} s)")
+        p(f"cold (fresh interpreter, empty numba cache): {c['wall']:8.3f} s   (of which the run {c['run']:.3f} s)")
+        p(f"cold (fresh interpreter, numba cache filled):{cc['wall']:8.3f} s   (of which the run {cc['run']:.3f} s)")
     p(f"warm (best of {len(warm)}):                       {res['warm']:8.3f} s")
-    p(f"share in section hydrodynamics (warm):        {100 * res['warm_section'] / res['warm']:7.1f} %")
+    p(f"share in section hydrodynamics (warm):        {100 * res['warm_section'] / res['warm']:7.1f} %"
+      f"   (sections {res['warm_section']:.3f} s, strip theory + loads {res['warm_strip']:.3f} s)")
     p(f"load closure max |Q(xF)|,|M(xF)| / max:       {res['closure']:.1e}")
     return res
 

@@ -33,7 +33,7 @@ from sections.errors import LewisRangeError
 #: Default relative interpolation tolerance of the frequency table.
 TABLE_TOLERANCE = 1e-3
 #: Default number of table points.
-TABLE_POINTS = 48
+TABLE_POINTS = 32
 #: Smallest frequency passed to a section solver [rad/s] (|omega_e| = 0 is clamped here and flagged).
 OMEGA_FLOOR = 1e-3
 
@@ -149,7 +149,8 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
             a[i], b[i] = ai[pos], bi[pos]
             if progress:
                 progress(n + 1, len(present))
-        return SectionCoefficients(om, a, b, name, "exact", 0.0, uniq.size, clipped, time.perf_counter() - t0)
+        return SectionCoefficients(om, a, b, name, "exact", 0.0, uniq.size, sorted(set(clipped)),
+                                   time.perf_counter() - t0)
 
     lo, hi = uniq[0], uniq[-1]
     if hi <= lo * (1 + 1e-12):
@@ -160,8 +161,10 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         grid = np.geomspace(lo, hi, n)
         mid = np.sqrt(grid[:-1] * grid[1:])
         err = 0.0
+        probed = {}
         for i in probe:
-            ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, [], i)
+            ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i)
+            probed[i] = (ag, bg)
             am, bm = _solve_station(hull_sections[i], mid, method, rho, g, options, [], i)
             lg, lm = np.log(grid), np.log(mid)
             ea = np.abs(PchipInterpolator(lg, ag)(lm) - am).max() / np.abs(ag).max()
@@ -175,7 +178,10 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
                            f"{table_tolerance:.1e} with {n} points; use frequencies='exact'")
     lg, lo_ = np.log(grid), np.log(om)
     for k, i in enumerate(present):
-        ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i)
+        if i in probed:           # already solved on the final table while measuring the error
+            ag, bg = probed[i]
+        else:
+            ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i)
         a[i] = PchipInterpolator(lg, ag)(lo_)
         b[i] = PchipInterpolator(lg, bg)(lo_)
         if progress:
