@@ -123,7 +123,7 @@ def test_remap_matches_pointwise_jacobian(deg):
         if br in (1, 2) and alpha > 0:
             ok &= c < 1 / (4 * alpha)
         ref[ok] += spectra.pierson_moskowitz(wb[ok], 4.0, tp=9.0) / np.abs(1 - 2 * alpha * wb[ok])
-    keep = ref > 1e-6 * np.median(ref[ref > 0])
+    keep = ref > 1e-2 * np.median(ref[ref > 0])          # not the exp(-B/w^4) tail, where bin averages differ
     e_grid = np.abs(w - alpha * w * w)
     dE = E[1] - E[0]
     keep &= (c > e_grid[0] + dE) & (c < e_grid[-1] - dE)          # bins cut by the ends of the grid's image
