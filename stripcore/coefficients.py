@@ -25,7 +25,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
+from scipy.interpolate import CubicSpline, PchipInterpolator
 
 import sections
 from sections.errors import LewisRangeError
@@ -33,7 +33,7 @@ from sections.errors import LewisRangeError
 #: Default relative interpolation tolerance of the frequency table.
 TABLE_TOLERANCE = 1e-3
 #: Default number of table points.
-TABLE_POINTS = 32
+TABLE_POINTS = 16
 #: Smallest frequency passed to a section solver [rad/s] (|omega_e| = 0 is clamped here and flagged).
 OMEGA_FLOOR = 1e-3
 
@@ -97,8 +97,8 @@ def _solve_station(section, omega, method, rho, g, options, clipped, index):
 
 
 def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=9.81, frequencies="auto",
-                         table_points=TABLE_POINTS, table_tolerance=TABLE_TOLERANCE, progress=None,
-                         **options) -> SectionCoefficients:
+                         table_points=TABLE_POINTS, table_tolerance=TABLE_TOLERANCE, interpolation="spline",
+                         progress=None, **options) -> SectionCoefficients:
     """Heave :math:`a_{33}, b_{33}` of every station at the frequencies ``omega``.
 
     Parameters
@@ -119,6 +119,8 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         Initial table size.
     table_tolerance : float
         Largest accepted measured relative interpolation error.
+    interpolation : {"spline", "pchip"}
+        Interpolant of the table in :math:`\ln\omega`.
     progress : callable, optional
         ``progress(done, total)`` after each station.
     **options
@@ -140,6 +142,9 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
     clipped = []
     if frequencies not in ("auto", "exact", "table"):
         raise ValueError(f"section_coefficients: frequencies must be 'auto', 'exact' or 'table', got {frequencies!r}")
+    if interpolation not in ("spline", "pchip"):
+        raise ValueError(f"section_coefficients: interpolation must be 'spline' or 'pchip', got {interpolation!r}")
+    interp = CubicSpline if interpolation == "spline" else PchipInterpolator
     use_table = frequencies == "table" or (frequencies == "auto" and uniq.size > table_points)
     name = method if isinstance(method, str) else getattr(method, "__name__", "callable")
     if not use_table:
@@ -167,8 +172,8 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
             probed[i] = (ag, bg)
             am, bm = _solve_station(hull_sections[i], mid, method, rho, g, options, [], i)
             lg, lm = np.log(grid), np.log(mid)
-            ea = np.abs(PchipInterpolator(lg, ag)(lm) - am).max() / np.abs(ag).max()
-            eb = np.abs(PchipInterpolator(lg, bg)(lm) - bm).max() / max(np.abs(bg).max(), 1e-300)
+            ea = np.abs(interp(lg, ag)(lm) - am).max() / np.abs(ag).max()
+            eb = np.abs(interp(lg, bg)(lm) - bm).max() / max(np.abs(bg).max(), 1e-300)
             err = max(err, ea, eb)
         if err <= table_tolerance or n >= 8 * table_points:
             break
@@ -182,8 +187,8 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
             ag, bg = probed[i]
         else:
             ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i)
-        a[i] = PchipInterpolator(lg, ag)(lo_)
-        b[i] = PchipInterpolator(lg, bg)(lo_)
+        a[i] = interp(lg, ag)(lo_)
+        b[i] = interp(lg, bg)(lo_)
         if progress:
             progress(k + 1, len(present))
     return SectionCoefficients(om, a, b, name, "table", float(err), n, sorted(set(clipped)),

@@ -88,11 +88,17 @@ def test_section_solves_once_per_station(hull):
         a = 1025 * section.area * (1 + 0 * omega)
         return a, 0.1 * a * omega
 
+    n = int(hull.present.sum())
     for nmu, nU in ((1, 1), (4, 3)):
         calls.clear()
-        stripcore.rao(hull, wavelength_over_length=np.linspace(0.5, 2, 4), wave_direction=np.linspace(0.5, 3, nmu),
-                      forward_speed=np.linspace(0, 5, nU), section_method=provider)
-        assert len(calls) == int(hull.present.sum())
+        r = stripcore.rao(hull, wavelength_over_length=np.linspace(0.5, 2, 4), wave_direction=np.linspace(0.5, 3, nmu),
+                          forward_speed=np.linspace(0, 5, nU), section_method=provider, frequencies="exact")
+        assert len(calls) == n and set(calls) == {np.unique(np.abs(r.encounter_omega.values)).size}
+    # table mode: one solve per station on the table, plus the midpoints of the three probe stations
+    calls.clear()
+    stripcore.rao(hull, wavelength_over_length=np.linspace(0.5, 2, 4), wave_direction=np.linspace(0.5, 3, 4),
+                  forward_speed=np.linspace(0, 5, 3), section_method=provider, frequencies="table")
+    assert len(calls) == n + 3
 
 
 def test_table_interpolation_error_measured_and_small(hull):
