@@ -120,7 +120,7 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
     table_tolerance : float
         Largest accepted measured relative interpolation error.
     interpolation : {"spline", "pchip"}
-        Interpolant of the table in :math:`\ln\omega`.
+        Interpolant of the table in :math:`\\ln\\omega`.
     progress : callable, optional
         ``progress(done, total)`` after each station.
     **options
