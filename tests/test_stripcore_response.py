@@ -107,31 +107,35 @@ def test_following_cases_actually_fold(ds):
 def test_remap_matches_pointwise_jacobian(deg):
     """Source of truth: the point-wise formula S_e(w_e) = sum_b S(w_b) / |1 - 2 alpha w_b| over the
     branches w_b of |w - alpha w^2| = w_e (Price & Bishop 1974 eq. 8.23), evaluated analytically for
-    a PM sea with |H| = 1; compared at bin centres away from the singular w_e* = 1/(4 alpha)."""
+    a PM sea with |H| = 1 and averaged over each encounter bin (8 Gauss points); bins holding the
+    singular w_e* = 1/(4 alpha) or cut by the ends of the grid's image are left out."""
     U = 8.0
     alpha = U * np.cos(np.radians(deg)) / G
     w = np.linspace(0.15, 3.0, 4001)
     S = spectra.pierson_moskowitz(w, 4.0, tp=9.0)
     E = np.linspace(0, 1.2 if alpha > 0 else np.abs(w - alpha * w * w).max(), 301)   # shape test only
     Se = response.encounter_remap_matrix(w, alpha, E) @ S / np.diff(E)
-    c = 0.5 * (E[1:] + E[:-1])
-    ref = np.zeros_like(c)
-    branches = [1] if alpha <= 0 else [1, 2, 3]
-    for br in branches:
-        wb = response._inverse_branch(c, alpha, br)
-        ok = (wb >= w[0]) & (wb <= w[-1])
-        if br in (1, 2) and alpha > 0:
-            ok &= c < 1 / (4 * alpha)
-        ref[ok] += spectra.pierson_moskowitz(wb[ok], 4.0, tp=9.0) / np.abs(1 - 2 * alpha * wb[ok])
-    keep = ref > 1e-2 * np.median(ref[ref > 0])          # not the exp(-B/w^4) tail, where bin averages differ
+
+    def pointwise(c):
+        ref = np.zeros_like(c)
+        for br in ([1] if alpha <= 0 else [1, 2, 3]):
+            wb = response._inverse_branch(c, alpha, br)
+            ok = (wb >= w[0]) & (wb <= w[-1])
+            if br in (1, 2) and alpha > 0:
+                ok &= c < 1 / (4 * alpha)
+            ref[ok] += spectra.pierson_moskowitz(wb[ok], 4.0, tp=9.0) / np.abs(1 - 2 * alpha * wb[ok])
+        return ref
+
+    gx, gw = np.polynomial.legendre.leggauss(8)
+    lo, hi = E[:-1], E[1:]
+    pts = 0.5 * (hi - lo)[:, None] * gx + 0.5 * (hi + lo)[:, None]
+    ref = (pointwise(pts.ravel()).reshape(pts.shape) * gw).sum(axis=1) / 2
     e_grid = np.abs(w - alpha * w * w)
-    dE = E[1] - E[0]
-    keep &= (c > e_grid[0] + dE) & (c < e_grid[-1] - dE)          # bins cut by the ends of the grid's image
+    keep = (lo > e_grid[0]) & (hi < e_grid[-1]) & (ref > 1e-4 * ref.max())
     if alpha > 0:
-        keep &= np.abs(c - 1 / (4 * alpha)) > 0.1 / (4 * alpha)
-        keep &= c > 3 * (E[1] - E[0])
+        keep &= (hi < 1 / (4 * alpha) * 0.98) | (lo > 1 / (4 * alpha) * 1.02)
     assert keep.sum() > 50
-    np.testing.assert_allclose(Se[keep], ref[keep], rtol=2e-3)
+    np.testing.assert_allclose(Se[keep], ref[keep], rtol=1e-3)
 
 
 def test_zero_speed_is_identity(ds, sea):
