@@ -15,8 +15,10 @@ before the speed/heading loop and reused (DESIGN.md):
   frequencies than table points, else the table.
 
 Section methods are those of :func:`sections.radiation` (``"lewis"``,
-``"conformal"``, later ``"frank"``, ``"auto"``). With ``"lewis"``, a station
-outside the Lewis range is retried with ``clip=True`` and recorded. A callable
+``"conformal"``, ``"frank"``, ``"auto"``). With ``"lewis"``, a station
+outside the Lewis range is retried with ``clip=True`` and recorded; a
+multipole solve that misses its tolerance (a clipped Lewis form near a cusp)
+is retried with ``strict=False`` and recorded. A callable
 may be given instead of a name: ``provider(section, omega) -> (a33, b33)``
 (arrays over ``omega``), e.g. for a user's own section code.
 """
@@ -28,7 +30,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline, PchipInterpolator
 
 import sections
-from sections.errors import LewisRangeError
+from sections.errors import ConvergenceError, LewisRangeError
 
 #: Default relative interpolation tolerance of the frequency table.
 TABLE_TOLERANCE = 1e-3
@@ -58,6 +60,9 @@ class SectionCoefficients:
         Number of frequencies solved per station.
     clipped : list of int
         Stations where the Lewis sigma was clipped into range.
+    unconverged : list of int
+        Stations where the multipole series missed its tolerance and the
+        best (``strict=False``) result was used (e.g. Lewis forms clipped to a cusp).
     seconds : float
         Wall time spent in the section solver.
     """
@@ -71,22 +76,36 @@ class SectionCoefficients:
     n_solved: int = 0
     clipped: list = field(default_factory=list)
     seconds: float = 0.0
+    unconverged: list = field(default_factory=list)
 
 
-def _solve_station(section, omega, method, rho, g, options, clipped, index):
+def _radiation(section, omega, method, rho, g, opts, index, unconverged):
+    try:
+        return sections.radiation(section, omega, method=method, rho=rho, g=g, **opts)
+    except ConvergenceError:
+        # multipole series that does not reach its tolerance (e.g. a Lewis form clipped to a cusp):
+        # take the best result and record the station; the user can choose another method
+        if method not in ("lewis", "conformal") or opts.get("strict") is False:
+            raise
+        unconverged.append(index)
+        return sections.radiation(section, omega, method=method, rho=rho, g=g, **dict(opts, strict=False))
+
+
+def _solve_station(section, omega, method, rho, g, options, clipped, index, unconverged=None):
     if callable(method):
         a, b = method(section, omega)
         return np.asarray(a, float), np.asarray(b, float)
+    unconverged = [] if unconverged is None else unconverged
     opts = dict(options)
     if method in ("lewis", "conformal"):
         opts.setdefault("dofs", ("Heave",))
     try:
-        ds = sections.radiation(section, omega, method=method, rho=rho, g=g, **opts)
+        ds = _radiation(section, omega, method, rho, g, opts, index, unconverged)
     except LewisRangeError:
         if method != "lewis" or opts.get("clip"):
             raise
         opts["clip"] = True
-        ds = sections.radiation(section, omega, method=method, rho=rho, g=g, **opts)
+        ds = _radiation(section, omega, method, rho, g, opts, index, unconverged)
         clipped.append(index)
     else:
         if int(ds.attrs.get("lewis_clipped", 0)):
@@ -140,6 +159,7 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
     a = np.zeros((n_st, om.size))
     b = np.zeros((n_st, om.size))
     clipped = []
+    unconv = []
     if frequencies not in ("auto", "exact", "table"):
         raise ValueError(f"section_coefficients: frequencies must be 'auto', 'exact' or 'table', got {frequencies!r}")
     if interpolation not in ("spline", "pchip"):
@@ -150,12 +170,12 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
     if not use_table:
         pos = np.searchsorted(uniq, om)
         for n, i in enumerate(present):
-            ai, bi = _solve_station(hull_sections[i], uniq, method, rho, g, options, clipped, i)
+            ai, bi = _solve_station(hull_sections[i], uniq, method, rho, g, options, clipped, i, unconv)
             a[i], b[i] = ai[pos], bi[pos]
             if progress:
                 progress(n + 1, len(present))
         return SectionCoefficients(om, a, b, name, "exact", 0.0, uniq.size, sorted(set(clipped)),
-                                   time.perf_counter() - t0)
+                                   time.perf_counter() - t0, sorted(set(unconv)))
 
     lo, hi = uniq[0], uniq[-1]
     if hi <= lo * (1 + 1e-12):
@@ -168,9 +188,9 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         err = 0.0
         probed = {}
         for i in probe:
-            ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i)
+            ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i, unconv)
             probed[i] = (ag, bg)
-            am, bm = _solve_station(hull_sections[i], mid, method, rho, g, options, [], i)
+            am, bm = _solve_station(hull_sections[i], mid, method, rho, g, options, [], i, [])
             lg, lm = np.log(grid), np.log(mid)
             ea = np.abs(interp(lg, ag)(lm) - am).max() / np.abs(ag).max()
             eb = np.abs(interp(lg, bg)(lm) - bm).max() / max(np.abs(bg).max(), 1e-300)
@@ -186,13 +206,13 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         if i in probed:           # already solved on the final table while measuring the error
             ag, bg = probed[i]
         else:
-            ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i)
+            ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i, unconv)
         a[i] = interp(lg, ag)(lo_)
         b[i] = interp(lg, bg)(lo_)
         if progress:
             progress(k + 1, len(present))
     return SectionCoefficients(om, a, b, name, "table", float(err), n, sorted(set(clipped)),
-                               time.perf_counter() - t0)
+                               time.perf_counter() - t0, sorted(set(unconv)))
 
 
 __all__ = ["SectionCoefficients", "section_coefficients", "TABLE_TOLERANCE", "TABLE_POINTS", "OMEGA_FLOOR"]

@@ -113,8 +113,14 @@ class WaterlineOffsets:
 
 def _section_from_levels(yk, zk, draft, *, name=None, smooth=False, points=41):
     """Section from half-breadths ``yk`` at heights ``zk`` above the baseline."""
-    yk = np.asarray(yk, float)
+    yk = np.asarray(yk, float).copy()
     zk = np.asarray(zk, float)
+    yk[yk <= 1e-9 * max(yk.max(initial=0.0), 1e-300)] = 0.0      # round-off of the interpolation
+    pos = np.nonzero((yk > 0) & (zk < draft))[0]
+    if pos.size:
+        # interpolated levels may touch the centreline between a bulb and the hull above it: keep a thin neck
+        inner = (np.arange(yk.size) > pos[0]) & (yk <= 0)
+        yk[inner] = 1e-4 * yk.max()
     if yk[0] > 0.0:
         py = np.concatenate([[0.0], yk])
         pz = np.concatenate([[zk[0]], zk])

@@ -206,6 +206,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
             "section_table_error": coef.table_error,
             "section_frequencies_solved": coef.n_solved,
             "lewis_clipped_stations": ", ".join(str(hull.labels[i]) for i in coef.clipped) or "none",
+            "section_unconverged_stations": ", ".join(str(hull.labels[i]) for i in coef.unconverged) or "none",
             "section_seconds": coef.seconds,
             "strip_seconds": t_num,
             "total_seconds": time.perf_counter() - t_start,

@@ -275,6 +275,7 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
                         y[mask] = 1e-4 * L if neck is None else float(neck)
         elif detached != "error":
             raise ValueError(f"read_offsets_csv: detached must be 'error', 'drop' or 'bridge', got {detached!r}")
+        st["y_used"], st["z_used"] = y, z
         secs.append(_station_section(y, z, T, file=file, label=lab, x=xi, lines=st["lines"]))
     # mixed units, the other way round: a station far smaller than both neighbours
     beams = np.array([s.half_breadth if s is not None else 0.0 for s in secs])
@@ -291,7 +292,7 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
         notes.append(f"contour parts detached from the hull (shaft boss, bulb) {what} at stations {', '.join(dropped)}")
     if from_ap:
         notes.append("x given from the AP, converted to midship axes (x - L/2)")
-    pts = [(np.asarray(st["y"]), np.asarray(st["z"])) for st in stations]
+    pts = [(np.asarray(st["y_used"]), np.asarray(st["z_used"])) for st in stations]
     grid = WaterlineOffsets.from_sections_points(xs, pts, T, name=name or file)
     hull = Hull(xs, secs, length=L, draft=T, mass=mass, rho=rho, g=g, name=name or os.path.splitext(file)[0],
                 source=str(path), notes=notes, offsets=grid, file=file, labels=[s["label"] for s in stations])
