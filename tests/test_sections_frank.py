@@ -242,8 +242,9 @@ def test_heave_excitation_long_wave_limit():
 
 
 def test_lewis_test_vector():
-    """Lewis form H0 = 1.6, sigma = 0.92 (THEORY §3.7 table, roll about O): within 0.5 %, or half a unit
-    in the table's last digit for the small roll damping values."""
+    """Lewis form H0 = 1.6, sigma = 0.92 (THEORY §3.7 table, roll about O): within 0.5 %, or one unit
+    of the table's last digit (1e-4) for the small roll damping values (the table reads 0.0137 at 1.0
+    where Ursell–Tasai, sections.multipole, gives 0.01376: it is not rounded to half a unit)."""
     sec = Section.lewis_form(3.2, 1.0, 0.92, n=81)
     yw, A = sec.half_breadth, sec.area
     x = np.array([0.25, 0.5, 1.0, 1.5])
@@ -259,7 +260,7 @@ def test_lewis_test_vector():
                     _sel(ds, "radiation_damping", "Sway", "Sway") / (RHO * A * omega),
                     _sel(ds, "added_mass", "Roll", "Roll") / (RHO * A * yw**2),
                     _sel(ds, "radiation_damping", "Roll", "Roll") / (RHO * A * yw**2 * omega)], axis=1)
-    tol = np.maximum(5e-3 * np.abs(ref), 5e-5 + 1e-6)
+    tol = np.maximum(5e-3 * np.abs(ref), 1e-4)
     print("\nLewis test vector, panels", ds.attrs["panels_coarse"], "/", ds.attrs["panels"],
           "deviation (%):\n", np.round((got / ref - 1) * 100, 3))
     assert np.all(np.abs(got - ref) <= tol)
@@ -425,3 +426,24 @@ def test_fuzz_random_sections(yz, lid):
     scale = RHO * sec.area * omega[:, None] * np.array([1.0, 1.0, sec.half_breadth**2])
     negative = (b < -1e-4 * scale).any(axis=1)
     assert np.all(~negative | (ds.flag.values & 1 == 1))
+
+
+def test_radiation_potentials_integrate_to_the_coefficients():
+    """The contour potentials (both halves) reproduce a - i b/omega = -rho sum phi n_j L (THEORY §0, §4.6)
+    of the same panelling, and have the symmetry of their mode (heave even, sway and roll odd)."""
+    sec = Section.lewis_form(3.2, 1.0, 0.92)
+    omega = np.sqrt(G * np.array([0.3, 1.2]) * 2 / sec.beam)
+    pot = frank.radiation_potentials(sec, omega, panels=24)
+    ds = sections.radiation(sec, omega, method="frank", panels=24, richardson=False)
+    n = {"Sway": pot.normal_y.values, "Heave": pot.normal_z.values, "Roll": pot.n4.values}
+    L = pot.length.values
+    for j in ("Sway", "Heave", "Roll"):
+        for k in ("Sway", "Heave", "Roll"):
+            Z = -RHO * (pot.potential.sel(radiating_dof=k).values * n[j] * L).sum(axis=1)
+            a = _sel(ds, "added_mass", j, k)
+            b = _sel(ds, "radiation_damping", j, k)
+            scale = RHO * sec.area * (sec.half_breadth if "Roll" in (j, k) else 1.0) ** (2 if j == k == "Roll" else 1)
+            assert np.allclose(Z.real, a, atol=1e-9 * scale) and np.allclose(-Z.imag * omega, b, atol=1e-9 * scale * omega.max())
+    phi = pot.potential.values
+    assert np.allclose(phi[:, 1, :], phi[:, 1, ::-1]) and np.allclose(phi[:, 0, :], -phi[:, 0, ::-1])
+    assert np.allclose(pot.y.values, -pot.y.values[::-1])
