@@ -171,3 +171,22 @@ def test_th1_regression_table():
         for got, col in ((we, 2), (h, 3), (p, 4), (q, 5), (m, 6)):
             np.testing.assert_allclose(got, rows[:, col], rtol=0.015)
         assert ds.attrs["max_load_closure"] < 1e-10
+
+
+def test_timman_newman_modified_not_ordinary():
+    """THEORY §5.8 / check 6: fore-aft symmetric hull with pointed ends, the speed parts of the heave-pitch
+    coupling impedances are equal and opposite for the modified set; the ordinary set lacks the
+    (V/omega_e^2) int N' terms and breaks it."""
+    hull = stripcore.hulls.wigley("I", n_stations=41)
+    model = fukuda.StripModel.from_hull(hull)
+    om = np.array([4.0, 6.0, 8.0])
+    coef = section_coefficients(hull.sections, om, "lewis")
+    a, b = coef.added_mass.T, coef.damping.T
+    out = {}
+    for th in ("ordinary", "modified"):
+        Z0 = fukuda.impedance(fukuda.coefficients(model, a, b, om, 0 * om, theory=th), om)
+        Z1 = fukuda.impedance(fukuda.coefficients(model, a, b, om, 0 * om + 1.5, theory=th), om)
+        d = Z1 - Z0
+        out[th] = np.abs(d[:, 0, 1] + d[:, 1, 0]) / np.abs(d[:, 0, 1])
+    assert out["modified"].max() < 1e-10
+    assert out["ordinary"].min() > 0.1
