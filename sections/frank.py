@@ -94,6 +94,14 @@ class FrankInputError(ValueError):
     """Invalid option of the Frank route (panel count, clustering, tolerance...)."""
 
 
+class FrankSolveError(ValueError):
+    """The panel system of a section could not be solved (singular matrix, non-finite result).
+
+    Raised instead of a LAPACK/numba traceback or a silent NaN; it points to a
+    degenerate panelling (try other ``panels`` or clustering) and names the section.
+    """
+
+
 # =============================================================================================
 # Panelling
 # =============================================================================================
@@ -836,8 +844,12 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
     FrankSolution
     """
     K = np.ascontiguousarray(np.atleast_1d(np.asarray(K, dtype=float)))
-    out = _solve_all(K, *_kernel_args(pm), bool(singular_values), bool(potentials))
-    Z_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
+    try:
+        out = _solve_all(K, *_kernel_args(pm), bool(singular_values), bool(potentials))
+        Z_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
+    except Exception as exc:            # LinAlgError or a numba-raised error: name the section instead
+        raise FrankSolveError(f"frank: panel system of {pm.section!r} ({pm.n_body} body + {pm.n_lid} "
+                              f"lid panels) could not be solved: {exc}") from exc
     return FrankSolution(pm, K, *out, Z_inf)
 
 
@@ -1038,8 +1050,8 @@ class _Run:
         bad = ~(np.isfinite(self.Z).all(axis=(1, 2)) & np.isfinite(self.A).all(axis=1))
         if bad.any():
             i = int(np.argmax(bad))
-            raise FloatingPointError(f"frank: non-finite result at omega = {omega[i]!r} rad/s "
-                                     f"(section {section!r}); please report this section")
+            raise FrankSolveError(f"frank: non-finite result at omega = {omega[i]!r} rad/s "
+                                  f"(section {section!r}); try other panels or clustering")
 
     def coefficients(self, rho):
         w = self.omega[:, None, None]
@@ -1151,6 +1163,9 @@ def frank_radiation(section, omega, *, rho, g, **options):
         Bad offsets (from :class:`Section`).
     FrankInputError
         Bad option values (a ``ValueError``).
+    FrankSolveError
+        Singular panel system or non-finite result (a ``ValueError``; not
+        seen in the fuzz tests, listed for completeness).
     """
     _check_options(options)
     sv = bool(options.pop("singular_values", False))
@@ -1303,7 +1318,8 @@ def radiation_potentials(section, omega, *, g=9.81, panels=None, **options):
 # =============================================================================================
 # Benchmark
 # =============================================================================================
-def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, section=None):
+def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, section=None,
+              default_route=True):
     """Time the per-frequency work of the Frank solver (for ``python -m sections.bench``).
 
     One panelling per case (frequency-independent parts excluded from the
@@ -1322,6 +1338,11 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
     n_frequencies, repeat : int
     section : Section, optional
         Default: a rectangle B = 20 m, T = 8 m with a 2 m bilge radius.
+    default_route : bool
+        Also time ``sections.radiation(section, omega, method="frank")`` with
+        its defaults (automatic panel count, Richardson pair, lid), whole call
+        divided by ``n_frequencies`` (row with ``panels`` = the fine count and
+        ``lid`` = "auto").
 
     Returns
     -------
@@ -1349,6 +1370,19 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
             rows.append({"panels": int(pm.n_body), "lid": bool(with_lid), "lid_panels": int(pm.n_lid),
                          "us_per_frequency": med, "us_per_frequency_min": float(np.min(times)) * 1e6,
                          "setup_ms": setup * 1e3, "frequencies_per_second": 1e6 / med})
+    if default_route:
+        g = 9.81
+        omega = np.sqrt(g * K)
+        frank_radiation(sec, omega[:2], rho=1025.0, g=g)
+        times = []
+        for _ in range(max(1, int(repeat) // 2)):
+            t0 = time.perf_counter()
+            ds = frank_radiation(sec, omega, rho=1025.0, g=g)
+            times.append((time.perf_counter() - t0) / K.size)
+        med = float(np.median(times)) * 1e6
+        rows.append({"panels": int(ds.attrs["panels"]), "lid": "auto", "lid_panels": int(ds.attrs["lid_panels"]),
+                     "us_per_frequency": med, "us_per_frequency_min": float(np.min(times)) * 1e6,
+                     "setup_ms": float("nan"), "frequencies_per_second": 1e6 / med})
     return rows
 
 
@@ -1364,5 +1398,5 @@ def print_benchmark(rows=None):
 
 __all__ = ["frank_radiation", "wave_excitation", "radiation_potentials", "panelling", "Panelling",
            "solve_panelling", "FrankSolution", "choose_panel_count", "irregular_wavenumbers",
-           "near_irregular_frequency", "benchmark", "print_benchmark", "FrankInputError",
+           "near_irregular_frequency", "benchmark", "print_benchmark", "FrankInputError", "FrankSolveError",
            "DEFAULT_TOLERANCE"]
