@@ -49,9 +49,11 @@ tolerance) is below ``tolerance`` (default 1e-3), clamped to [16, 96]
 (:func:`choose_panel_count`; the estimate is recorded in the attribute
 ``error_estimate``). ``panels=<int>`` fixes :math:`N`, ``richardson=False``
 returns the plain :math:`f_N` (one solve, about 1-2 % error at N = 24).
-Measured at the default on the semicircle: within 0.18 % of THEORY §3.7; on
-the Lewis test vector within 0.15 %; against the lead's Ursell–Tasai on
-random Lewis forms, see the tests and the issue report.
+Measured at the default: semicircle within 0.14 % of THEORY §3.7 (N = 30/60);
+Lewis test vector heave and sway within 0.11 %, roll within 0.25 % (N = 40/80);
+twenty random Lewis forms against :mod:`sections.multipole`: heave, sway
+added mass and sway damping within 0.13 %, roll and sway–roll within about
+0.5 %, the largest deviations on exponentially small damping values.
 
 **Speed.** Everything that does not depend on frequency (geometry, the
 Rankine logarithms, the logarithms of the Green-function arguments, the
@@ -822,7 +824,12 @@ class FrankSolution:
 
     @property
     def wave_amplitude_ratio(self):
-        """:math:`\\bar A_k=K|\\sum\\gamma\\int e^{iK\\bar p'}|` (THEORY §4.6), shape (n, 3)."""
+        """:math:`\\bar A_k=K|\\sum\\gamma\\int e^{iK\\bar p'}|` (THEORY §4.6), shape (n, 3).
+
+        The sum runs over the body *and the lid* panels of both halves (the lid
+        sources radiate too; §4.6 writes it for the body alone), with the
+        panel integrals in closed form.
+        """
         return self.K[:, None] * np.abs(self.farfield)
 
 
@@ -1153,9 +1160,14 @@ def frank_radiation(section, omega, *, rho, g, **options):
         ``added_mass_infinite_frequency`` (:math:`K\\to\\infty`,
         :math:`G=\\ln(r/r_1)`), diagnostics ``radiation_damping_far_field``
         (omega, radiating_dof) :math:`=\\rho g^2\\bar A^2/\\omega^3` (energy
-        check, §7.5) and ``flag`` (omega), and attributes ``panels``,
-        ``lid_panels``, ``irregular_frequency_removal``, ``tolerance``,
-        ``richardson``, ``error_estimate``.
+        check, §7.5) and ``flag`` (omega; bit 1 negative damping, bit 2
+        pressure and far-field damping differ by > 5 %, bit 4 within 2 % of an
+        estimated irregular frequency without the lid), and attributes
+        ``panels`` (body panels per half-section of the finer panelling,
+        :math:`2N`), ``panels_coarse`` (:math:`N`), ``lid_panels`` (of the
+        finer panelling), ``irregular_frequency_removal``, ``tolerance``,
+        ``richardson``, ``error_estimate`` (estimated normalised error for
+        ``panels="auto"``).
 
     Raises
     ------
