@@ -113,8 +113,16 @@ def cmd_stats(args):
     if args.spreading is not None:
         sp = short_crested(sp, s=args.spreading, kind=args.spreading_kind)
         hdim = "principal_direction"
+        cov = sp.spreading_coverage.values
+        if cov.min() < 0.99:
+            bad = ", ".join(f"{np.degrees(d):.0f}" for d, c in zip(sp.principal_direction.values, cov) if c < 0.99)
+            coverage_note = (f"  WARNING: the RAO headings cover only {100 * cov.min():.0f} % of the spreading for "
+                             f"principal directions {bad} deg; the rest is represented by the nearest heading")
+        else:
+            coverage_note = None
     else:
         hdim = "wave_direction"
+        coverage_note = None
     st = short_term_statistics(sp, duration=args.duration * 3600.0)
     slam = None
     if args.station is not None:
@@ -132,6 +140,8 @@ def cmd_stats(args):
         cap = sp.attrs.get("wave_variance_captured", np.nan)
         print(f"  wave variance on the RAO frequencies: {100 * cap:.1f} % of Hs^2/16"
               + ("  (WARNING: the RAO frequency range misses part of the sea)" if cap < 0.95 else ""))
+        if coverage_note:
+            print(coverage_note)
         names = [n[: -len("_significant_amplitude")] for n in st.data_vars if n.endswith("_significant_amplitude")]
         print(f"  {'response':<26}{'U m/s':>7}{'dir deg':>8}{'x m':>8}{'sig.ampl':>11}{'Tz s':>8}"
               f"{'MPLV':>11}{'exp.max':>11}  units")
@@ -226,6 +236,10 @@ def cmd_longterm(args):
         cap = res.attrs.get("wave_variance_captured_weighted", np.nan)
         print(f"  wave variance on the RAO frequencies, probability-weighted over the cells: {100 * cap:.1f} %"
               + ("  (WARNING: extend the RAO frequency range)" if cap < 0.95 else ""))
+        cov = res.attrs.get("spreading_coverage_min", 1.0)
+        if cov < 0.99:
+            print(f"  WARNING: the RAO headings cover only {100 * cov:.0f} % of the spreading for some principal "
+                  "directions; the rest is represented by the nearest heading")
         print(f"  {'response':<26}{'x m':>8}{'N cycles':>11}{'MPLV':>11}{'Q=1e-8':>11}{'Weib h':>8}{'Weib q':>11}"
               f"{'Gumbel u':>11}{'beta':>11}  units")
         names = [n[: -len("_most_probable_largest")] for n in res.data_vars if n.endswith("_most_probable_largest")]

@@ -559,9 +559,12 @@ def short_term_moments(ds, scatter: ScatterDiagram, variables=None, *, spectrum=
     U = np.asarray(ds.forward_speed, float)
     mu = np.asarray(ds.wave_direction, float)
     we = np.abs(w[None, None, :] - w[None, None, :] ** 2 / g * U[:, None, None] * np.cos(mu)[None, :, None])
+    coverage = 1.0
     if spreading is not None:
         sym = bool(np.all((mu >= -1e-12) & (mu <= np.pi + 1e-12)))
-        Wsp = np.stack([spreading_weights(mu, m, spreading, spreading_kind, symmetric=sym)[0] for m in mu])
+        sw = [spreading_weights(mu, m, spreading, spreading_kind, symmetric=sym) for m in mu]
+        Wsp = np.stack([w_ for w_, _ in sw])
+        coverage = min(c for _, c in sw)
     out = xr.Dataset()
     for n in names:
         v = ds[n].transpose("forward_speed", "wave_direction", "omega", ...)
@@ -585,7 +588,8 @@ def short_term_moments(ds, scatter: ScatterDiagram, variables=None, *, spectrum=
     out.attrs = {"spectrum": spectrum, "gamma": float(gamma) if spectrum == "jonswap" else np.nan,
                  "spreading": np.nan if spreading is None else float(spreading), "g": g,
                  "responses": ", ".join(names),
-                 "wave_variance_captured_weighted": float(np.sum(p * captured))}
+                 "wave_variance_captured_weighted": float(np.sum(p * captured)),
+                 "spreading_coverage_min": float(coverage)}
     return out
 
 
@@ -593,8 +597,8 @@ PROBABILITY_LEVELS = 10.0 ** -np.arange(1, 11)
 
 
 def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = None, *, years=25.0,
-              variables=None, spectrum="pm", gamma=3.3, spreading=None, probability_levels=PROBABILITY_LEVELS,
-              moments=None):
+              n_cycles=None, variables=None, spectrum="pm", gamma=3.3, spreading=None,
+              probability_levels=PROBABILITY_LEVELS, moments=None):
     """Long-term extremes of every response over a scatter diagram and an operational profile.
 
     Parameters
@@ -606,6 +610,9 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
         Default :meth:`OperationalProfile.uniform` over all RAO speeds and headings.
     years : float, default 25
         Exposure [years] (return period) for the most probable largest value.
+    n_cycles : float, optional
+        Number of response cycles instead of ``years`` (e.g. 1e8 for the classical
+        probability level 1e-8).
     spectrum, gamma, spreading
         As :func:`short_term_moments`.
     probability_levels : array_like
@@ -656,7 +663,7 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
             if not np.any((pk > 0) & (a0 > 0) & (nu > 0)):
                 continue
             nub = mean_upcrossing_rate(nu, pk)
-            N = cycles_in(years, nub)
+            N = cycles_in(years, nub) if n_cycles is None else float(n_cycles)
             lev[idx] = longterm_level(levels, a0, nu, pk)
             mplv = float(longterm_level(1.0 / N, a0, nu, pk))
             pts = np.geomspace(1e-9, 1e-2, 15)
@@ -676,7 +683,10 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
                                ("N", "n_cycles", "1")):
             out[f"{n}_{suffix}"] = xr.DataArray(res[key], dims=tuple(other), coords=coords_other,
                                                 attrs={"units": u})
-    out.attrs = dict(mom.attrs, years=float(years), scatter=scatter.name,
+    if n_cycles is not None and not float(n_cycles) > 1:
+        raise SpectralInputError(f"n_cycles must be > 1, got {n_cycles!r}", "cycles")
+    out.attrs = dict(mom.attrs, years=float(years) if n_cycles is None else np.nan,
+                     n_cycles=np.nan if n_cycles is None else float(n_cycles), scatter=scatter.name,
                      long_name="long-term response statistics (short terms weighted by up-crossing rates)")
     return out
 

@@ -98,7 +98,8 @@ def encounter_remap_matrix(omega, alpha, edges):
     omega : array_like, shape (n,)
         Wave frequencies [rad/s], strictly increasing, > 0.
     alpha : float
-        :math:`U\\cos\\mu/g` [s²/m · m/s = s/rad ... i.e. s]; 0 for no speed or beam seas.
+        :math:`U\\cos\\mu/g` [s] (deep water); 0 for no speed or beam seas, < 0 in head and
+        bow seas, > 0 in quartering and following seas.
     edges : array_like, shape (nb + 1,)
         Encounter-frequency bin edges [rad/s], increasing, >= 0.
 

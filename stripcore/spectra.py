@@ -495,30 +495,57 @@ def _cell_integrals(lo, hi, principal, s, kind):
     return out
 
 
+def _cells_with_holes(ts, lo_lim, hi_lim, periodic):
+    """Cell edges of sorted directions ``ts``: midpoints between neighbours, but a cell reaches at most
+    half the median spacing beyond its direction where the neighbour is farther than twice the median
+    spacing (a *hole*) or at the ends of a non-periodic range."""
+    if ts.size == 1:
+        h = np.pi / 2 if not periodic else np.pi
+        return np.array([max(ts[0] - h, lo_lim)]), np.array([min(ts[0] + h, hi_lim)])
+    gaps = np.diff(np.concatenate([ts, [ts[0] + 2 * np.pi]])) if periodic else np.diff(ts)
+    half = 0.5 * np.median(gaps)
+    lo = np.empty_like(ts)
+    hi = np.empty_like(ts)
+    for i in range(ts.size):
+        if periodic:
+            gl = gaps[i - 1]
+            gr = gaps[i]
+        else:
+            gl = ts[i] - ts[i - 1] if i > 0 else np.inf
+            gr = ts[i + 1] - ts[i] if i < ts.size - 1 else np.inf
+        lo[i] = ts[i] - (gl / 2 if gl <= 4 * half + 1e-12 else half)
+        hi[i] = ts[i] + (gr / 2 if gr <= 4 * half + 1e-12 else half)
+    if not periodic:
+        lo = np.maximum(lo, lo_lim)
+        hi = np.minimum(hi, hi_lim)
+    return lo, hi
+
+
 def spreading_weights(directions, principal, s=1.0, kind="cosine", *, symmetric=False):
     """Discrete spreading weights on a set of directions, summing to one [-].
 
-    Each direction :math:`\\theta_j` owns the cell between the midpoints to its
-    neighbours on the circle; its weight is the exact integral of the density
-    over that cell (Gauss–Legendre, split where D is not smooth):
-    :math:`w_j=\\int_{cell_j}D(\\theta)\\,d\\theta`, then divided by :math:`\\sum w_j`
-    so that the weights sum to one (the raw sum, the *coverage*, is 1 when the
-    directions cover the support of D; it is returned too).
+    Each direction :math:`\theta_j` owns the cell between the midpoints to its
+    neighbours; its weight is the integral of the density over that cell,
+    :math:`w_j=\int_{cell_j}D(\theta)\,d\theta` (48-point Gauss–Legendre, split
+    where D is not smooth, so exact to round-off for these smooth pieces).
+    Where the directions leave a *hole* (a gap wider than twice the median
+    spacing, or the range beyond the first/last heading), the cells next to it
+    reach only half the median spacing into it. The part of the spreading that
+    falls in no cell is reported as ``1 - coverage`` and lumped into the nearest
+    direction, and the weights are divided by their sum so they add up to one.
 
-    With ``symmetric=True`` the directions are taken as headings in
-    :math:`[0,\\pi]` of a port–starboard symmetric response (all vertical-plane
-    responses of the RAO Dataset): :math:`\\theta` and :math:`2\\pi-\\theta` are the same
-    heading, so the cells live on :math:`[0,\\pi]` and each collects the spreading
-    of both mirror images: :math:`w_j=\\int_{cell_j}[D(\\theta)+D(-\\theta)]\\,d\\theta`.
-    A cell at either end of the given headings extends to 0 or :math:`\\pi`
-    (nearest-heading rule).
+    With ``symmetric=True`` the directions are taken as headings in :math:`[0,\pi]`
+    of a port–starboard symmetric response (all vertical-plane responses of the RAO
+    Dataset): :math:`\theta` and :math:`2\pi-\theta` are the same heading, so the cells live
+    on :math:`[0,\pi]` and each collects the spreading of both mirror images,
+    :math:`w_j=\int_{cell_j}[D(\theta)+D(-\theta)]\,d\theta`.
 
     Parameters
     ----------
     directions : array_like
         Directions [rad], distinct (any order).
     principal : float
-        Principal direction [rad].
+        Principal (mean) direction [rad].
     s : float
         Spreading exponent (see :func:`cosine_spreading`, :func:`cos2s_spreading`).
     kind : {"cosine", "cos2s"}
@@ -528,48 +555,72 @@ def spreading_weights(directions, principal, s=1.0, kind="cosine", *, symmetric=
     Returns
     -------
     weights : numpy.ndarray
-        Same order as ``directions``, sum exactly 1 (to round-off).
+        Same order as ``directions``, summing to one (to round-off).
     coverage : float
-        Raw sum of the cell integrals before normalisation (1 = the spread is
-        fully represented; less means part of it fell outside the headings and was lumped
-        into the end cells ... or lost when ``symmetric`` is False and the directions do not go round).
+        The share of the spreading that fell inside the cells (1 when the directions
+        cover its support; e.g. 0.5 for cos² around beam seas with headings 90–180°
+        only, where the waves from 0–90° are then represented by the 90° RAO).
+
+    References
+    ----------
+    ITTC (1978) Seakeeping Committee (discrete cos² spreading); Journée & Massie (2001) §5.5.6.
     """
     th = np.asarray(directions, float).ravel()
     if th.size == 0 or not np.all(np.isfinite(th)):
         raise SpectralInputError("directions must be a non-empty array of finite angles [rad]", "directions")
-    order = np.argsort(th)
-    ts = th[order]
+    principal = float(principal)
     if symmetric:
-        if ts[0] < -1e-12 or ts[-1] > np.pi + 1e-12:
+        if th.min() < -1e-12 or th.max() > np.pi + 1e-12:
             raise SpectralInputError("symmetric spreading needs headings in [0, pi] rad", "directions")
+        order = np.argsort(th)
+        ts = th[order]
         if np.any(np.diff(ts) <= 0):
             raise SpectralInputError("directions must be distinct", "directions")
-        edges = np.concatenate([[0.0], 0.5 * (ts[1:] + ts[:-1]), [np.pi]])
-        w = _cell_integrals(edges[:-1], edges[1:], principal, s, kind) + \
-            _cell_integrals(-edges[1:], -edges[:-1], principal, s, kind)
+        lo, hi = _cells_with_holes(ts, 0.0, np.pi, periodic=False)
+        integ = lambda a, b: _cell_integrals(a, b, principal, s, kind) + _cell_integrals(-b, -a, principal, s, kind)
+        ref = lambda x: np.minimum(np.abs(x), 2 * np.pi - np.abs(x))            # folded angle in [0, pi]
+        span = (0.0, np.pi)
     else:
-        ts_w = np.sort(_wrap(ts))
-        ts_w_order = np.argsort(_wrap(ts))
-        if ts.size > 1 and np.any(np.diff(ts_w) <= 1e-15):
+        order = np.argsort(_wrap(th))
+        ts = _wrap(th)[order]
+        if ts.size > 1 and np.any(np.diff(ts) <= 1e-15):
             raise SpectralInputError("directions must be distinct modulo 2 pi", "directions")
-        if ts.size == 1:
-            w = np.array([1.0])
-            cov = 1.0
-            return w, cov
-        ext = np.concatenate([[ts_w[-1] - 2 * np.pi], ts_w, [ts_w[0] + 2 * np.pi]])
-        lo = 0.5 * (ext[:-2] + ext[1:-1])
-        hi = 0.5 * (ext[1:-1] + ext[2:])
-        wv = _cell_integrals(lo, hi, principal, s, kind)
-        w = np.empty_like(wv)
-        w[ts_w_order] = wv
-        cov = float(w.sum())
-        return w / cov, cov
-    wout = np.empty_like(w)
-    wout[order] = w
-    cov = float(wout.sum())
-    if cov <= 0:
+        lo, hi = _cells_with_holes(ts, -np.inf, np.inf, periodic=True)
+        integ = lambda a, b: _cell_integrals(a, b, principal, s, kind)
+        ref = _wrap
+        span = (ts[0] - np.pi, ts[0] + np.pi)
+    w = integ(lo, hi)
+    cov = float(w.sum())
+    # lump what fell outside the cells into the nearest direction (fine sampling of the remainder)
+    if cov < 1 - 1e-12:
+        x = np.linspace(*span, 7201)
+        xm = 0.5 * (x[1:] + x[:-1])
+        if symmetric:
+            xm = np.concatenate([xm, -xm])
+            dx = np.full(xm.size, x[1] - x[0])
+        else:
+            dx = np.full(xm.size, x[1] - x[0])
+        f = ref(xm)
+        inside = np.zeros(xm.size, bool)
+        for a, b in zip(lo, hi):
+            if symmetric:
+                inside |= (f >= a) & (f <= b)
+            else:
+                inside |= (_wrap(xm - a) >= 0) & (_wrap(xm - a) <= (b - a))
+        rest = ~inside
+        if rest.any():
+            dist = np.abs(_wrap(f[rest][:, None] - ts[None, :]))
+            near = np.argmin(dist, axis=1)
+            mass = spreading_density(xm[rest], principal, s, kind) * dx[rest]
+            extra = np.bincount(near, weights=mass, minlength=ts.size)
+            if extra.sum() > 0:
+                extra *= (1.0 - cov) / extra.sum()
+            w = w + extra
+    if w.sum() <= 0:
         raise SpectralInputError("the spreading function has no weight on the given directions", "directions")
-    return wout / cov, cov
+    out = np.empty_like(w)
+    out[order] = w / w.sum()
+    return out, min(cov, 1.0)
 
 
 def directional_spreading(directions, principal, s=1.0, kind="cosine", *, symmetric=False) -> xr.DataArray:

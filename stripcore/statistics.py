@@ -126,7 +126,15 @@ def crest_period(m2, m4):
 
 def peak_period(frequency, density):
     """Peak period :math:`T_p=2\\pi/\\omega_{peak}` [s], the peak refined by a parabola through the
-    three highest samples (last axis of ``density``)."""
+    three highest samples (last axis of ``density``); NaN for an all-zero spectrum.
+
+    Parameters
+    ----------
+    frequency : array_like, shape (n,)
+        Frequencies [rad/s].
+    density : array_like, shape (..., n)
+        Spectral density [unit² s/rad].
+    """
     f = np.asarray(frequency, float)
     S = np.asarray(density, float)
     i = np.argmax(S, axis=-1)
@@ -140,7 +148,7 @@ def peak_period(frequency, density):
         B = (x2 ** 2 * (y0 - y1) + x1 ** 2 * (y2 - y0) + x0 ** 2 * (y1 - y2)) / den
         fp = np.where(A < 0, -B / (2 * A), x1)
     fp = np.clip(fp, x0, x2)
-    return 2 * np.pi / fp
+    return np.where(np.max(S, axis=-1) > 0, 2 * np.pi / fp, np.nan)
 
 
 def upcrossing_rate(level, m0, m2):

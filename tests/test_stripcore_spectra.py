@@ -151,6 +151,22 @@ def test_symmetric_weights_fold_the_mirror_headings():
         assert abs(cov - 1) < 1e-12
 
 
+def test_spreading_coverage_of_a_partial_heading_set():
+    """Source of truth: closed-form integral of (2/pi) cos^2 (ITTC 1978): with headings 90..180 deg
+    (15 deg apart) and beam seas as principal direction, the cells cover [82.5, 180] deg, i.e.
+    0.5 + (phi + sin phi cos phi)/pi with phi = 7.5 deg; the rest is lumped into the 90 deg heading."""
+    h = np.radians(np.arange(90, 181, 15.0))
+    w, cov = spectra.spreading_weights(h, np.pi / 2, 1.0, symmetric=True)
+    phi = np.radians(7.5)
+    assert cov == pytest.approx(0.5 + (phi + np.sin(phi) * np.cos(phi)) / np.pi, rel=1e-12)
+    assert w.sum() == pytest.approx(1.0, rel=1e-14)
+    # the 90 deg cell [82.5, 97.5] holds 2 (phi + sin phi cos phi)/pi, plus all of the lumped 1 - coverage
+    assert w[0] == pytest.approx(2 * (phi + np.sin(phi) * np.cos(phi)) / np.pi + (1 - cov), rel=1e-9)
+    w2, cov2 = spectra.spreading_weights(np.radians([90, 120, 150, 180]), np.pi, 1.0)
+    assert cov2 == pytest.approx(0.5 + (np.radians(15) + np.sin(np.radians(15)) * np.cos(np.radians(15))) / np.pi,
+                                 rel=1e-12)
+
+
 def test_wave_spectrum_dataarray_has_units_and_periods():
     """Source of truth: issue 6 ("return xarray objects with units") and the exact PM ratios."""
     da = spectra.wave_spectrum(np.linspace(0.1, 3, 50), "pm", 3.0, tz=8.5)
