@@ -174,7 +174,6 @@ class Panelling:
         self.side = side
         self.splits = splits
         self.RP, self.RD = _rankine(pf, self.normals, all_nodes, self.pa_idx, self.pb_idx, nb, nl)
-        self.n_over_2pi = None
 
     # ------------------------------------------------------------------ convenience
     @property
