@@ -17,7 +17,7 @@ Example (every key optional except a hull)::
     [mass]
     pitch_gyradius_over_length = 0.25   # or pitch_gyradius = 30.48 (m)
     # kg = 6.0                     # m above the baseline (default KB)
-    # lcg = 0.5                    # m, same origin as the offsets' x (checked against LCB)
+    # lcg = 0.5                    # m, same origin as the offsets' x (AP or midship; checked against LCB)
     # weight_file = "weights.csv"  # columns x, mass_per_length [kg/m]
 
     [run]
@@ -236,7 +236,8 @@ def _build_hull(h, m, mass, base, file):
         hull = read_hull(p, **opts)
     if L_for_ratio is not None:
         mass["pitch_gyradius"] = L_for_ratio * hull.length
-    if h.get("x_origin", "midship").lower() == "ap":
+    from_ap = any("from the AP" in n for n in hull.notes)
+    if from_ap and "embedded" not in h:        # mass positions share the offsets' origin
         if "lcg" in mass:
             mass["lcg"] -= 0.5 * hull.length
         if "mass_x" in mass:
