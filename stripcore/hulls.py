@@ -233,4 +233,22 @@ def kcs(*, n_stations=None, scale=1.0, rho=1025.0, g=9.81, **mass) -> Hull:
     return hull
 
 
-__all__ = ["series60", "wigley", "wigley_offsets", "kcs", "SERIES60_PARENTS", "SERIES60_LENGTH"]
+def th1(n_stations=81, *, points=201, rho=1025.0, g=9.81) -> Hull:
+    """Test hull TH-1 of THEORY.md Appendix B (a regression hull, not a ship).
+
+    L = 100 m on x in [-50, 50] m, :math:`B(x)=16\,(1-(2x/L)^2)` m, T = 6 m, Lewis
+    sections with :math:`\sigma=0.85` (``points`` offsets each), equally spaced
+    stations (81 in the reference), mass :math:`m_s=\rho A` (so
+    :math:`k_{yy}=L/\sqrt{20}`), KG = KB. Use with ``section_method="lewis"``,
+    ``theory="ordinary"``.
+    """
+    L, T = 100.0, 6.0
+    x = np.linspace(-0.5 * L, 0.5 * L, int(n_stations))
+    B = 16.0 * (1.0 - (2.0 * x / L) ** 2)
+    secs = [Section.lewis_form(b, T, 0.85, n=int(points)) if b > 1e-12 else None for b in B]
+    hull = Hull(x, secs, length=L, draft=T, rho=rho, g=g, name="TH-1", source="THEORY.md Appendix B",
+                notes=("THEORY Appendix B test hull: Lewis sigma 0.85, m_s = rho A, KG = KB",))
+    return hull.with_mass(mass_per_length=rho * np.asarray(hull.area))
+
+
+__all__ = ["series60", "wigley", "wigley_offsets", "kcs", "th1", "SERIES60_PARENTS", "SERIES60_LENGTH"]

@@ -157,6 +157,8 @@ def th1_hull():
 def test_th1_regression_table():
     """THEORY Appendix B: TH-1 (ordinary theory, head seas, Lewis + Ursell-Tasai) within 1.5 %."""
     hull = th1_hull()
+    emb = stripcore.hulls.th1()
+    assert emb.volume == pytest.approx(hull.volume, rel=1e-14) and np.array_equal(emb.x, hull.x)
     assert abs(hull.mass.pitch_gyradius / hull.length - 1 / np.sqrt(20)) < 1e-3
     L, Bm = 100.0, 16.0
     for V in (0.0, 6.26):
