@@ -234,7 +234,7 @@ def kcs(*, n_stations=None, scale=1.0, rho=1025.0, g=9.81, **mass) -> Hull:
 
 
 def th1(n_stations=81, *, points=201, rho=1025.0, g=9.81) -> Hull:
-    """Test hull TH-1 of THEORY.md Appendix B (a regression hull, not a ship).
+    r"""Test hull TH-1 of THEORY.md Appendix B (a regression hull, not a ship).
 
     L = 100 m on x in [-50, 50] m, :math:`B(x)=16\,(1-(2x/L)^2)` m, T = 6 m, Lewis
     sections with :math:`\sigma=0.85` (``points`` offsets each), equally spaced
