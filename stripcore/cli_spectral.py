@@ -65,7 +65,12 @@ def _fmt(v):
 
 
 def add_stats_parser(subparsers):
-    """Add the ``stats`` sub-command to an :mod:`argparse` sub-parsers object; returns the parser."""
+    """Add the ``stats`` sub-command to an :mod:`argparse` sub-parsers object; returns the parser.
+
+    References
+    ----------
+    Issue 6 item 7; DESIGN.md (degrees only at the edges). Options in SI units: --hs [m], --tp/--tz/--t1/--te [s], --duration [h], --station/--draft/--freeboard [m].
+    """
     p = subparsers.add_parser("stats", help="short-term statistics of every response in a sea state",
                               description="Response spectra (wave and encounter frequency), significant values "
                               "and most probable maxima of every response of an RAO netCDF file in a sea state.",
@@ -97,7 +102,12 @@ def add_stats_parser(subparsers):
 
 
 def cmd_stats(args):
-    """Run ``stripcore stats`` (see :func:`add_stats_parser`); returns the exit status."""
+    """Run ``stripcore stats`` (see :func:`add_stats_parser`); returns the exit status.
+
+    References
+    ----------
+    Issue 6 item 7. Inputs as in add_stats_parser (SI units, headings printed in [deg]).
+    """
     import xarray as xr
 
     from . import io
@@ -185,7 +195,12 @@ def cmd_stats(args):
 
 
 def add_longterm_parser(subparsers):
-    """Add the ``longterm`` sub-command to an :mod:`argparse` sub-parsers object; returns the parser."""
+    """Add the ``longterm`` sub-command to an :mod:`argparse` sub-parsers object; returns the parser.
+
+    References
+    ----------
+    Issue 6 item 7; IACS Rec. No. 34 (2001). --years [a].
+    """
     p = subparsers.add_parser("longterm", help="long-term extremes over a scatter diagram",
                               description="Long-term exceedance, return levels, Weibull fit and Gumbel lifetime "
                               "maximum of every response of an RAO netCDF file over a scatter diagram.",
@@ -219,7 +234,12 @@ def _scatter(spec, total):
 
 
 def cmd_longterm(args):
-    """Run ``stripcore longterm`` (see :func:`add_longterm_parser`); returns the exit status."""
+    """Run ``stripcore longterm`` (see :func:`add_longterm_parser`); returns the exit status.
+
+    References
+    ----------
+    Issue 6 item 7. Inputs as in add_longterm_parser ([a], [m], [s]).
+    """
     from . import io
     from .longterm import long_term
 
@@ -266,7 +286,12 @@ def cmd_longterm(args):
 
 
 def build_parser():
-    """A stand-alone parser with the two sub-commands (``python -m stripcore.cli_spectral``)."""
+    """A stand-alone parser with the two sub-commands (``python -m stripcore.cli_spectral``).
+
+    References
+    ----------
+    Issue 6 item 7 (units of the options: see add_stats_parser [m, s, h]).
+    """
     p = argparse.ArgumentParser(prog="stripcore", description="Spectral analysis of stripcore RAOs.")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     add_stats_parser(sub)
@@ -275,7 +300,12 @@ def build_parser():
 
 
 def main(argv=None):
-    """Entry point for ``python -m stripcore.cli_spectral``; errors print one line (exit 2)."""
+    """Entry point for ``python -m stripcore.cli_spectral``; errors print one line (exit 2).
+
+    References
+    ----------
+    DESIGN.md "Bad input" (one-line errors). Units: see add_stats_parser [m, s, h].
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
@@ -286,6 +316,9 @@ def main(argv=None):
     except (ValueError, FileNotFoundError, ImportError) as e:
         print(f"stripcore: error: {e}", file=sys.stderr)
         return 2
+
+
+__all__ = ["add_stats_parser", "add_longterm_parser", "cmd_stats", "cmd_longterm", "build_parser", "main"]
 
 
 if __name__ == "__main__":

@@ -79,6 +79,10 @@ class ScatterDiagram:
     ------
     SpectralInputError
         Bad shapes, negative or non-finite cells, non-monotonic bins, sum not one.
+
+    References
+    ----------
+    IACS Rec. No. 34 (2001) Standard Wave Data; Ochi (1978).
     """
 
     hs: np.ndarray
@@ -118,7 +122,12 @@ class ScatterDiagram:
 
     @classmethod
     def from_counts(cls, hs, tz, counts, total=None, **kw):
-        """From occurrence counts [-] per ``total`` sea states (default the sum of the counts)."""
+        """From occurrence counts [-] per ``total`` sea states (default the sum of the counts).
+
+        References
+        ----------
+        IACS Rec. No. 34 (2001): cells are occurrences per 100 000 sea states. Hs [m], Tz [s].
+        """
         C = np.asarray(counts, float)
         t = float(C.sum()) if total is None else float(total)
         if not t > 0:
@@ -126,18 +135,33 @@ class ScatterDiagram:
         return cls(hs, tz, C / t, **kw)
 
     def to_xarray(self) -> xr.DataArray:
-        """The probabilities as a DataArray (hs, tz) [1], coordinates in m and s."""
+        """The probabilities as a DataArray (hs, tz) [1], coordinates in m and s.
+
+        References
+        ----------
+        IACS Rec. No. 34 (2001).
+        """
         return xr.DataArray(self.probability, dims=("hs", "tz"),
                             coords={"hs": ("hs", self.hs, {"units": "m"}), "tz": ("tz", self.tz, {"units": "s"})},
                             name="probability", attrs={"units": "1", "long_name": f"scatter diagram {self.name}",
                                                        "source": self.source})
 
     def marginal_hs(self):
-        """Marginal probabilities of Hs [-] (row sums)."""
+        """Marginal probabilities of Hs [-] (row sums).
+
+        References
+        ----------
+        IACS Rec. No. 34 (2001) (SUM column).
+        """
         return self.probability.sum(axis=1)
 
     def cells(self):
-        """Non-empty cells: arrays (hs [m], tz [s], probability, hs index)."""
+        """Non-empty cells: arrays (hs [m], tz [s], probability, hs index).
+
+        References
+        ----------
+        IACS Rec. No. 34 (2001).
+        """
         i, j = np.nonzero(self.probability > 0)
         return self.hs[i], self.tz[j], self.probability[i, j], i
 
@@ -189,6 +213,10 @@ def read_scatter(path, total="auto", *, name=None, tolerance=SCATTER_SUM_TOLERAN
     ------
     SpectralInputError
         Format errors (naming the row) or a sum that is neither 1 nor the total.
+
+    References
+    ----------
+    IACS Rec. No. 34 (2001). Hs [m], Tz [s], cells [-].
     """
     path = os.fspath(path)
     with open(path, newline="", encoding="utf-8") as fh:
@@ -232,6 +260,10 @@ def iacs_rec34() -> ScatterDiagram:
     provenance and checks in ``SOURCE.md`` next to it (two independent
     transcriptions, sums close to exactly 100 000). Use with the two-parameter PM
     spectrum (Tz) and cos² spreading, as the Recommendation prescribes.
+
+    References
+    ----------
+    IACS Rec. No. 34 (2001) Standard Wave Data (BMT Global Wave Statistics areas 8, 9, 15, 16). Hs [m], Tz [s].
     """
     return _package_table("iacs_rec34_north_atlantic_hs_tz.csv", "IACS Rec. 34 North Atlantic")
 
@@ -240,12 +272,21 @@ def dnv_worldwide() -> ScatterDiagram:
     """DNV "World-wide" scatter diagram as transcribed in BV Snoopy (Hs 1–14 m × Tz 3.5–17.5 s).
 
     Trust medium (one transcription; Hs labels are possibly bin upper limits), see SOURCE.md.
+
+    References
+    ----------
+    DNV-RP-C205 App. C (identification not confirmed, SOURCE.md). Hs [m], Tz [s].
     """
     return _package_table("dnv_worldwide_hs_tz_snoopy.csv", "DNV world-wide (Snoopy)")
 
 
 def write_scatter(scatter: ScatterDiagram, path, scale=100000.0):
-    """Write a scatter diagram as CSV (module format), cells = probability × ``scale`` (atomic write)."""
+    """Write a scatter diagram as CSV (module format), cells = probability × ``scale`` (atomic write).
+
+    References
+    ----------
+    IACS Rec. No. 34 (2001) (layout). Hs [m], Tz [s], cells = probability x scale [-].
+    """
     import tempfile
     path = os.fspath(path)
     lines = ["Hs_m\\Tz_s," + ",".join(f"{t:g}" for t in scatter.tz)]
@@ -285,6 +326,10 @@ class OperationalProfile:
     Notes
     -----
     IACS Rec. 34 assumes all headings equally likely; :meth:`uniform` builds that.
+
+    References
+    ----------
+    IACS Rec. No. 34 (2001) (equal heading probabilities); Guedes Soares & Moan (1991).
     """
 
     forward_speed: np.ndarray
@@ -323,12 +368,22 @@ class OperationalProfile:
 
     @classmethod
     def uniform(cls, forward_speed, wave_direction):
-        """Equal weights over the given speeds and headings."""
+        """Equal weights over the given speeds and headings.
+
+        References
+        ----------
+        IACS Rec. No. 34 (2001). Speeds [m/s], headings [rad].
+        """
         ns, nd = np.atleast_1d(forward_speed).size, np.atleast_1d(wave_direction).size
         return cls(forward_speed, wave_direction, np.full((ns, nd), 1.0 / (ns * nd)))
 
     def weights_for(self, hs):
-        """Weight table (ns, nd) for a sea state of significant height ``hs`` [m]."""
+        """Weight table (ns, nd) for a sea state of significant height ``hs`` [m].
+
+        References
+        ----------
+        Guedes Soares & Moan (1991) (Hs-dependent operation).
+        """
         if callable(self.weights):
             t = np.asarray(self.weights(float(hs)), float)
             if t.shape != (self.forward_speed.size, self.wave_direction.size):
@@ -355,6 +410,10 @@ def longterm_exceedance(levels, m0, nu0, weights):
     Returns
     -------
     numpy.ndarray, shape of ``levels``
+
+    References
+    ----------
+    Fukuda (1967); Ochi (1978).
     """
     m0, nu0, w = (np.asarray(v, float).ravel() for v in (m0, nu0, weights))
     keep = (w > 0) & (m0 > 0) & (nu0 > 0)
@@ -367,12 +426,22 @@ def longterm_exceedance(levels, m0, nu0, weights):
 
 
 def mean_upcrossing_rate(nu0, weights):
-    """Long-term mean zero-up-crossing rate :math:`\\bar\\nu=\\sum_kp_k\\nu_{0k}` [1/s]."""
+    """Long-term mean zero-up-crossing rate :math:`\\bar\\nu=\\sum_kp_k\\nu_{0k}` [1/s].
+
+    References
+    ----------
+    Fukuda (1967); Rice (1944/45).
+    """
     return float(np.sum(np.asarray(weights, float) * np.asarray(nu0, float)))
 
 
 def cycles_in(years, mean_rate):
-    """Number of response cycles in ``years`` [a] at the mean up-crossing rate [1/s] (Julian years)."""
+    """Number of response cycles in ``years`` [a] at the mean up-crossing rate [1/s] (Julian years).
+
+    References
+    ----------
+    Fukuda (1967); IACS Rec. No. 34 (2001) (20-25 years).
+    """
     y = float(years)
     if not y > 0:
         raise SpectralInputError(f"years must be > 0, got {years!r}", "years")
@@ -384,6 +453,10 @@ def longterm_level(probability, m0, nu0, weights):
     :func:`longterm_exceedance`, Brent's method on :math:`\\ln Q`, relative tolerance 1e-13).
 
     With ``probability = 1/N`` this is the most probable largest value in N cycles.
+
+    References
+    ----------
+    Fukuda (1967); Ochi (1978).
     """
     m0, nu0, w = (np.asarray(v, float).ravel() for v in (m0, nu0, weights))
     p = np.atleast_1d(np.asarray(probability, float))
@@ -424,6 +497,10 @@ def weibull_fit(samples, *, location=0.0):
     References
     ----------
     Johnson, Kotz & Balakrishnan (1994) Continuous Univariate Distributions 1, §21.6.
+
+    References
+    ----------
+    Johnson, Kotz & Balakrishnan (1994) §21.6. Samples, location and scale in the unit of the response [unit]; shape [-].
     """
     y = np.asarray(samples, float).ravel() - float(location)
     if y.size < 3 or np.any(~np.isfinite(y)) or np.any(y <= 0):
@@ -453,6 +530,10 @@ def weibull_fit_exceedance(levels, exceedance, *, p_range=(1e-9, 1e-2)):
     Returns
     -------
     shape h, scale q : float
+
+    References
+    ----------
+    Guedes Soares & Moan (1991). Levels and scale [unit], shape [-], Q [-].
     """
     x = np.asarray(levels, float).ravel()
     Q = np.asarray(exceedance, float).ravel()
@@ -465,7 +546,12 @@ def weibull_fit_exceedance(levels, exceedance, *, p_range=(1e-9, 1e-2)):
 
 
 def weibull_exceedance(x, shape, scale, location=0.0):
-    """Weibull exceedance :math:`\\exp(-((x-x_0)/q)^h)` [-] (1 below the location)."""
+    """Weibull exceedance :math:`\\exp(-((x-x_0)/q)^h)` [-] (1 below the location).
+
+    References
+    ----------
+    Johnson, Kotz & Balakrishnan (1994) §21.
+    """
     y = np.maximum(np.asarray(x, float) - location, 0.0)
     return np.exp(-(y / scale) ** shape)
 
@@ -487,20 +573,40 @@ class Gumbel:
 
     @property
     def mean(self):
-        """:math:`u+\\gamma_E\\beta`."""
+        """:math:`u+\\gamma_E\\beta`.
+
+        References
+        ----------
+        Gumbel (1958). [unit].
+        """
         return self.location + EULER_GAMMA * self.scale
 
     @property
     def std(self):
-        """:math:`\\pi\\beta/\\sqrt6`."""
+        """:math:`\\pi\\beta/\\sqrt6`.
+
+        References
+        ----------
+        Gumbel (1958). [unit].
+        """
         return np.pi * self.scale / np.sqrt(6.0)
 
     def cdf(self, x):
-        """:math:`F(x)`."""
+        """:math:`F(x)`.
+
+        References
+        ----------
+        Gumbel (1958). x [unit], F [-].
+        """
         return np.exp(-np.exp(-(np.asarray(x, float) - self.location) / self.scale))
 
     def quantile(self, p):
-        """:math:`x_p=u-\\beta\\ln(-\\ln p)`."""
+        """:math:`x_p=u-\\beta\\ln(-\\ln p)`.
+
+        References
+        ----------
+        Gumbel (1958). p [-], x_p [unit].
+        """
         return self.location - self.scale * np.log(-np.log(np.asarray(p, float)))
 
 
@@ -510,6 +616,10 @@ def gumbel_lifetime_maximum(shape, scale, n_cycles, location=0.0) -> Gumbel:
     :math:`F_{max}(x)=(1-Q(x))^N\\approx\\exp(-NQ(x))`; linearising :math:`NQ` about the
     mode, for :math:`Q=\\exp(-((x-x_0)/q)^h)`:
     :math:`u=x_0+q(\\ln N)^{1/h}`, :math:`\\beta=\\frac qh(\\ln N)^{1/h-1}`.
+
+    References
+    ----------
+    Gumbel (1958) §5. Shape [-]; scale, location and the result in [unit].
     """
     N = float(n_cycles)
     if not N > 1:
@@ -545,6 +655,10 @@ def short_term_moments(ds, scatter: ScatterDiagram, variables=None, *, spectrum=
         coords ``hs``, ``tz``, ``probability``, ``hs_index``, ``wave_variance_captured`` on
         ``sea_state`` (fraction of Hs²/16 inside the RAO frequency range: the long-term result
         misses what lies outside); attribute ``wave_variance_captured_weighted``.
+
+    References
+    ----------
+    Fukuda (1967); IACS Rec. No. 34 (2001) (PM spectrum, cos^2 spreading).
     """
     g = check_rao_dataset(ds)
     ds = with_relative_velocity(sorted_by_omega(ds))
@@ -628,6 +742,10 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
         (return level for ``years``: :math:`Q=1/N`); ``v_weibull_shape``, ``v_weibull_scale``
         (fit of Q on 1e-9 .. 1e-2); ``v_gumbel_location``, ``v_gumbel_scale``
         (lifetime maximum from the Weibull tail), ``v_mean_upcrossing_rate``, ``v_n_cycles``.
+
+    References
+    ----------
+    Fukuda (1967); Ochi (1978); Gumbel (1958); IACS Rec. No. 34 (2001).
     """
     if profile is None:
         profile = OperationalProfile.uniform(ds.forward_speed.values, ds.wave_direction.values)

@@ -137,7 +137,12 @@ def encounter_remap_matrix(omega, alpha, edges):
 
 
 def encounter_frequency_deep(omega, alpha):
-    """Signed encounter frequency :math:`\\omega_e=\\omega-\\alpha\\omega^2` [rad/s], :math:`\\alpha=U\\cos\\mu/g` (deep water)."""
+    """Signed encounter frequency :math:`\\omega_e=\\omega-\\alpha\\omega^2` [rad/s], :math:`\\alpha=U\\cos\\mu/g` (deep water).
+
+    References
+    ----------
+    DESIGN.md conventions; Price & Bishop (1974) §8.4.
+    """
     w = np.asarray(omega, float)
     return w - alpha * w * w
 
@@ -168,6 +173,10 @@ def check_rao_dataset(ds):
     ------
     SpectralInputError
         Naming the missing dimension or the rule broken.
+
+    References
+    ----------
+    DESIGN.md "Public face" (RAO Dataset schema) and "Bad input".
     """
     if not isinstance(ds, (xr.Dataset, xr.DataArray)):
         raise SpectralInputError(f"expected an xarray RAO Dataset, got {type(ds).__name__}", "not-a-dataset")
@@ -204,13 +213,23 @@ def check_rao_dataset(ds):
 
 
 def sorted_by_omega(ds):
-    """``ds`` with ``omega`` ascending (the RAO engine may store it descending, e.g. from lambda/L)."""
+    """``ds`` with ``omega`` ascending (the RAO engine may store it descending, e.g. from lambda/L).
+
+    References
+    ----------
+    DESIGN.md "Public face" (RAO Dataset schema); omega in [rad/s].
+    """
     w = np.asarray(ds.omega, float)
     return ds if np.all(np.diff(w) > 0) else ds.sortby("omega")
 
 
 def response_variables(ds):
-    """Names of the response variables of an RAO Dataset: complex data variables with an ``omega`` dim."""
+    """Names of the response variables of an RAO Dataset: complex data variables with an ``omega`` dim.
+
+    References
+    ----------
+    DESIGN.md "Public face" (complex RAO variables [unit/m] on omega).
+    """
     out = []
     for name, v in ds.data_vars.items():
         if name in NON_RESPONSES or "omega" not in v.dims:
@@ -301,7 +320,12 @@ def response_spectrum(rao, spectrum):
 
 def encounter_edges(ds, n_bins=None):
     """Default encounter-frequency bin edges [rad/s]: uniform on :math:`[0,\\max|\\omega_e|]`, ``n_bins``
-    (default max(400, 4 x number of RAO frequencies)) bins, common to all speeds and headings."""
+    (default max(400, 4 x number of RAO frequencies)) bins, common to all speeds and headings.
+
+    References
+    ----------
+    Price & Bishop (1974) §8.4 (the turning value w_e* = g/(4 U cos mu)).
+    """
     w = np.asarray(ds.omega, float)
     g = float(ds.attrs.get("g", DEFAULT_G))
     emax = 0.0
@@ -336,6 +360,10 @@ def encounter_moments(S_wave, orders=(0, 1, 2, 4), g=None):
     -------
     xarray.DataArray
         New leading dim ``order``; units (unit)² (rad/s)^n.
+
+    References
+    ----------
+    Price & Bishop (1974) §8.4; Lewis (1989) PNA III §8.3.
     """
     g = float(S_wave.attrs.get("g", DEFAULT_G) if g is None else g)
     we = np.abs(S_wave.omega - S_wave.omega ** 2 / g * S_wave.forward_speed * np.cos(S_wave.wave_direction))

@@ -154,6 +154,10 @@ def slamming_statistics(spectra, x, draft, freeboard, *, length=None, threshold_
         ``deck_wetness_probability`` (per cycle), the same ``*_per_hour``,
         ``relative_motion_rms`` [m], ``relative_velocity_rms`` [m/s],
         ``cycles_per_hour``; attributes x, draft, freeboard, threshold velocity.
+
+    References
+    ----------
+    Ochi (1964); Ochi & Motter (1973); Lewis (1989) PNA III §8.4.
     """
     if "relative_motion_moments" not in spectra:
         raise SpectralInputError("no relative_motion_moments: the RAO Dataset needs relative_motion(x)",

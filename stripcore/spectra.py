@@ -60,6 +60,10 @@ class SpectralInputError(ValueError):
         What is wrong, naming the argument and the value.
     rule : str
         Short machine-readable rule name (``"negative-hs"``, ``"period-not-positive"``, ...).
+
+    References
+    ----------
+    DESIGN.md "Bad input" (ValueError subclass naming the argument and the rule).
     """
 
     def __init__(self, message: str, rule: str = "spectral-input"):
@@ -367,6 +371,10 @@ def spectrum_values(omega, spectrum, hs, *, tp=None, t1=None, tz=None, te=None, 
     ``spectrum`` in {"pm", "bretschneider", "issc", "ittc", "jonswap"}; one period
     among tp, t1, tz, te (for JONSWAP a period other than Tp is converted with
     :func:`convert_period` for the given gamma). See :func:`pierson_moskowitz`, :func:`jonswap`.
+
+    References
+    ----------
+    Pierson & Moskowitz (1964); Hasselmann et al. (1973); DNV-RP-C205 (2021) §3.5.5.
     """
     kind = _spectrum_kind(spectrum)
     if kind == "pm":
@@ -387,6 +395,10 @@ def wave_spectrum(omega, spectrum="jonswap", hs=1.0, *, tp=None, t1=None, tz=Non
     -------
     xarray.DataArray
         Name ``wave_spectrum``, dim ``omega``.
+
+    References
+    ----------
+    Pierson & Moskowitz (1964); Hasselmann et al. (1973); DNV-RP-C205 (2021) §3.5.5.
     """
     w = _check_omega(np.atleast_1d(omega))
     S = spectrum_values(w, spectrum, hs, tp=tp, t1=t1, tz=tz, te=te, gamma=gamma, sigma_a=sigma_a,
@@ -462,7 +474,12 @@ def cos2s_spreading(theta, principal, s=1.0):
 
 
 def spreading_density(theta, principal, s=1.0, kind="cosine"):
-    """Spreading density D(θ) [1/rad] of ``kind`` "cosine" (:func:`cosine_spreading`) or "cos2s" (:func:`cos2s_spreading`)."""
+    """Spreading density D(θ) [1/rad] of ``kind`` "cosine" (:func:`cosine_spreading`) or "cos2s" (:func:`cos2s_spreading`).
+
+    References
+    ----------
+    ITTC (1978); Longuet-Higgins, Cartwright & Smith (1963).
+    """
     if kind == "cosine":
         return cosine_spreading(theta, principal, s)
     if kind == "cos2s":
@@ -524,9 +541,9 @@ def _cells_with_holes(ts, lo_lim, hi_lim, periodic):
 def spreading_weights(directions, principal, s=1.0, kind="cosine", *, symmetric=False):
     """Discrete spreading weights on a set of directions, summing to one [-].
 
-    Each direction :math:`\theta_j` owns the cell between the midpoints to its
+    Each direction :math:`\\theta_j` owns the cell between the midpoints to its
     neighbours; its weight is the integral of the density over that cell,
-    :math:`w_j=\int_{cell_j}D(\theta)\,d\theta` (48-point Gauss–Legendre, split
+    :math:`w_j=\\int_{cell_j}D(\\theta)\\,d\\theta` (48-point Gauss–Legendre, split
     where D is not smooth, so exact to round-off for these smooth pieces).
     Where the directions leave a *hole* (a gap wider than twice the median
     spacing, or the range beyond the first/last heading), the cells next to it
@@ -534,11 +551,11 @@ def spreading_weights(directions, principal, s=1.0, kind="cosine", *, symmetric=
     falls in no cell is reported as ``1 - coverage`` and lumped into the nearest
     direction, and the weights are divided by their sum so they add up to one.
 
-    With ``symmetric=True`` the directions are taken as headings in :math:`[0,\pi]`
+    With ``symmetric=True`` the directions are taken as headings in :math:`[0,\\pi]`
     of a port–starboard symmetric response (all vertical-plane responses of the RAO
-    Dataset): :math:`\theta` and :math:`2\pi-\theta` are the same heading, so the cells live
-    on :math:`[0,\pi]` and each collects the spreading of both mirror images,
-    :math:`w_j=\int_{cell_j}[D(\theta)+D(-\theta)]\,d\theta`.
+    Dataset): :math:`\\theta` and :math:`2\\pi-\\theta` are the same heading, so the cells live
+    on :math:`[0,\\pi]` and each collects the spreading of both mirror images,
+    :math:`w_j=\\int_{cell_j}[D(\\theta)+D(-\\theta)]\\,d\\theta`.
 
     Parameters
     ----------
@@ -628,6 +645,10 @@ def directional_spreading(directions, principal, s=1.0, kind="cosine", *, symmet
 
     See :func:`spreading_weights`; attributes: kind, s, principal direction,
     coverage, and the density units of the underlying D (1/rad).
+
+    References
+    ----------
+    ITTC (1978); Longuet-Higgins, Cartwright & Smith (1963).
     """
     w, cov = spreading_weights(directions, principal, s, kind, symmetric=symmetric)
     th = np.asarray(directions, float).ravel()
@@ -655,6 +676,10 @@ def directional_spectrum(spectrum: xr.DataArray, directions, principal, s=1.0, k
     xarray.DataArray
         dims (omega, wave_direction); density in direction (not weights), so
         :math:`\\iint E\\,d\\omega\\,d\\theta=m_0`.
+
+    References
+    ----------
+    DNV-RP-C205 (2021) §3.5.8; Journée & Massie (2001) §5.5.6.
     """
     th = np.asarray(directions, float).ravel()
     D = spreading_density(th, principal, s, kind)

@@ -68,6 +68,10 @@ def spectral_moments(frequency, density, orders=(0, 1, 2, 4), widths=None):
     Returns
     -------
     numpy.ndarray, shape (len(orders), ...)
+
+    References
+    ----------
+    Cartwright & Longuet-Higgins (1956); Ochi (1998) §3.
     """
     f = _arr("frequency", frequency, nonneg=True)
     S = np.asarray(density, float)
@@ -134,6 +138,10 @@ def peak_period(frequency, density):
         Frequencies [rad/s].
     density : array_like, shape (..., n)
         Spectral density [unit² s/rad].
+
+    References
+    ----------
+    ITTC (1978) Seakeeping Committee (definitions of the characteristic periods).
     """
     f = np.asarray(frequency, float)
     S = np.asarray(density, float)
@@ -197,7 +205,12 @@ def maxima_exceedance(amplitude, m0, epsilon):
 
 
 def number_of_cycles(duration, m0, m2):
-    """Expected number of zero-up-crossing cycles :math:`N=T/T_z=\\frac{T}{2\\pi}\\sqrt{m_2/m_0}` in ``duration`` T [s]."""
+    """Expected number of zero-up-crossing cycles :math:`N=T/T_z=\\frac{T}{2\\pi}\\sqrt{m_2/m_0}` in ``duration`` T [s].
+
+    References
+    ----------
+    Rice (1944/45); Ochi (1973).
+    """
     return _arr("duration", duration, nonneg=True) / zero_upcrossing_period(m0, m2)
 
 

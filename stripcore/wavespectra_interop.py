@@ -35,7 +35,12 @@ HZ_PER_RAD_S = 1.0 / (2 * np.pi)
 
 
 def have_wavespectra() -> bool:
-    """True when the ``wavespectra`` package can be imported (its ``.spec`` accessor registered)."""
+    """True when the ``wavespectra`` package can be imported (its ``.spec`` accessor registered).
+
+    References
+    ----------
+    wavespectra documentation, https://wavespectra.readthedocs.io.
+    """
     try:
         import wavespectra  # noqa: F401
     except Exception:
@@ -65,6 +70,10 @@ def to_wavespectra(spectrum: xr.DataArray, ship_heading=0.0) -> xr.DataArray:
         [m²/Hz] or [m²/Hz/deg]. The conversion is exact (pointwise Jacobians 2π and π/180).
         Importing wavespectra is needed only for its ``.spec`` accessor; the conversion
         itself does not call it.
+
+    References
+    ----------
+    wavespectra documentation (efth [m2/Hz/deg], freq [Hz], dir coming-from [deg]).
     """
     if "omega" not in spectrum.dims:
         raise SpectralInputError("spectrum needs an 'omega' dimension [rad/s]", "missing-omega")
@@ -105,6 +114,10 @@ def from_wavespectra(efth: xr.DataArray, ship_heading=0.0) -> xr.DataArray:
     xarray.DataArray
         On ``omega`` [rad/s] (and ``wave_direction`` [rad] in :math:`[0,2\\pi)`, sorted):
         [m² s/rad] or [m² s/rad²].
+
+    References
+    ----------
+    wavespectra documentation (efth [m2/Hz/deg], freq [Hz], dir coming-from [deg]).
     """
     if "freq" not in efth.dims:
         raise SpectralInputError("efth needs a 'freq' dimension [Hz]", "missing-freq")
@@ -127,7 +140,12 @@ def from_wavespectra(efth: xr.DataArray, ship_heading=0.0) -> xr.DataArray:
 
 
 def hs_wavespectra(efth: xr.DataArray, tail=False) -> float:
-    """Significant wave height [m] computed by wavespectra (``efth.spec.hs(tail=...)``); needs wavespectra."""
+    """Significant wave height [m] computed by wavespectra (``efth.spec.hs(tail=...)``); needs wavespectra.
+
+    References
+    ----------
+    wavespectra documentation (SpecArray.hs).
+    """
     _require()
     return float(efth.spec.hs(tail=tail))
 
