@@ -35,7 +35,7 @@ from sections.errors import ConvergenceError, LewisRangeError
 #: Default relative interpolation tolerance of the frequency table.
 TABLE_TOLERANCE = 1e-3
 #: Default number of table points.
-TABLE_POINTS = 16
+TABLE_POINTS = 12
 #: Smallest frequency passed to a section solver [rad/s] (|omega_e| = 0 is clamped here and flagged).
 OMEGA_FLOOR = 1e-3
 
