@@ -316,6 +316,9 @@ def main(argv=None):
     except (ValueError, FileNotFoundError, ImportError) as e:
         print(f"stripcore: error: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:          # output piped into head & co.
+        sys.stderr.close()
+        return 0
 
 
 __all__ = ["add_stats_parser", "add_longterm_parser", "cmd_stats", "cmd_longterm", "build_parser", "main"]

@@ -168,7 +168,7 @@ def slamming_statistics(spectra, x, draft, freeboard, *, length=None, threshold_
     xs = np.asarray(rm.x, float)
     i = int(np.argmin(np.abs(xs - float(x))))
     if abs(xs[i] - float(x)) > x_tolerance:
-        raise SpectralInputError(f"x = {x!r} m is not an output position of the RAO Dataset (nearest {xs[i]!r} m); "
+        raise SpectralInputError(f"x = {float(x):g} m is not an output position of the RAO Dataset (nearest {float(xs[i]):g} m); "
                                  "compute the RAOs with x=[...] including the station", "x-not-available")
     g = float(spectra.attrs.get("g", 9.81) if g is None else g)
     if threshold_velocity is None:
