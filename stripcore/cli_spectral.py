@@ -120,6 +120,10 @@ def cmd_stats(args):
     S = wave_spectrum(ds.omega.values, args.spectrum, args.hs, tp=args.tp, tz=args.tz, t1=args.t1, te=args.te,
                       gamma=args.gamma)
     sp = response_spectra(ds, S)
+    low = [n for n in sp.data_vars if n.endswith("_low_encounter_share") and float(sp[n].max()) > 0.1]
+    low_note = (f"  NOTE: more than 10 % of the variance comes from frequencies flagged low_encounter_frequency "
+                f"(strip theory unreliable) for: {', '.join(n[:-len('_low_encounter_share')] for n in low)}"
+                if low else None)
     if args.spreading is not None:
         sp = short_crested(sp, s=args.spreading, kind=args.spreading_kind)
         hdim = "principal_direction"
@@ -152,6 +156,8 @@ def cmd_stats(args):
               + ("  (WARNING: the RAO frequency range misses part of the sea)" if cap < 0.95 else ""))
         if coverage_note:
             print(coverage_note)
+        if low_note:
+            print(low_note)
         names = [n[: -len("_significant_amplitude")] for n in st.data_vars if n.endswith("_significant_amplitude")]
         print(f"  {'response':<26}{'U m/s':>7}{'dir deg':>8}{'x m':>8}{'sig.ampl':>11}{'Tz s':>8}"
               f"{'MPLV':>11}{'exp.max':>11}  units")

@@ -446,7 +446,9 @@ def response_spectra(ds, spectrum, variables=None, *, edges=None, n_bins=None):
     xarray.Dataset
         For each response ``v``: ``v`` (wave frequency, dims of the RAO),
         ``v_encounter`` (dim ``omega_e``), ``v_moments`` (dim ``order`` = 0, 1, 2, 4,
-        encounter moments :func:`encounter_moments`); ``wave_spectrum`` on omega;
+        encounter moments :func:`encounter_moments`); ``v_low_encounter_share`` when the
+        Dataset carries ``low_encounter_frequency`` (the variance share from flagged frequencies);
+        ``wave_spectrum`` on omega;
         attributes of the sea state and ``wave_variance_captured`` =
         trapezoidal :math:`\\int S\\,d\\omega` over the RAO frequencies / :math:`(H_s^2/16)`
         (less than 1 when the RAO grid does not cover the wave spectrum).
@@ -480,6 +482,13 @@ def response_spectra(ds, spectrum, variables=None, *, edges=None, n_bins=None):
         unit = _rao_units_to_response(ds[n].attrs.get("units"))
         mom.attrs = {"units": f"({unit})2 (rad/s)^order", "long_name": f"encounter spectral moments of {n}"}
         out[n + "_moments"] = mom
+        if "low_encounter_frequency" in ds:
+            flag = ds["low_encounter_frequency"].astype(bool)
+            tot = Sr.integrate("omega")
+            share = (Sr.where(flag, 0.0).integrate("omega") / tot.where(tot > 0)).fillna(0.0)
+            share.attrs = {"units": "1", "long_name": f"share of the variance of {n} from frequencies flagged "
+                           "low_encounter_frequency by the RAO engine (strip theory unreliable there)"}
+            out[n + "_low_encounter_share"] = share
     out["wave_spectrum"] = Sda
     for c in ("encounter_omega", "froude_number"):
         if c in ds.coords:

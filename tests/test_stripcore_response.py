@@ -181,6 +181,18 @@ def test_relative_velocity_spectrum(ds, spec):
                                spec.relative_motion_moments.sel(order=2).values, rtol=1e-10)
 
 
+def test_low_encounter_share(ds, spec):
+    """Source of truth: definition: share = int over flagged w of S_R / int S_R (flag from the RAO
+    Dataset's low_encounter_frequency); checked against an explicit trapezoid."""
+    flag = ds.low_encounter_frequency.values[2, 0]                    # U = 10 m/s, following seas
+    S = spec.heave.values[2, 0]
+    w = ds.omega.values
+    trap = lambda f: np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(w))
+    assert flag.any()
+    assert float(spec.heave_low_encounter_share[2, 0]) == pytest.approx(trap(np.where(flag, S, 0)) / trap(S),
+                                                                        rel=1e-12)
+
+
 def test_descending_omega_gives_the_same_spectra(sea):
     """Source of truth: the order of the RAO frequencies is immaterial (the engine stores omega
     descending when built from lambda/L)."""
