@@ -9,7 +9,11 @@ Prints the median wall time per (section, frequency) of the standard cases:
 * **10-term conformal heave+sway+roll** — the same sections, each fitted with a
   10-term close-fit map (fit time reported separately, it is paid once per
   section), all three modes.
-* **Frank** (when :mod:`sections.frank` provides ``benchmark``) — its own cases.
+* **Frank** — :func:`sections.frank.benchmark`: the per-frequency kernel at 24
+  and 48 panels per half-section, with and without the lid (radiation in
+  heave, sway, roll and beam-sea diffraction, one panelling), the batched
+  throughput, and the default route (automatic panel count with the
+  Richardson pair) on a rounded rectangle.
 
 Each figure is the median over sections and repeats of (batch time / number
 of frequencies), after one warm-up call that compiles the numba kernels.
@@ -94,9 +98,16 @@ def run(repeats: int = 5, sections_count: int = 20, include_frank: bool = True):
             from . import frank
         except ImportError:  # the panel route is optional here
             frank = None
-        if frank is not None and hasattr(frank, "benchmark"):
-            for case, seconds, note in frank.benchmark(repeats=repeats):
-                rows.append((case, seconds, note))
+        if frank is not None:
+            for row in frank.benchmark(repeat=repeats):
+                if row["lid"] == "auto":
+                    case = f"Frank default route ({row['panels']} panels, Richardson, lid)"
+                    note = "rectangle 20x8 m, bilge 2 m; automatic panel count, whole call"
+                else:
+                    case = f"Frank {row['panels']} panels, {'lid' if row['lid'] else 'no lid'}"
+                    note = (f"{row['lid_panels']} lid panels; setup {row['setup_ms']:.1f} ms once; "
+                            f"{row['frequencies_per_second']:.0f} freq/s batched")
+                rows.append((case, row["us_per_frequency"] * 1e-6, note))
     return rows
 
 
