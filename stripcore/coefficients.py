@@ -97,8 +97,8 @@ def _solve_station(section, omega, method, rho, g, options, clipped, index, unco
         return np.asarray(a, float), np.asarray(b, float)
     unconverged = [] if unconverged is None else unconverged
     opts = dict(options)
-    if method in ("lewis", "conformal"):
-        opts.setdefault("dofs", ("Heave",))
+    if method in ("lewis", "conformal", "auto"):
+        opts.setdefault("dofs", ("Heave",))      # strip theory of vertical motions needs heave only
     try:
         ds = _radiation(section, omega, method, rho, g, opts, index, unconverged)
     except LewisRangeError:
