@@ -115,6 +115,23 @@ def test_auto_prefers_the_close_fit_when_it_is_good():
     assert "rms" in ds.attrs["auto_reason"]
 
 
+def test_auto_falls_back_to_frank_on_a_bulbous_bow_station(validation_dir):
+    """KCS station at x = 224.25 m (bulb; the close fit loops, tests/test_sections_conformal.py):
+    method='auto' goes to Frank, says why, and returns physical coefficients."""
+    import csv
+
+    rows = [r for r in csv.DictReader(open(validation_dir / "kcs_nmri_offsets" / "kcs_offsets_body_plan.csv"))
+            if r["station_index"] == "45"]
+    y = np.array([float(r["y_half_breadth_m"]) for r in rows])
+    z = np.array([float(r["z_above_baseline_m"]) for r in rows])
+    sec = Section.from_offsets(y, z, waterline=10.8, name="KCS 45")
+    ds = sections.radiation(sec, [0.5, 1.0], method="auto")
+    assert ds.attrs["auto_choice"] == "frank"
+    assert "conformal fit failed" in ds.attrs["auto_reason"]
+    heave = ds.sel(influenced_dof="Heave", radiating_dof="Heave")
+    assert np.all(heave.added_mass > 0) and np.all(heave.radiation_damping >= 0)
+
+
 def test_move_roll_axis_on_dataset():
     ds = sections.radiation(Section.lewis_form(10.0, 4.0, 0.9), [0.5, 1.0], method="lewis")
     moved = move_roll_axis(ds, -1.0)
