@@ -192,3 +192,20 @@ def test_timman_newman_modified_not_ordinary():
         out[th] = np.abs(d[:, 0, 1] + d[:, 1, 0]) / np.abs(d[:, 0, 1])
     assert out["modified"].max() < 1e-10
     assert out["ordinary"].min() > 0.1
+
+
+@pytest.mark.parametrize("theory", ["ordinary", "modified"])
+def test_blunt_ends_closure_and_end_term_option(theory):
+    """THEORY §5.8/§5.7: with blunt ends (box barge, m' != 0 at x_A and x_F) the end terms matter; the loads
+    close to round-off both with them (STF) and without them (KKJ), and the two options differ at speed only."""
+    x = np.linspace(-50, 50, 21)
+    hull = stripcore.Hull.from_sections(x, [sections.Section.rectangle(16.0, 6.0) for _ in x], length=100.0)
+    kw = dict(wavelength_over_length=[0.8, 1.2, 2.0], wave_direction=np.radians([120, 180]), theory=theory)
+    out = {}
+    for ends in (True, False):
+        for U in (0.0, 6.0):
+            ds = stripcore.rao(hull, forward_speed=U, end_terms=ends, **kw)
+            assert ds.attrs["max_load_closure"] <= 1e-8
+            out[ends, U] = ds.heave.values
+    np.testing.assert_allclose(out[True, 0.0], out[False, 0.0], rtol=1e-12)
+    assert np.abs(out[True, 6.0] - out[False, 6.0]).max() > 1e-3
