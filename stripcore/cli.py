@@ -6,6 +6,8 @@
     stripcore rao case.toml       # a case file (see stripcore.case)
     stripcore hull info [HULL]    # hydrostatics of an embedded hull, offsets file or case file
     stripcore bench               # timings of the standard case
+    stripcore stats rao.nc ...    # response spectra and statistics (stripcore.cli_spectral)
+    stripcore longterm rao.nc ... # long-term extremes (stripcore.cli_spectral)
 
 Input errors are printed as one line naming the file, station, point and rule
 (exit status 2), never as a traceback.
@@ -182,6 +184,15 @@ def build_parser():
     b.add_argument("--no-cold", action="store_true", help="skip the two fresh-interpreter runs")
     b.add_argument("--section-method", help="section method (default frank if available, else lewis)")
     b.set_defaults(func=cmd_bench)
+
+    # spectral analysis of a rao.nc (stripcore.cli_spectral, issue 6): stats, longterm
+    try:
+        from .cli_spectral import add_longterm_parser, add_stats_parser
+    except ImportError:  # pragma: no cover - the spectral part is optional
+        pass
+    else:
+        add_stats_parser(sub)
+        add_longterm_parser(sub)
     return p
 
 
