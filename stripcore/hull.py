@@ -22,7 +22,6 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import PchipInterpolator
 
-import sections
 from sections import InvalidSectionError, Section, ZeroAreaSectionError
 
 from .errors import OffsetsError

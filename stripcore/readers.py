@@ -408,7 +408,7 @@ def read_series60_table(path, *, length, beam, draft, n_stations=None, rho=1025.
     x = (10.0 - st[::-1]) / 20.0 * length
     y = y[::-1]
     labs = labels[::-1]
-    lns = lines[::-1]
+
     z = levels * draft
     grid = WaterlineOffsets(x, z, y, draft, smooth=smooth, name=name or file)
     secs = []

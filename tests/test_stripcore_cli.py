@@ -14,7 +14,6 @@ import sys
 import numpy as np
 import pytest
 
-import stripcore
 from stripcore import io
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

@@ -5,10 +5,8 @@ validation/series60_todd1963_offsets/SOURCE.md (Cb 0.70: Cp 0.710, LCB 0.5 % L f
 the Wigley table shared/data/wigley_hulls/hull_definitions.csv (Journee 1992: volumes, Cm);
 KCS published particulars (NMRI readhull.txt / SOURCE.md: V 52030 m3, Cb 0.6505, LCB -1.48 % L).
 """
-import numpy as np
 import pytest
 
-import stripcore
 from stripcore import hulls
 
 
