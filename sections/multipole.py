@@ -99,8 +99,16 @@ class MultipoleResult:
     dofs: tuple = ("Sway", "Heave", "Roll")
 
 
+@lru_cache(maxsize=64)
+def _gauss_nodes(n):
+    x, w = np.polynomial.legendre.leggauss(n)  # an eigenvalue problem: computed once per n
+    x.setflags(write=False)
+    w.setflags(write=False)
+    return x, w
+
+
 def _gauss_angles(n):
-    x, w = np.polynomial.legendre.leggauss(n)
+    x, w = _gauss_nodes(n)
     theta = 0.25 * np.pi * (x + 1.0)
     return theta, 0.25 * np.pi * w
 
@@ -321,14 +329,25 @@ def solve(mapping: ConformalMap, omega, *, g: float = 9.81, rho: float = 1025.0,
 
 
 def infinite_frequency_added_mass(mapping: ConformalMap, *, rho: float = 1025.0,
-                                  n_multipoles: int = INFINITE_FREQUENCY_TERMS) -> np.ndarray:
+                                  n_multipoles: int = INFINITE_FREQUENCY_TERMS,
+                                  dofs=("Sway", "Heave", "Roll")) -> np.ndarray:
     """Added mass as :math:`\\omega\\to\\infty` (free surface :math:`\\Phi=0`).
 
     As :math:`\\xi\\to\\infty` the multipoles reduce to their :math:`\\xi` parts,
     which vanish on the free surface: :math:`\\mathrm{Re}\\,q^{2m-1}` (heave)
-    and :math:`\\mathrm{Re}(-iq^{2m})` (sway, roll). No wave term remains, so
-    the body condition is a real least-squares fit. Semicircle:
-    :math:`\\mu_{33}(\\infty)=1`, :math:`\\mu_{22}(\\infty)=4/\\pi^2`.
+    and :math:`\\mathrm{Re}(-iq^{2m})` (sway, roll). No wave term remains.
+
+    *Heave* is exact in closed form: the body function :math:`-y(\\theta)` is
+    itself a finite sum of :math:`\\sin(2m-1)\\theta`, so the potential is
+    :math:`-(c_0+c_1)\\cos\\theta+\\sum_{m\\ge2}(-1)^mc_m\\cos(2m-1)\\theta`
+    and, by orthogonality on :math:`[0,\\pi/2]`,
+
+    .. math:: a_{33}(\\infty)=\\frac{\\rho\\pi}{2}\\Big[(c_0+c_1)^2+\\sum_{m\\ge2}(2m-1)c_m^2\\Big].
+
+    *Sway and roll* need the even harmonics :math:`\\cos 2m\\theta` to
+    represent odd ones: a real least-squares fit with ``n_multipoles`` terms
+    (error :math:`\\sim N^{-3}`). Semicircle: :math:`\\mu_{33}(\\infty)=1`,
+    :math:`\\mu_{22}(\\infty)=4/\\pi^2`. Results are cached per mapping.
 
     Parameters
     ----------
@@ -336,40 +355,55 @@ def infinite_frequency_added_mass(mapping: ConformalMap, *, rho: float = 1025.0,
     rho : float
         Density [kg/m³].
     n_multipoles : int
-        Terms of the expansion (the sway series converges like :math:`N^{-3}`).
+        Terms of the sway/roll expansion.
+    dofs : sequence of str
+        Dofs wanted; heave alone costs nothing.
 
     Returns
     -------
-    ndarray (3, 3)
-        :math:`a_{jk}(\\infty)`, DOF order (Sway, Heave, Roll), roll about O, :math:`n_4`.
+    ndarray (nd, nd)
+        :math:`a_{jk}(\\infty)` over the requested dofs in DOFS order, roll about
+        O, :math:`n_4`.
     """
+    from .dataset import DOFS
+
+    selected = _dof_selection(dofs)
+    c = mapping.coefficients
+    out = np.zeros((3, 3))
+    m = np.arange(2, c.size)
+    out[1, 1] = 0.5 * np.pi * rho * ((c[0] + (c[1] if c.size > 1 else 0.0)) ** 2
+                                     + np.sum((2 * m - 1) * c[2:] ** 2))
+    if "Sway" in selected or "Roll" in selected:
+        out[[0, 0, 2, 2], [0, 2, 0, 2]] = rho * _antisymmetric_infinite(tuple(float(v) for v in c),
+                                                                       int(n_multipoles))
+    idx = [DOFS.index(d) for d in selected]
+    return out[idx][:, idx]
+
+
+@lru_cache(maxsize=256)
+def _antisymmetric_infinite(coefficients, n_multipoles):
+    """(a22, a24, a42, a44)/rho at infinite frequency, n4 convention (see caller)."""
+    mapping = ConformalMap(np.array(coefficients))
     n_angles = 3 * (n_multipoles + 2)
     theta, weights = _gauss_angles(n_angles)
     y, d = mapping.contour(theta)
     dy, dd = mapping.contour_derivative(theta)
     sw = np.sqrt(weights)[:, None]
     m = np.arange(1, n_multipoles + 1)
-    # heave: Psi = sum x_m sin((2m-1) theta) = -y, Phi = sum x_m cos((2m-1) theta)
-    p = (2 * m - 1)[None, :] * theta[:, None]
-    x = np.linalg.lstsq(sw * np.sin(p), sw[:, 0] * (-y), rcond=None)[0]
-    phi3 = np.cos(p) @ x
-    a33 = -2.0 * rho * np.sum(phi3 * dy * weights)
-    # antisymmetric: Psi = -sum x_m cos(2m theta) - C, Phi = sum x_m sin(2m theta)
+    # Psi = -sum x_m cos(2m theta) - C, Phi = sum x_m sin(2m theta)
     p = 2 * m[None, :] * theta[:, None]
     basis = np.hstack([-np.cos(p), -np.ones((theta.size, 1))])
     rhs = np.column_stack([d, -0.5 * (y**2 + d**2)])
     x = np.linalg.lstsq(sw * basis, sw * rhs, rcond=None)[0][:-1]
-    phi = np.sin(p) @ x  # (nt, 2): sway, roll (THEORY sense)
+    phi = np.sin(p) @ x  # (nt, 2): sway, roll (THEORY's sense, +y toward +d)
     n2 = -dd * weights
     n4 = (y * dy + d * dd) * weights
-    a22 = -2.0 * rho * np.sum(phi[:, 0] * n2)
-    a24 = -2.0 * rho * np.sum(phi[:, 1] * n2)
-    a42 = -2.0 * rho * np.sum(phi[:, 0] * n4)
-    a44 = -2.0 * rho * np.sum(phi[:, 1] * n4)
-    out = np.zeros((3, 3))
-    out[0, 0], out[1, 1], out[2, 2] = a22, a33, a44
-    out[0, 2], out[2, 0] = -a24, -a42
-    return out
+    a22 = -2.0 * np.sum(phi[:, 0] * n2)
+    a24 = -2.0 * np.sum(phi[:, 1] * n2)
+    a42 = -2.0 * np.sum(phi[:, 0] * n4)
+    a44 = -2.0 * np.sum(phi[:, 1] * n4)
+    # n4 = y nz - z ny is the opposite roll sense: the couplings change sign
+    return np.array([a22, -a24, -a42, a44])
 
 
 def move_roll_axis(coefficients, height):

@@ -144,8 +144,7 @@ def _mapped_route(method):
         mapping, info = _mapping_for(section, method, clip, n_terms, dict(fit_options or {}))
         res = multipole.solve(mapping, omega, g=g, rho=rho, tolerance=tolerance,
                               max_multipoles=max_multipoles, strict=strict, dofs=dofs or DOFS)
-        idx = [DOFS.index(d) for d in res.dofs]
-        a_inf = multipole.infinite_frequency_added_mass(mapping, rho=rho)[idx][:, idx]
+        a_inf = multipole.infinite_frequency_added_mass(mapping, rho=rho, dofs=res.dofs)
         amp = np.abs(res.wave_amplitude)
         b_far = rho * g**2 * amp**2 / omega[:, None] ** 3
         b_diag = np.diagonal(res.damping, axis1=1, axis2=2)

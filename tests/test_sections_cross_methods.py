@@ -77,3 +77,14 @@ def test_rounded_rectangle_ten_term_map():
     mapping = fit(sections.Section.rectangle(2.0, 0.8, n=30, bilge_radius=0.2), 10)
     exact = sections.Section.rectangle(2.0, 0.8, n=201, bilge_radius=0.2)
     assert _compare(mapping, [0.5, 1.0], section=exact) < 5e-3
+
+
+def test_infinite_frequency_added_mass_two_methods():
+    """a_jk(inf): closed form / least squares on the map (multipole) vs Frank with G = ln(r/r1)
+    on its offsets, Lewis test vector: heave and sway within 0.1 %, roll and coupling 0.5 %."""
+    mapping = lewis_map(1.6, 1.0, 0.92)
+    ut = sections.radiation(mapping, [1.0], method="lewis").added_mass_infinite_frequency.values
+    fr = sections.radiation(mapping.to_section(121), [1.0], method="frank").added_mass_infinite_frequency.values
+    np.testing.assert_allclose(fr[1, 1], ut[1, 1], rtol=1e-3)
+    np.testing.assert_allclose(fr[0, 0], ut[0, 0], rtol=1e-3)
+    np.testing.assert_allclose(fr[[0, 2, 2], [2, 0, 2]], ut[[0, 2, 2], [2, 0, 2]], rtol=5e-3)
