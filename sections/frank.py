@@ -69,6 +69,7 @@ Capytaine/WAMIT.
 """
 from __future__ import annotations
 
+import collections
 import math
 import time
 
@@ -435,17 +436,13 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
 # Per-frequency kernel
 # =============================================================================================
 @numba.njit(cache=True)
-def _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym):
-    """g, g + ln u and e^u for every (field point, node) pair at wave number K."""
+def _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym, gk, gpk, ek, Fq):
+    """g, g + ln u and e^u for every (field point, node) pair at wave number K (into gk, gpk, ek)."""
     n_f = pf.size
     n_nodes = all_nodes.size
     lnK = math.log(K)
-    Fq = np.empty(n_nodes, dtype=np.complex128)
     for k in range(n_nodes):
         Fq[k] = np.exp(1j * K * all_nodes[k].conjugate())
-    gk = np.empty((n_f, n_nodes), dtype=np.complex128)
-    gpk = np.empty((n_f, n_nodes), dtype=np.complex128)
-    ek = np.empty((n_f, n_nodes), dtype=np.complex128)
     lo, hi = TABLE_LOG_RANGE
     for i in range(n_f):
         Ei = np.exp(-1j * K * pf[i])
@@ -466,36 +463,35 @@ def _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym):
                 ek[i, k] = Ei * Fq[k]
         else:
             for k in range(n_nodes):
-                eu = Ei * Fq[k]
-                g, gp = g_fast(K * W[i, k], lnK + LW[i, k], eu, centres, coef, series, asym)
+                ek[i, k] = Ei * Fq[k]
+            for k in range(n_nodes):
+                g, gp = g_fast(K * W[i, k], lnK + LW[i, k], ek[i, k], centres, coef, series, asym)
                 gk[i, k] = g
                 gpk[i, k] = gp
-                ek[i, k] = eu
-    return gk, gpk, ek
-
 
 @numba.njit(cache=True)
 def _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-               s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym):
+               s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym, wk):
     """P[i, m, j] = int G over panel j (m=0) or its mirror (m=1) at field point i; D its
-    normal derivative (body field points only). Without the 1/(2 pi)."""
+    normal derivative (body field points only). Without the 1/(2 pi). Into the work arrays
+    ``wk`` (:class:`_Work`); every entry of P and of D is written."""
     n_f = pf.size
     n_pan = pa_idx.shape[1]
-    n_nodes = all_nodes.size
-    P = np.empty((n_f, 2, n_pan), dtype=np.complex128)
-    D = np.zeros((nb, 2, n_pan), dtype=np.complex128)
+    P = wk.P
+    D = wk.D
+    gk = wk.gk
+    gpk = wk.gpk
+    ek = wk.ek
     lnK = math.log(K)
-    gk, gpk, ek = _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym)
-    inv_eb = np.empty((2, n_pan), dtype=np.complex128)
-    inv_ieb = np.empty((2, n_pan), dtype=np.complex128)
+    _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym, gk, gpk, ek, wk.Fq)
+    inv_eb = wk.inv_eb
+    inv_ieb = wk.inv_ieb
     for m in range(2):
         for j in range(n_pan):
             eb = dirs[m, j].conjugate()
-            inv_eb[m, j] = 1.0 / eb
             inv_ieb[m, j] = 1.0 / (1j * K * eb)
     two_pi_k = TWO_PI / K
     for i in range(n_f):
-        Ei = np.exp(-1j * K * pf[i])
         nc = normals[i]
         body = i < nb
         for m in range(2):
@@ -590,38 +586,74 @@ def _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, s
             P[i, m, j] = pot
             if body:
                 D[i, m, j] = der
-    return P, D
+
+
+#: Work arrays of the per-frequency kernel, allocated once per batch (:func:`_solve_all`).
+_Work = collections.namedtuple("_Work", ["P", "D", "gk", "gpk", "ek", "Fq", "inv_eb", "inv_ieb",
+                                         "MS", "MA", "RS", "RA"])
+
+#: Bits of the ``classes`` argument of the kernel: symmetric class (heave), antisymmetric class
+#: (sway, roll), beam-sea diffraction (the diffraction columns of the classes solved).
+CLASS_SYMMETRIC = 1
+CLASS_ANTISYMMETRIC = 2
+CLASS_DIFFRACTION = 4
+CLASS_ALL = 7
+
+
+@numba.njit(cache=True)
+def _work_arrays(n_f, n_pan, n_nodes, nb, classes):
+    diff = 1 if classes & CLASS_DIFFRACTION else 0
+    c = np.complex128
+    return _Work(np.empty((n_f, 2, n_pan), dtype=c), np.empty((nb, 2, n_pan), dtype=c),
+                 np.empty((n_f, n_nodes), dtype=c), np.empty((n_f, n_nodes), dtype=c),
+                 np.empty((n_f, n_nodes), dtype=c), np.empty(n_nodes, dtype=c),
+                 np.empty((2, n_pan), dtype=c), np.empty((2, n_pan), dtype=c),
+                 np.empty((n_pan, n_pan), dtype=c), np.empty((n_pan, n_pan), dtype=c),
+                 np.zeros((n_pan, 1 + diff), dtype=c), np.zeros((n_pan, 2 + diff), dtype=c))
 
 
 @numba.njit(cache=True)
 def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                      s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
-                     centres, coef, series, asym, want_sv):
+                     centres, coef, series, asym, want_sv, classes, wk):
     """One frequency: radiation (heave; sway, roll) and diffraction of the beam-sea wave.
 
     Returns (Z[3,3] = -2 sum phi_k n_j L, i.e. (a - i b/omega)/rho; farfield[3] = sum gamma L e^{iK conj p}
     over the whole contour; phi[3, nb] per unit velocity; fk[3], fd[3], fh[3] per unit
     rho g zeta; sv[2] minimum singular values (sym, anti) or nan).
-    Dof order 0 = sway, 1 = heave, 2 = roll (dataset order)."""
+    Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects
+    the symmetric / antisymmetric systems and the diffraction columns; the entries of a class
+    not solved are zero (sv nan)."""
     n_pan = nb + nl
-    P, D = _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-                      s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym)
+    do_s = (classes & CLASS_SYMMETRIC) != 0
+    do_a = (classes & CLASS_ANTISYMMETRIC) != 0
+    do_d = (classes & CLASS_DIFFRACTION) != 0
+    _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
+               s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym, wk)
+    P = wk.P
+    D = wk.D
     inv2pi = 1.0 / TWO_PI
-    MS = np.empty((n_pan, n_pan), dtype=np.complex128)
-    MA = np.empty((n_pan, n_pan), dtype=np.complex128)
-    for i in range(nb):
-        for j in range(n_pan):
-            MS[i, j] = (D[i, 0, j] + D[i, 1, j]) * inv2pi
-            MA[i, j] = (D[i, 0, j] - D[i, 1, j]) * inv2pi
-    for i in range(nb, n_pan):
-        for j in range(n_pan):
-            MS[i, j] = -K * (P[i, 0, j] + P[i, 1, j]) * inv2pi
-            MA[i, j] = -K * (P[i, 0, j] - P[i, 1, j]) * inv2pi
-        MS[i, i] += 1.0
-        MA[i, i] += 1.0
-    # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti]
-    RS = np.zeros((n_pan, 2), dtype=np.complex128)
-    RA = np.zeros((n_pan, 3), dtype=np.complex128)
+    MS = wk.MS
+    MA = wk.MA
+    if do_s:
+        for i in range(nb):
+            for j in range(n_pan):
+                MS[i, j] = (D[i, 0, j] + D[i, 1, j]) * inv2pi
+        for i in range(nb, n_pan):
+            for j in range(n_pan):
+                MS[i, j] = -K * (P[i, 0, j] + P[i, 1, j]) * inv2pi
+            MS[i, i] += 1.0
+    if do_a:
+        for i in range(nb):
+            for j in range(n_pan):
+                MA[i, j] = (D[i, 0, j] - D[i, 1, j]) * inv2pi
+        for i in range(nb, n_pan):
+            for j in range(n_pan):
+                MA[i, j] = -K * (P[i, 0, j] - P[i, 1, j]) * inv2pi
+            MA[i, i] += 1.0
+    # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti] (rows >= nb stay 0)
+    RS = wk.RS
+    RA = wk.RA
     dS = np.empty(nb, dtype=np.complex128)
     dA = np.empty(nb, dtype=np.complex128)
     n2 = np.empty(nb)
@@ -639,27 +671,40 @@ def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W
         dS[i] = K * ez * (n3[i] * c - n2[i] * s)
         dA[i] = -1j * K * ez * (n2[i] * c + n3[i] * s)
         RS[i, 0] = n3[i]
-        RS[i, 1] = -dS[i]
         RA[i, 0] = n2[i]
         RA[i, 1] = n4[i]
-        RA[i, 2] = -dA[i]
+        if do_d:
+            RS[i, 1] = -dS[i]
+            RA[i, 2] = -dA[i]
     sv = np.full(2, np.nan)
     if want_sv:
-        sv[0] = np.linalg.svd(MS)[1].min()
-        sv[1] = np.linalg.svd(MA)[1].min()
-    GS = np.linalg.solve(MS, RS)
-    GA = np.linalg.solve(MA, RA)
-    # potentials on the body
+        if do_s:
+            sv[0] = np.linalg.svd(MS)[1].min()
+        if do_a:
+            sv[1] = np.linalg.svd(MA)[1].min()
+    # potentials on the body (diffraction: column 1 of phiS, 2 of phiA)
     phiS = np.zeros((nb, 2), dtype=np.complex128)
     phiA = np.zeros((nb, 3), dtype=np.complex128)
-    for i in range(nb):
-        for j in range(n_pan):
-            ps = (P[i, 0, j] + P[i, 1, j]) * inv2pi
-            pa = (P[i, 0, j] - P[i, 1, j]) * inv2pi
-            for c in range(2):
-                phiS[i, c] += ps * GS[j, c]
-            for c in range(3):
-                phiA[i, c] += pa * GA[j, c]
+    ns = RS.shape[1]
+    na = RA.shape[1]
+    if do_s:
+        GS = np.linalg.solve(MS, RS)
+        for i in range(nb):
+            for j in range(n_pan):
+                ps = (P[i, 0, j] + P[i, 1, j]) * inv2pi
+                for c in range(ns):
+                    phiS[i, c] += ps * GS[j, c]
+    else:
+        GS = np.zeros((n_pan, ns), dtype=np.complex128)
+    if do_a:
+        GA = np.linalg.solve(MA, RA)
+        for i in range(nb):
+            for j in range(n_pan):
+                pa = (P[i, 0, j] - P[i, 1, j]) * inv2pi
+                for c in range(na):
+                    phiA[i, c] += pa * GA[j, c]
+    else:
+        GA = np.zeros((n_pan, na), dtype=np.complex128)
     phi = np.empty((3, nb), dtype=np.complex128)
     for i in range(nb):
         phi[0, i] = phiA[i, 0]
@@ -700,9 +745,10 @@ def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W
         fk[1] += -2.0 * symI * n3[i] * L
         fk[0] += -2.0 * antiI * n2[i] * L
         fk[2] += -2.0 * antiI * n4[i] * L
-        fd[1] += -2.0 * phiS[i, 1] * n3[i] * L
-        fd[0] += -2.0 * phiA[i, 2] * n2[i] * L
-        fd[2] += -2.0 * phiA[i, 2] * n4[i] * L
+        if do_d:
+            fd[1] += -2.0 * phiS[i, 1] * n3[i] * L
+            fd[0] += -2.0 * phiA[i, 2] * n2[i] * L
+            fd[2] += -2.0 * phiA[i, 2] * n4[i] * L
         fh[1] += 2.0 * phi[1, i] * dS[i] * L
         fh[0] += 2.0 * phi[0, i] * dA[i] * L
         fh[2] += 2.0 * phi[2, i] * dA[i] * L
@@ -712,7 +758,7 @@ def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W
 @numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
-               centres, coef, series, asym, want_sv, want_phi):
+               centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL):
     n = Ks.size
     Zs = np.empty((n, 3, 3), dtype=np.complex128)
     ffs = np.empty((n, 3), dtype=np.complex128)
@@ -721,10 +767,15 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     fhs = np.empty((n, 3), dtype=np.complex128)
     svs = np.empty((n, 2))
     phis = np.zeros((n if want_phi else 0, 3, nb), dtype=np.complex128)
+    wk = _work_arrays(pf.size, nb + nl, all_nodes.size, nb, classes)
+    for m in range(2):
+        for j in range(nb + nl):
+            wk.inv_eb[m, j] = 1.0 / dirs[m, j].conjugate()
     for q in range(n):
         Z, ff, phi, fk, fd, fh, sv = _solve_frequency(
             Ks[q], pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-            s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, centres, coef, series, asym, want_sv)
+            s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, centres, coef, series, asym, want_sv,
+            classes, wk)
         Zs[q] = Z
         ffs[q] = ff
         fks[q] = fk
@@ -734,8 +785,6 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
         if want_phi:
             phis[q] = phi
     return Zs, ffs, fks, fds, fhs, svs, phis
-
-
 @numba.njit(cache=True)
 def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
     """K -> infinity: G = ln(r/r1) (Phi = 0 on z = 0), body panels only. Returns Z (real) / rho."""
@@ -832,7 +881,8 @@ class FrankSolution:
         return self.K[:, None] * np.abs(self.farfield)
 
 
-def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False) -> FrankSolution:
+def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False,
+                    classes=CLASS_ALL) -> FrankSolution:
     """Solve the radiation and beam-sea diffraction problems on one panelling.
 
     Parameters
@@ -844,14 +894,23 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
         Also return the minimum singular values of the two system matrices.
     potentials : bool
         Also return the radiation potentials on the body panels.
+    classes : int
+        Bits :data:`CLASS_SYMMETRIC` (heave), :data:`CLASS_ANTISYMMETRIC`
+        (sway, roll) and :data:`CLASS_DIFFRACTION` (the beam-sea diffraction
+        columns of the classes solved); default all. The entries of a class
+        not solved are zero (singular values nan), those solved are the same
+        as in the full solve (to round-off).
 
     Returns
     -------
     FrankSolution
     """
     K = np.ascontiguousarray(np.atleast_1d(np.asarray(K, dtype=float)))
+    classes = int(classes)
+    if not (classes & (CLASS_SYMMETRIC | CLASS_ANTISYMMETRIC)) or classes & ~CLASS_ALL:
+        raise FrankInputError(f"frank: classes must include the symmetric or antisymmetric bit, got {classes!r}")
     try:
-        out = _solve_all(K, *_kernel_args(pm), bool(singular_values), bool(potentials))
+        out = _solve_all(K, *_kernel_args(pm), bool(singular_values), bool(potentials), classes)
         Z_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
     except Exception as exc:            # LinAlgError or a numba-raised error: name the section instead
         raise FrankSolveError(f"frank: panel system of {pm.section!r} ({pm.n_body} body + {pm.n_lid} "
@@ -874,8 +933,9 @@ ROLL_TOLERANCE_FACTOR = 2.0
 PART_FLOOR = 1e-3
 
 
-def _normalised_errors(dZ, Z, half_breadth):
-    """Largest normalised error of a, b (heave, sway; roll and sway-roll / ROLL_TOLERANCE_FACTOR).
+def _normalised_errors(dZ, Z, half_breadth, dofs=DOFS):
+    """Largest normalised error of a, b (heave, sway; roll and sway-roll / ROLL_TOLERANCE_FACTOR),
+    over the entries of ``dofs`` (both of an entry's dofs requested).
 
     Added mass and damping are measured separately, each relative to its own size but not below
     ``PART_FLOOR`` times the scale of the complex coefficient, so that exponentially small damping
@@ -888,7 +948,10 @@ def _normalised_errors(dZ, Z, half_breadth):
     tiny = 1e-300
     f = ROLL_TOLERANCE_FACTOR
     out = 0.0
+    want = [DOFS.index(d) for d in dofs]
     for (j, k), scale, fac in (((1, 1), s3, 1.0), ((0, 0), s2, 1.0), ((2, 2), s4, f), ((0, 2), s24, f)):
+        if j not in want or k not in want:
+            continue
         for part in (np.real, np.imag):
             ref = np.maximum(np.abs(part(Z[:, j, k])), PART_FLOOR * scale) + tiny
             out = max(out, float(np.max(np.abs(part(dZ[:, j, k])) / (fac * ref))))
@@ -903,7 +966,7 @@ def _probe_wavenumbers(K):
 
 
 def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, richardson=True,
-                       **panel_options):
+                       dofs=DOFS, **panel_options):
     """Number of body panels per half-section that meets ``tolerance`` (THEORY §4.6).
 
     The complex coefficients :math:`Z_{jk}=a_{jk}-\\frac{i}{\\omega}b_{jk}`
@@ -932,6 +995,9 @@ def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, ric
         Target relative error (default 1e-3).
     lid, richardson : bool
         As in the ``"frank"`` route.
+    dofs : sequence of str
+        The dofs whose coefficients must meet the tolerance (default all);
+        the pilot solves only their symmetry classes.
     **panel_options
         Passed to :func:`panelling`.
 
@@ -941,6 +1007,8 @@ def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, ric
         Panel count :math:`N` (clamped to [16, 96]) and the estimated error at that count
         (above the tolerance when the cap is reached; the route records it as ``error_estimate``).
     """
+    dofs = _dof_selection(dofs)
+    classes = _classes(dofs)
     Kp = _probe_wavenumbers(K)
     f = []
     if "contour" not in panel_options:
@@ -951,16 +1019,16 @@ def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, ric
         factor = n // _PILOT_LEVELS[0]
         pm = panelling(section, n, lid=lid, piece_counts=[factor * c for c in base.piece_counts],
                        **panel_options)
-        f.append(solve_panelling(pm, Kp).Z)
+        f.append(solve_panelling(pm, Kp, classes=classes).Z)
     yw = section.half_breadth
     if richardson:
         r1 = 2 * f[1] - f[0]
         r2 = 2 * f[2] - f[1]
-        e12 = 4.0 / 3.0 * _normalised_errors(r1 - r2, r2, yw)
+        e12 = 4.0 / 3.0 * _normalised_errors(r1 - r2, r2, yw, dofs)
         n = 12.0 * math.sqrt(e12 / tolerance) if e12 > 0 else MIN_PANELS
         n = int(min(max(math.ceil(n), MIN_PANELS), MAX_PANELS))
         return n, e12 * (12.0 / n) ** 2
-    c = 48.0 * _normalised_errors(f[1] - f[2], f[2], yw)
+    c = 48.0 * _normalised_errors(f[1] - f[2], f[2], yw, dofs)
     n = int(min(max(math.ceil(c / tolerance), MIN_PANELS), MAX_PANELS))
     return n, c / n
 
@@ -969,7 +1037,30 @@ def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, ric
 # Public functions and the route
 # =============================================================================================
 _ROUTE_OPTIONS = {"panels", "tolerance", "irregular_frequency_removal", "lid", "richardson",
-                  "singular_values", "waterline_clustering", "bilge_clustering", "interpolation"}
+                  "singular_values", "waterline_clustering", "bilge_clustering", "interpolation", "dofs"}
+
+
+def _dof_selection(dofs):
+    """The requested dofs in dataset order (``None``: all), or FrankInputError."""
+    if dofs is None:
+        return list(DOFS)
+    if isinstance(dofs, str):
+        dofs = (dofs,)
+    try:
+        dofs = list(dofs)
+    except TypeError:
+        raise FrankInputError(f"frank: dofs must be a non-empty subset of {DOFS}, got {dofs!r}") from None
+    if not dofs or any(not isinstance(d, str) or d not in DOFS for d in dofs):
+        raise FrankInputError(f"frank: dofs must be a non-empty subset of {DOFS}, got {dofs!r}")
+    return [d for d in DOFS if d in dofs]
+
+
+def _classes(dofs, diffraction=False):
+    """Kernel class bits for the requested dofs: heave symmetric, sway and roll antisymmetric."""
+    c = CLASS_SYMMETRIC if "Heave" in dofs else 0
+    if "Sway" in dofs or "Roll" in dofs:
+        c |= CLASS_ANTISYMMETRIC
+    return c | (CLASS_DIFFRACTION if diffraction else 0)
 
 
 def _as_section(section):
@@ -992,8 +1083,11 @@ class _Run:
 
     def __init__(self, section, omega, g, *, panels="auto", tolerance=DEFAULT_TOLERANCE,
                  irregular_frequency_removal=True, lid=None, richardson=True, singular_values=False,
-                 potentials=False, waterline_clustering=1.0, bilge_clustering=1.0, interpolation="auto"):
+                 potentials=False, waterline_clustering=1.0, bilge_clustering=1.0, interpolation="auto",
+                 dofs=None, diffraction=True):
         section = _as_section(section)
+        dofs = _dof_selection(dofs)
+        classes = _classes(dofs, diffraction)
         if not (np.isfinite(g) and g > 0):
             raise FrankInputError(f"frank: g must be positive and finite, got {g!r}")
         omega = validate_omega(omega)
@@ -1011,7 +1105,8 @@ class _Run:
         if isinstance(panels, str):
             if panels != "auto":
                 raise FrankInputError(f"frank: panels must be 'auto' or an integer >= 4, got {panels!r}")
-            n, estimate = choose_panel_count(section, K, tolerance, lid=lid, richardson=richardson, **pkw)
+            n, estimate = choose_panel_count(section, K, tolerance, lid=lid, richardson=richardson, dofs=dofs,
+                                             **pkw)
         else:
             if isinstance(panels, bool) or int(panels) != panels or panels < 4:
                 raise FrankInputError(f"frank: panels must be 'auto' or an integer >= 4, got {panels!r}")
@@ -1022,7 +1117,8 @@ class _Run:
                                 piece_counts=[2 * c for c in pm_coarse.piece_counts], **pkw)
         else:
             pm_fine = pm_coarse
-        fine = solve_panelling(pm_fine, K, singular_values=singular_values, potentials=potentials)
+        fine = solve_panelling(pm_fine, K, singular_values=singular_values, potentials=potentials,
+                               classes=classes)
         self.section = section
         self.omega = omega
         self.K = K
@@ -1033,9 +1129,11 @@ class _Run:
         self.error_estimate = float(estimate)
         self.fine = fine
         self.panels_requested = n
+        self.dofs = dofs
+        self.classes = classes
         A_f = fine.wave_amplitude_ratio
         if richardson:
-            coarse = solve_panelling(pm_coarse, K)
+            coarse = solve_panelling(pm_coarse, K, classes=classes)
             self.coarse = coarse
             self.Z = 2 * fine.Z - coarse.Z
             self.A = np.abs(2 * A_f - coarse.wave_amplitude_ratio)
@@ -1070,8 +1168,11 @@ class _Run:
         # mode that does not radiate (roll of a circle) is not flagged for round-off
         sec = self.section
         flag = np.zeros(self.omega.size, dtype=np.int64)
-        diag = np.stack([b[:, 0, 0], b[:, 1, 1], b[:, 2, 2]], axis=1)
-        floor = rho * sec.area * self.omega[:, None] * np.array([1.0, 1.0, sec.half_breadth**2])[None, :]
+        idx = [DOFS.index(d) for d in self.dofs]
+        diag = np.stack([b[:, 0, 0], b[:, 1, 1], b[:, 2, 2]], axis=1)[:, idx]
+        b_far = b_far[:, idx]
+        floor = (rho * sec.area * self.omega[:, None]
+                 * np.array([1.0, 1.0, sec.half_breadth**2])[None, idx])
         flag |= np.where((diag < -1e-4 * floor).any(axis=1), 1, 0)
         mismatch = np.abs(diag - b_far) > 0.05 * np.abs(b_far) + 1e-3 * floor
         flag |= np.where(mismatch.any(axis=1), 2, 0)
@@ -1144,6 +1245,15 @@ def frank_radiation(section, omega, *, rho, g, **options):
         (``lid=`` is an alias.)
     richardson : bool, default True
         Return :math:`2f_{2N}-f_N`; otherwise the plain :math:`N`-panel result.
+    dofs : sequence of str, optional
+        Subset of ``("Sway", "Heave", "Roll")`` (default all). Only the
+        symmetry classes of the requested dofs are solved (Heave: the
+        symmetric class; Sway or Roll: the antisymmetric class), the
+        automatic panel count considers only their coefficients, and the
+        Dataset holds only these dofs (as the mapping routes do). Strip
+        theory of vertical motions needs ``dofs=("Heave",)``, which costs
+        about half the full solve. The entries equal those of the full
+        solve on the same panelling (to round-off).
     singular_values : bool, default False
         Add ``min_singular_value`` (omega, symmetry_class) to the output: the
         smallest singular value of the symmetric / antisymmetric system
@@ -1180,17 +1290,20 @@ def frank_radiation(section, omega, *, rho, g, **options):
     """
     _check_options(options)
     sv = bool(options.pop("singular_values", False))
-    run = _Run(section, omega, g, singular_values=sv, **options)
+    run = _Run(section, omega, g, singular_values=sv, diffraction=False, **options)
     a, b = run.coefficients(rho)
     w = run.omega
     b_far = rho * g**2 * run.A**2 / w[:, None] ** 3
-    diagnostics = {"radiation_damping_far_field": (("omega", "radiating_dof"), b_far),
-                   "flag": (("omega",), run.flags(b, b_far, rho))}
+    flag = run.flags(b, b_far, rho)
+    idx = [DOFS.index(d) for d in run.dofs]
+    a, b = a[:, idx][:, :, idx], b[:, idx][:, :, idx]
+    diagnostics = {"radiation_damping_far_field": (("omega", "radiating_dof"), b_far[:, idx]),
+                   "flag": (("omega",), flag)}
     if sv:
         diagnostics["min_singular_value"] = (("omega", "symmetry_class"), run.fine.sv)
-    ds = radiation_dataset(w, a, b, run.A, rho=rho, g=g, method="frank", section=run.section,
-                           added_mass_infinite_frequency=rho * run.Z_inf, diagnostics=diagnostics,
-                           attrs=_attrs(run))
+    ds = radiation_dataset(w, a, b, run.A[:, idx], rho=rho, g=g, method="frank", section=run.section,
+                           added_mass_infinite_frequency=rho * run.Z_inf[idx][:, idx], diagnostics=diagnostics,
+                           attrs=_attrs(run), dofs=run.dofs)
     if sv:
         ds = ds.assign_coords(symmetry_class=["symmetric", "antisymmetric"])
     return ds
@@ -1237,6 +1350,8 @@ def wave_excitation(section, omega, *, rho=1025.0, g=9.81, **options):
 
     _check_options(options)
     options.pop("singular_values", None)
+    if options.get("dofs") is not None:
+        raise FrankInputError("frank: wave_excitation solves all dofs; the dofs option is for the radiation route")
     run = _Run(section, omega, g, **options)
     w = run.omega
     scale = rho * g
@@ -1294,6 +1409,8 @@ def radiation_potentials(section, omega, *, g=9.81, panels=None, **options):
     _check_options(options)
     options.pop("singular_values", None)
     options.pop("richardson", None)
+    if options.get("dofs") is not None:
+        raise FrankInputError("frank: radiation_potentials solves all dofs; the dofs option is for the radiation route")
     if panels is None:
         sec = _as_section(section)
         om = validate_omega(omega)

@@ -447,3 +447,38 @@ def test_radiation_potentials_integrate_to_the_coefficients():
     phi = pot.potential.values
     assert np.allclose(phi[:, 1, :], phi[:, 1, ::-1]) and np.allclose(phi[:, 0, :], -phi[:, 0, ::-1])
     assert np.allclose(pot.y.values, -pot.y.values[::-1])
+
+
+@pytest.mark.parametrize("dofs", [("Heave",), ("Sway",), ("Roll",), ("Sway", "Roll"), ("Heave", "Roll")])
+def test_dofs_subset_equals_full_solve(dofs):
+    """dofs= solves only the symmetry classes asked for (Heave: symmetric; Sway, Roll: antisymmetric) and
+    returns only those dofs; the entries equal the full solve's on the same panelling to 1e-12 (the
+    classes are independent systems, THEORY §4.5), diagnostics included."""
+    sec = Section.rectangle(20.0, 8.0, n=81, bilge_radius=2.0)
+    omega = np.sqrt(G * np.array([0.05, 0.5, 1.7, 3.0]) * 2 / sec.beam)
+    full = sections.radiation(sec, omega, method="frank", panels=20)
+    ds = sections.radiation(sec, omega, method="frank", panels=20, dofs=dofs)
+    assert list(ds.influenced_dof.values) == list(ds.radiating_dof.values) == [d for d in frank.DOFS if d in dofs]
+    sub = full.sel(influenced_dof=list(ds.influenced_dof.values), radiating_dof=list(ds.radiating_dof.values))
+    for var in ("added_mass", "radiation_damping", "wave_amplitude_ratio", "added_mass_infinite_frequency",
+                "radiation_damping_far_field"):
+        x, y = ds[var].values, sub[var].values
+        assert np.abs(x - y).max() <= 1e-12 * np.abs(y).max(), var
+    assert (ds.flag.values == sub.flag.values).all()
+
+
+def test_dofs_automatic_count_and_errors():
+    """The automatic panel count considers only the requested dofs: the heave-only count never exceeds
+    the full one, and its coefficients equal the full solve's at that count; bad dofs raise ValueError."""
+    sec = Section.lewis_form(3.2, 1.0, 0.92)
+    omega = np.sqrt(G * np.array([0.25, 1.0, 1.5]) / sec.half_breadth)
+    full = sections.radiation(sec, omega, method="frank")
+    heave = sections.radiation(sec, omega, method="frank", dofs=("Heave",))
+    assert heave.attrs["panels"] <= full.attrs["panels"]
+    same = sections.radiation(sec, omega, method="frank", panels=heave.attrs["panels_coarse"])
+    x = heave.added_mass.values[:, 0, 0]
+    y = same.added_mass.sel(influenced_dof="Heave", radiating_dof="Heave").values
+    assert np.abs(x - y).max() <= 1e-12 * np.abs(y).max()
+    for bad in ((), ("Pitch",), "heave", 3):
+        with pytest.raises(ValueError):
+            sections.radiation(sec, omega, method="frank", dofs=bad)
