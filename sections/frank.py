@@ -83,7 +83,7 @@ from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table, rankine
 from .radiation import register, validate_omega
 
 #: Default relative tolerance of the coefficients (normalised, see :func:`choose_panel_count`).
-DEFAULT_TOLERANCE = 1e-3
+DEFAULT_TOLERANCE = 2e-3
 #: Pilot panel count of the automatic choice.
 PILOT_PANELS = 16
 #: Bounds of the automatic panel count per half-section.
@@ -926,7 +926,7 @@ _PILOT_LEVELS = (12, 24, 48)
 
 #: The roll and sway-roll errors are held to this multiple of the tolerance (potential roll damping
 #: is dwarfed by viscous damping in practice, THEORY §5.10, and roll about O converges slowest).
-ROLL_TOLERANCE_FACTOR = 2.0
+ROLL_TOLERANCE_FACTOR = 1.0
 
 
 #: Floor (fraction of |Z_jk|) below which the real or imaginary part is not held to a relative error.
