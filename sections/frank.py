@@ -230,6 +230,8 @@ def _sides_and_splits(pf, all_nodes, pa_idx, pb_idx):
         splits[k] = np.ascontiguousarray(splits[k][order])
     start = np.searchsorted(splits["i"], np.arange(n_f + 1))
     splits["start"] = start.astype(np.int64)
+    # ln(-w) of the split points (frequency-independent part of ln u there; 0 where w = 0, unused)
+    splits["lw"] = np.array([math.log(-x) if x < 0.0 else 0.0 for x in splits["w"]], dtype=float).reshape(n_s)
     return side, splits
 
 
@@ -471,7 +473,7 @@ def _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym, gk, gpk, 
 
 @numba.njit(cache=True)
 def _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-               s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym, wk):
+               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym, wk):
     """P[i, m, j] = int G over panel j (m=0) or its mirror (m=1) at field point i; D its
     normal derivative (body field points only). Without the 1/(2 pi). Into the work arrays
     ``wk`` (:class:`_Work`); every entry of P and of D is written."""
@@ -536,7 +538,7 @@ def _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, s
                 es = complex(1.0, 0.0)
             else:
                 es = complex(math.exp(us), 0.0)
-                gs_up, gps_up = g_fast(complex(us, 0.0), complex(lnK + math.log(-ws), math.pi), es,
+                gs_up, gps_up = g_fast(complex(us, 0.0), complex(lnK + s_lw[s], math.pi), es,
                                        centres, coef, series, asym)
             pot = complex(RP[i, m, j], 0.0)
             der = complex(RD[i, m, j], 0.0) if body else complex(0.0, 0.0)
@@ -614,7 +616,7 @@ def _work_arrays(n_f, n_pan, n_nodes, nb, classes):
 
 @numba.njit(cache=True)
 def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-                     s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
+                     s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
                      centres, coef, series, asym, want_sv, classes, wk):
     """One frequency: radiation (heave; sway, roll) and diffraction of the beam-sea wave.
 
@@ -629,7 +631,7 @@ def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W
     do_a = (classes & CLASS_ANTISYMMETRIC) != 0
     do_d = (classes & CLASS_DIFFRACTION) != 0
     _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-               s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym, wk)
+               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym, wk)
     P = wk.P
     D = wk.D
     inv2pi = 1.0 / TWO_PI
@@ -659,6 +661,8 @@ def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W
     n2 = np.empty(nb)
     n3 = np.empty(nb)
     n4 = np.empty(nb)
+    ezc = np.empty(nb)
+    ezs = np.empty(nb)
     for i in range(nb):
         y = pf[i].real
         z = pf[i].imag
@@ -668,6 +672,8 @@ def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W
         ez = math.exp(K * z)
         c = math.cos(K * y)
         s = math.sin(K * y)
+        ezc[i] = ez * c
+        ezs[i] = ez * s
         dS[i] = K * ez * (n3[i] * c - n2[i] * s)
         dA[i] = -1j * K * ez * (n2[i] * c + n3[i] * s)
         RS[i, 0] = n3[i]
@@ -721,11 +727,10 @@ def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W
                 Z[jj, kk] += -2.0 * phi[kk, i] * nj[jj][i] * L
     # far field: sum over the whole contour (body + lid, both halves) of gamma int e^{iK conj p'}
     farfield = np.zeros(3, dtype=np.complex128)
+    Fq = wk.Fq                         # e^{iK conj q} at the nodes, from _node_values
     for j in range(n_pan):
-        qa = all_nodes[pa_idx[0, j]]
-        qb = all_nodes[pb_idx[0, j]]
         eb = dirs[0, j].conjugate()
-        I = (np.exp(1j * K * qb.conjugate()) - np.exp(1j * K * qa.conjugate())) / (1j * K * eb)
+        I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) / (1j * K * eb)
         sym = 2.0 * I.real
         anti = 2j * I.imag
         farfield[1] += GS[j, 0] * sym
@@ -737,11 +742,8 @@ def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W
     fh = np.zeros(3, dtype=np.complex128)
     for i in range(nb):
         L = lengths[i]
-        y = pf[i].real
-        z = pf[i].imag
-        ez = math.exp(K * z)
-        symI = ez * math.cos(K * y)
-        antiI = -1j * ez * math.sin(K * y)
+        symI = ezc[i]
+        antiI = -1j * ezs[i]
         fk[1] += -2.0 * symI * n3[i] * L
         fk[0] += -2.0 * antiI * n2[i] * L
         fk[2] += -2.0 * antiI * n4[i] * L
@@ -757,7 +759,7 @@ def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W
 
 @numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-               s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
+               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
                centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL):
     n = Ks.size
     Zs = np.empty((n, 3, 3), dtype=np.complex128)
@@ -774,7 +776,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     for q in range(n):
         Z, ff, phi, fk, fd, fh, sv = _solve_frequency(
             Ks[q], pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-            s_i, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, centres, coef, series, asym, want_sv,
+            s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, centres, coef, series, asym, want_sv,
             classes, wk)
         Zs[q] = Z
         ffs[q] = ff
@@ -833,7 +835,7 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
 def _kernel_args(pm: Panelling):
     sp = pm.splits
     return (pm.midpoints, pm.normals, pm.lengths, pm.all_nodes, pm.pa_idx, pm.pb_idx, pm.dirs,
-            pm.W, pm.LW, pm.on_cut, pm.side, sp["i"], sp["m"], sp["j"], sp["w"], sp["first"],
+            pm.W, pm.LW, pm.on_cut, pm.side, sp["lw"], sp["m"], sp["j"], sp["w"], sp["first"],
             sp["start"], pm.RP, pm.RD, pm.n_body, pm.n_lid) + fast_table()
 
 

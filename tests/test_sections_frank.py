@@ -482,3 +482,55 @@ def test_dofs_automatic_count_and_errors():
     for bad in ((), ("Pitch",), "heave", 3):
         with pytest.raises(ValueError):
             sections.radiation(sec, omega, method="frank", dofs=bad)
+
+
+# Pinned values: sections.frank.solve_panelling on fixed panellings, from the pre-optimisation solver,
+# commit 09e54a6 (before the kernel work of issue 3: work arrays, class selection, reuse of the node
+# exponentials). Dof order Sway, Heave, Roll; Z = (a - i b/omega)/rho.
+PINNED = {
+    # (section, panels, lid, K index into K_PIN): {quantity: value}
+    ("rectangle-bilge", 24, True, 1): {
+        "Z22": 161.0527452771838 - 2.4318861437692663j, "Z33": 334.67549296848887 - 311.85282531479555j,
+        "Z44": 1930.2572439555533 - 0.8097621733138733j, "Z24": 204.60907125024602 - 1.396681117997118j,
+        "ff3": -17.616310166152317 - 1.569062565275122j, "fd3": -1.6523055489351934 + 1.5617205204414388j,
+        "fh2": 0.011732306009459683 + 0.7808433356339538j},
+    ("rectangle-bilge", 24, True, 3): {
+        "Z22": 36.366993923873125 - 127.65137221615268j, "Z33": 154.64290622355242 - 35.69412378361389j,
+        "Z44": 1843.613951775804 - 259.0831901843321j, "Z24": 92.88156484649849 - 181.57436343959407j,
+        "ff2": 4.060707408827127 + 10.567221112342436j, "fd3": -4.847712983252514 + 5.24177148921697j,
+        "fh2": 4.133952999927065 + 1.322399609574775j, "Zinf33": 217.78250435816443, "Zinf44": 1750.2974392841863},
+    ("rectangle-bilge", 48, False, 2): {
+        "Z22": 202.53038791045938 - 86.77502157979156j, "Z33": 161.8379319853549 - 158.1637101007964j,
+        "Z44": 2025.5604122135803 - 65.66773583807309j, "Z24": 264.3331134989324 - 75.31637827333482j,
+        "ff4": 1.7966425351654427 + 7.8910442119816535j, "fd3": -4.005224556602879 + 4.986212383685357j,
+        "Zinf22": 46.982889018180494},
+    ("semicircle", 30, True, 3): {
+        "Z22": 0.6055446565226434 - 1.1782874995278696j, "Z33": 0.9651353443058278 - 0.6266057763606472j,
+        "ff3": -0.33202127386058566 - 0.7231336178663268j, "fd3": -0.4327913971400691 + 0.7175518664561958j,
+        "fh2": 0.2881966634321462 + 0.11963828125391468j, "Zinf33": 1.5963847674884921},
+}
+K_PIN = np.array([0.005, 0.05, 0.3, 1.0, 3.0])   # K B/2
+
+
+@pytest.mark.parametrize("case", list(PINNED), ids=lambda c: f"{c[0]}-{c[1]}-{'lid' if c[2] else 'nolid'}-{c[3]}")
+def test_pinned_fixed_panelling_values(case):
+    """A fixed panelling gives the coefficients of the pre-optimisation solver, commit 09e54a6, to 1e-12
+    relative (source: those values, printed with repr at that commit): the speed work changed no result."""
+    name, n, lid, q = case
+    sec = {"rectangle-bilge": Section.rectangle(20.0, 8.0, n=81, bilge_radius=2.0),
+           "semicircle": _semicircle()}[name]
+    sol = frank.solve_panelling(frank.panelling(sec, n, lid=lid), K_PIN * 2 / sec.beam)
+    ix = {"2": 0, "3": 1, "4": 2}
+    for key, ref in PINNED[case].items():
+        if key.startswith("Zinf"):
+            got = sol.Z_inf[ix[key[4]], ix[key[5]]]
+        elif key.startswith("Z"):
+            got = sol.Z[q, ix[key[1]], ix[key[2]]]
+        else:
+            got = {"ff": sol.farfield, "fd": sol.fd, "fh": sol.fh}[key[:2]][q, ix[key[2]]]
+        assert abs(got - ref) <= 1e-12 * abs(ref), (key, got, ref)
+    # the class-restricted solves give the same entries
+    heave = frank.solve_panelling(frank.panelling(sec, n, lid=lid), K_PIN * 2 / sec.beam,
+                                  classes=frank.CLASS_SYMMETRIC)
+    assert abs(heave.Z[q, 1, 1] - PINNED[case]["Z33"]) <= 1e-12 * abs(PINNED[case]["Z33"])
+    assert np.all(heave.Z[:, 0, 0] == 0)
