@@ -79,7 +79,7 @@ import numpy as np
 from .dataset import DOFS, radiation_dataset
 from .errors import InvalidSectionError
 from .geometry import Section
-from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table, rankine_panel_integrals
+from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table, g_table4, rankine_panel_integrals
 from .radiation import register, validate_omega
 
 #: Default relative tolerance of the coefficients (normalised, see :func:`choose_panel_count`).
@@ -458,10 +458,26 @@ def _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym, gk, gpk, 
             if v > lw_max:
                 lw_max = v
         if lnK + lw_min >= lo and lnK + lw_max < hi:
-            for k in range(n_nodes):
+            k = 0
+            while k + 4 <= n_nodes:
+                r = g_table4(K * W[i, k], lnK + LW[i, k], K * W[i, k + 1], lnK + LW[i, k + 1],
+                             K * W[i, k + 2], lnK + LW[i, k + 2], K * W[i, k + 3], lnK + LW[i, k + 3],
+                             centres, coef)
+                gk[i, k] = r[0]
+                gpk[i, k] = r[1]
+                gk[i, k + 1] = r[2]
+                gpk[i, k + 1] = r[3]
+                gk[i, k + 2] = r[4]
+                gpk[i, k + 2] = r[5]
+                gk[i, k + 3] = r[6]
+                gpk[i, k + 3] = r[7]
+                k += 4
+            while k < n_nodes:
                 g, gp = g_table(K * W[i, k], lnK + LW[i, k], centres, coef)
                 gk[i, k] = g
                 gpk[i, k] = gp
+                k += 1
+            for k in range(n_nodes):
                 ek[i, k] = Ei * Fq[k]
         else:
             for k in range(n_nodes):

@@ -153,6 +153,73 @@ def g_table(u, log_u, centres, coef):
 
 
 @numba.njit(cache=True, inline="always")
+def _table_cell(lr, li):
+    a = int((lr - _LOG_R0) * _INV_D_RHO)
+    if a >= _N_RHO:
+        a = _N_RHO - 1
+    elif a < 0:
+        a = 0
+    b = int((li - _HALF_PI) * _INV_D_THETA)
+    if b < 0:
+        b = 0
+    elif b >= _N_THETA:
+        b = _N_THETA - 1
+    return a, b
+
+
+@numba.njit(cache=True, inline="always")
+def _table_finish(s, log_u):
+    lu = complex(log_u.real, abs(log_u.imag))
+    if log_u.imag < 0.0:
+        s = s.conjugate()
+        lu = lu.conjugate()
+    return s, s + lu
+
+
+@numba.njit(cache=True)
+def g_table4(u0, l0, u1, l1, u2, l2, u3, l3, centres, coef):
+    """:func:`g_table` of four arguments at once (numba): bitwise the same values.
+
+    The four Horner recurrences are interleaved, so that the processor
+    overlaps four independent dependency chains (one evaluation is bound by
+    the latency of its chain of complex multiply-adds); about 20 % faster per
+    value than four calls of :func:`g_table`. Same validity range
+    (:math:`10^{-8}\\le|u|<50`).
+
+    Returns
+    -------
+    tuple of 8 complex
+        :math:`g(u_0), g(u_0)+\\ln u_0, \\dots, g(u_3), g(u_3)+\\ln u_3`.
+    """
+    a0, b0 = _table_cell(l0.real, abs(l0.imag))
+    a1, b1 = _table_cell(l1.real, abs(l1.imag))
+    a2, b2 = _table_cell(l2.real, abs(l2.imag))
+    a3, b3 = _table_cell(l3.real, abs(l3.imag))
+    d0 = complex(u0.real, abs(u0.imag)) - centres[a0, b0]
+    d1 = complex(u1.real, abs(u1.imag)) - centres[a1, b1]
+    d2 = complex(u2.real, abs(u2.imag)) - centres[a2, b2]
+    d3 = complex(u3.real, abs(u3.imag)) - centres[a3, b3]
+    c0 = coef[a0, b0]
+    c1 = coef[a1, b1]
+    c2 = coef[a2, b2]
+    c3 = coef[a3, b3]
+    s0 = c0[_N_TAYLOR - 1]
+    s1 = c1[_N_TAYLOR - 1]
+    s2 = c2[_N_TAYLOR - 1]
+    s3 = c3[_N_TAYLOR - 1]
+    for n in range(_N_TAYLOR - 2, -1, -1):
+        s0 = s0 * d0 + c0[n]
+        s1 = s1 * d1 + c1[n]
+        s2 = s2 * d2 + c2[n]
+        s3 = s3 * d3 + c3[n]
+    g0, p0 = _table_finish(s0, l0)
+    g1, p1 = _table_finish(s1, l1)
+    g2, p2 = _table_finish(s2, l2)
+    g3, p3 = _table_finish(s3, l3)
+    return g0, p0, g1, p1, g2, p2, g3, p3
+
+
+@numba.njit(cache=True, inline="always")
 def g_fast(u, log_u, eu, centres, coef, series, asym):
     """Fast :math:`g(u)=e^uE_1(u)` and :math:`g(u)+\\ln u` for :math:`\\mathrm{Re}\\,u\\le0` (numba).
 
@@ -417,5 +484,5 @@ def panel_integrals(p, nc, pa, pb, K, self_panel):
     return pot, der
 
 
-__all__ = ["green", "green_gradient", "panel_integrals", "rankine_panel_integrals", "g_fast", "g_table",
+__all__ = ["green", "green_gradient", "panel_integrals", "rankine_panel_integrals", "g_fast", "g_table", "g_table4",
            "fast_table", "FAST_R0", "FAST_R1", "TWO_PI"]
