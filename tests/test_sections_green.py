@@ -211,3 +211,23 @@ def test_panel_integrals_py_func_matches_compiled():
     a = G.panel_integrals(*args)
     b = G.panel_integrals.py_func(*args)
     assert abs(a[0] - b[0]) < 1e-12 and abs(a[1] - b[1]) < 1e-12
+
+
+def test_g_table4_equals_g_table():
+    """g_table4 (four interleaved evaluations) returns exactly g_table's values (same operations),
+    both sides of the cut included; source of truth: g_table (itself checked against scipy above)."""
+    rng = np.random.default_rng(3)
+    r = 10 ** rng.uniform(-7.9, 1.69, 4000)
+    th = rng.uniform(np.pi / 2, 3 * np.pi / 2, r.size)
+    u = r * np.exp(1j * th)
+    u[:40] = -r[:40] + 0j
+    logs = np.log(u)
+    logs[:20] = np.log(r[:20]) + 1j * np.pi
+    logs[20:40] = np.log(r[20:40]) - 1j * np.pi
+    centres, coef = G.fast_table()[:2]
+    for k in range(0, u.size, 4):
+        got = G.g_table4(u[k], logs[k], u[k + 1], logs[k + 1], u[k + 2], logs[k + 2], u[k + 3], logs[k + 3],
+                         centres, coef)
+        for m in range(4):
+            ref = G.g_table(u[k + m], logs[k + m], centres, coef)
+            assert got[2 * m] == ref[0] and got[2 * m + 1] == ref[1], u[k + m]
