@@ -186,7 +186,7 @@ class Comparison:
         """One line: name, max and rms deviation, threshold, pass/fail."""
         thr = "-" if self.threshold is None else (f"{self.threshold:g} abs" if self.absolute else f"{self.threshold:.1%}")
         res = {None: "reported", True: "pass", False: "FAIL"}[self.passed]
-        return (f"{self.name}: max {self.max_deviation:.1%} (abs {self.max_abs:.3g}), rms {self.rms_deviation:.1%}, "
+        return (f"{self.name}: max {self.max_deviation:.2%} (abs {self.max_abs:.3g}), rms {self.rms_deviation:.2%}, "
                 f"threshold {thr}, {res}")
 
     def savefig(self, path) -> str:
