@@ -193,41 +193,33 @@ class Panelling:
 
 
 def _sides_and_splits(pf, all_nodes, pa_idx, pb_idx):
+    """Side of every (field point, panel) pair (+1: X > 0, -1: X < 0, 0: the panel straddles the
+    field point's abscissa) and the split points of the straddling panels, in (i, m, j) order."""
     n_f = pf.size
     n_pan = pa_idx.shape[1]
-    side = np.zeros((n_f, 2, n_pan), dtype=np.int8)
-    split_list = []
-    for m in range(2):
-        ya = all_nodes[pa_idx[m]].real
-        yb = all_nodes[pb_idx[m]].real
-        za = all_nodes[pa_idx[m]].imag
-        zb = all_nodes[pb_idx[m]].imag
-        for i in range(n_f):
-            y = pf[i].real
-            xa = y - ya
-            xb = y - yb
-            straddle = xa * xb < 0.0
-            xm = y - 0.5 * (ya + yb)
-            s = np.where(xm < 0.0, -1, 1).astype(np.int8)
-            s[straddle] = 0
-            side[i, m] = s
-            for j in np.nonzero(straddle)[0]:
-                t = (y - ya[j]) / (yb[j] - ya[j])
-                zs = za[j] + t * (zb[j] - za[j])
-                first = 1 if xa[j] > 0 else -1
-                split_list.append((i, m, j, pf[i].imag + zs, first))
-    n_s = len(split_list)
+    y = pf.real[:, None, None]
+    ya = all_nodes[pa_idx].real[None]          # (1, 2, n_pan)
+    yb = all_nodes[pb_idx].real[None]
+    za = all_nodes[pa_idx].imag[None]
+    zb = all_nodes[pb_idx].imag[None]
+    xa = y - ya
+    xb = y - yb
+    straddle = xa * xb < 0.0
+    xm = y - 0.5 * (ya + yb)
+    side = np.where(xm < 0.0, -1, 1).astype(np.int8)
+    side[straddle] = 0
+    ii, mm, jj = np.nonzero(straddle)          # lexicographic: field point, then m, then panel
+    yas, ybs, zas, zbs = ya[0, mm, jj], yb[0, mm, jj], za[0, mm, jj], zb[0, mm, jj]
+    t = (pf.real[ii] - yas) / (ybs - yas)
+    zs = zas + t * (zbs - zas)
+    n_s = ii.size
     splits = {
-        "i": np.array([s[0] for s in split_list], dtype=np.int64).reshape(n_s),
-        "m": np.array([s[1] for s in split_list], dtype=np.int64).reshape(n_s),
-        "j": np.array([s[2] for s in split_list], dtype=np.int64).reshape(n_s),
-        "w": np.array([min(s[3], 0.0) for s in split_list], dtype=float).reshape(n_s),
-        "first": np.array([s[4] for s in split_list], dtype=np.int64).reshape(n_s),
+        "i": np.ascontiguousarray(ii, dtype=np.int64),
+        "m": np.ascontiguousarray(mm, dtype=np.int64),
+        "j": np.ascontiguousarray(jj, dtype=np.int64),
+        "w": np.ascontiguousarray(np.minimum(pf.imag[ii] + zs, 0.0), dtype=float),
+        "first": np.ascontiguousarray(np.where(xa[ii, mm, jj] > 0, 1, -1), dtype=np.int64),
     }
-    # start offsets per field point (splits are generated field point by field point per m)
-    order = np.lexsort((splits["j"], splits["m"], splits["i"]))
-    for k in splits:
-        splits[k] = np.ascontiguousarray(splits[k][order])
     start = np.searchsorted(splits["i"], np.arange(n_f + 1))
     splits["start"] = start.astype(np.int64)
     # ln(-w) of the split points (frequency-independent part of ln u there; 0 where w = 0, unused)
