@@ -44,23 +44,66 @@ extrapolation :math:`f=2f_{2N}-f_N` of two panellings of the same section
 three-level pilot (:math:`N=12, 24, 48` at up to three probe frequencies of
 the request): the difference of the two Richardson values estimates the
 :math:`1/N^2` term, and :math:`N` is the smallest count whose estimated error
-of added mass and damping (heave, sway; roll and sway–roll at twice the
-tolerance) is below ``tolerance`` (default 1e-3), clamped to [16, 96]
-(:func:`choose_panel_count`; the estimate is recorded in the attribute
-``error_estimate``). ``panels=<int>`` fixes :math:`N`, ``richardson=False``
-returns the plain :math:`f_N` (one solve, about 1-2 % error at N = 24).
-Measured at the default: semicircle within 0.14 % of THEORY §3.7 (N = 30/60);
-Lewis test vector heave and sway within 0.11 %, roll within 0.25 % (N = 40/80);
-twenty random Lewis forms against :mod:`sections.multipole`: heave, sway
-added mass and sway damping within 0.13 %, roll and sway–roll within about
-0.5 %, the largest deviations on exponentially small damping values.
+of added mass and damping (each relative to itself, floored at 1e-3 of
+:math:`|a-ib/\\omega|`) of the requested dofs is below ``tolerance``
+(default 2e-3, the same for heave, sway, roll and sway–roll), clamped to
+[16, 96] (:func:`choose_panel_count`; the estimate is recorded in the
+attribute ``error_estimate``). ``dofs=("Heave",)`` solves only the symmetric
+class and sizes :math:`N` on heave alone. ``panels=<int>`` fixes :math:`N`,
+``richardson=False`` returns the plain :math:`f_N` (one solve, about 1-2 %
+error at N = 24).
+
+*Choice of the default* (measured, one core, 40 frequencies
+:math:`KB/2\\in[0.05,3]`, whole route call per frequency; errors: largest
+relative error of the diagonal a and b against a three-level extrapolation
+from 64/128/256 panels). The error is set by the heave damping at the
+highest frequency (where it is a few % of :math:`|Z_{33}|` or less) and, on
+the rectangle, by the roll damping; the heave added mass is within 0.03 %
+everywhere. "old": tolerance 1e-3 with roll at 2e-3 and the old kernel::
+
+    case                            N coarse/fine  ms/freq  largest error (a, b)
+    rectangle 20x8, bilge 2, old    86/172         7.5      roll b 0.21 %, heave b 0.08 %
+      tolerance 2e-3 (default)      67/134         3.8      roll b 0.35 %, heave b 0.13 %
+      heave only                    61/122         2.6      heave b 0.15 %
+    semicircle R = 1, old           40/80          1.8      heave b 0.09 %
+      tolerance 2e-3                28/56          1.0      heave b 0.21 %
+      heave only                    28/56          0.85     heave b 0.21 %
+    Lewis test vector, old          45/90          2.2      roll a 0.18 %, heave b 0.10 %
+      tolerance 2e-3                40/80          1.6      roll a 0.23 %, heave b 0.12 %
+      heave only                    32/64          1.0      heave b 0.21 %
+
+(The old times include the old kernel; the kernel work below accounts for
+about 10 % of the gain, the panel count for the rest.) Tolerance 2e-3 with
+roll at 4e-3 was tried and rejected: the roll entries of one random Lewis
+form then miss the 0.5 % agreement with Ursell–Tasai (0.52 %). Raising the
+damping floor to 1e-2 of :math:`|Z|` would cut the heave-only rectangle to
+N = 38 (1.5 ms) but lets the relative error of its smallest heave damping
+reach 0.4 %; not taken. Measured at the default on the test cases:
+semicircle within 0.18 % of THEORY §3.7 (N = 22/44 for KR <= 2; was 0.13 %
+at 30/60); Lewis test vector as before (N = 40/80: heave and sway within
+0.13 %, roll within 0.25 %, roll damping within 1e-4 absolute); twenty random
+Lewis forms against :mod:`sections.multipole`: within 0.27 % on every entry
+(was 0.27 %, median 0.19 % against 0.11 %).
 
 **Speed.** Everything that does not depend on frequency (geometry, the
 Rankine logarithms, the logarithms of the Green-function arguments, the
-branch sides and panel splits) is computed once per panelling; per
-frequency the work is one tabulated :math:`g(u)` (:func:`sections.green.g_table`)
-per (field point, node) pair, separable exponentials, the assembly and two
-complex LU factorisations, all in numba (:func:`benchmark`).
+branch sides and panel splits and the logarithms at the split points) is
+computed once per panelling; the work arrays once per batch of
+frequencies. Per frequency the work is one tabulated :math:`g(u)` per
+(field point, node) pair (:func:`sections.green.g_table4`, four interleaved
+evaluations, ~13.5 ns a value), the node and field-point exponentials
+(separable :math:`e^{u}=e^{-iKp}e^{iK\\bar q}`, also reused for the far
+field), the assembly, and one complex LU solve per symmetry class requested
+(LAPACK through numba), all in numba (:func:`benchmark`). Measured
+(one core, medians, :func:`benchmark`'s rectangle; full = heave, sway, roll
+and diffraction): 24 panels + 6 lid panels about 84 µs (was 89–92): Green
+function 31 µs, assembly 17 µs, two LAPACK solves ~20 µs, the rest ~16 µs;
+heave only 67 µs; 48 + 10 lid about 300 µs (was 313–323), heave only 235 µs;
+without the lid 24: ~59 µs, 48: ~210 µs. The issue's goals (50 and 150 µs)
+are *not* met: the Horner chain of the table (10 complex terms, accuracy
+1e-13) and the LAPACK call for these small matrices set the floor; a
+hand-written split real/imaginary LU in numba measured 9 µs against LAPACK's
+11 µs at n = 30 and was slower above n = 60, so it was not adopted.
 
 References: Frank, W. (1967) Oscillation of cylinders in or below the free
 surface of deep fluids, NSRDC Rep. 2375. Journée & Massie, *Offshore
@@ -934,8 +977,9 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
 _PILOT_LEVELS = (12, 24, 48)
 
 
-#: The roll and sway-roll errors are held to this multiple of the tolerance (potential roll damping
-#: is dwarfed by viscous damping in practice, THEORY §5.10, and roll about O converges slowest).
+#: The roll and sway-roll errors are held to this multiple of the tolerance. It was 2 (with the
+#: tolerance 1e-3); with the default tolerance 2e-3 it is 1, which keeps roll as accurate as before
+#: (4e-3 for roll let one random Lewis form miss the 0.5 % cross-method agreement).
 ROLL_TOLERANCE_FACTOR = 1.0
 
 
@@ -992,7 +1036,8 @@ def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, ric
     scale :math:`|Z_{22}|` (sway), :math:`|Z_{33}|` (heave),
     :math:`S_4=\\max(|Z_{44}|, 0.1|Z_{22}|y_w^2)` (roll) or :math:`\\sqrt{S_2S_4}`
     (sway–roll), and maximised over the probes; roll and sway–roll are held to
-    ``ROLL_TOLERANCE_FACTOR`` (2) times the tolerance. The estimate tracks
+    ``ROLL_TOLERANCE_FACTOR`` (1) times the tolerance; only the entries of
+    ``dofs`` count. The estimate tracks
     the true error within a factor of about 1.5 (rectangle with bilge, N = 16–96,
     against N = 128/256).
 
@@ -1002,7 +1047,7 @@ def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, ric
     K : array_like
         Wave numbers of the request [1/m].
     tolerance : float
-        Target relative error (default 1e-3).
+        Target relative error (default 2e-3).
     lid, richardson : bool
         As in the ``"frank"`` route.
     dofs : sequence of str
@@ -1246,10 +1291,11 @@ def frank_radiation(section, omega, *, rho, g, **options):
         Body panels per half-section :math:`N` (the Richardson pair uses
         :math:`N` and :math:`2N`); ``"auto"`` picks :math:`N` with
         :func:`choose_panel_count` to meet ``tolerance``.
-    tolerance : float, default 1e-3
-        Target relative error of the heave and sway added mass and damping
-        for ``panels="auto"`` (roll and sway–roll: twice this); see
-        :func:`choose_panel_count`.
+    tolerance : float, default 2e-3
+        Target relative error of the added mass and damping of the requested
+        dofs (heave, sway, roll, sway–roll) for ``panels="auto"``; see
+        :func:`choose_panel_count` and the module notes on the measured
+        accuracy and cost of this default.
     irregular_frequency_removal : bool, default True
         Interior lid with the zero-vertical-velocity condition (§4.8).
         (``lid=`` is an alias.)
