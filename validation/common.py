@@ -135,6 +135,8 @@ class Comparison:
         Threshold on the absolute deviation (non-dimensional units) instead of the normalised one.
     domain : str
         Which points enter the deviation figures.
+    threshold_on : tuple of str, optional
+        Labels of the curves the threshold applies to (default all).
     notes : str
     figure : matplotlib.figure.Figure or None
     """
@@ -148,6 +150,19 @@ class Comparison:
     domain: str = "all reference points"
     notes: str = ""
     figure: object = None
+    threshold_on: tuple | None = None
+
+    def _thresholded(self):
+        if self.threshold_on is None:
+            return self.curves
+        return [c for c in self.curves if c.label in self.threshold_on]
+
+    @property
+    def thresholded_max(self) -> float:
+        """The figure compared with the threshold: max normalised (or absolute) deviation over the
+        thresholded curves (all curves unless ``threshold_on`` names a subset)."""
+        v = [(c.max_abs if self.absolute else c.max_deviation) for c in self._thresholded() if c.mask.any()]
+        return float(np.max(v)) if v else np.nan
 
     @property
     def max_deviation(self) -> float:
@@ -172,7 +187,7 @@ class Comparison:
         """True/False against the threshold; None when there is no threshold."""
         if self.threshold is None:
             return None
-        v = self.max_abs if self.absolute else self.max_deviation
+        v = self.thresholded_max
         return bool(np.isfinite(v) and v <= self.threshold)
 
     def curve(self, label) -> Curve:
