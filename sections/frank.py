@@ -1503,7 +1503,7 @@ def radiation_potentials(section, omega, *, g=9.81, panels=None, **options):
 # Benchmark
 # =============================================================================================
 def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, section=None,
-              default_route=True):
+              default_route=True, route_dofs=None):
     """Time the per-frequency work of the Frank solver (for ``python -m sections.bench``).
 
     One panelling per case (frequency-independent parts excluded from the
@@ -1527,6 +1527,9 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
         its defaults (automatic panel count, Richardson pair, lid), whole call
         divided by ``n_frequencies`` (row with ``panels`` = the fine count and
         ``lid`` = "auto").
+    route_dofs : sequence of str, optional
+        ``dofs`` of the timed default-route call (default all; ``("Heave",)``
+        times the strip-theory case).
 
     Returns
     -------
@@ -1557,11 +1560,11 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
     if default_route:
         g = 9.81
         omega = np.sqrt(g * K)
-        frank_radiation(sec, omega[:2], rho=1025.0, g=g)
+        frank_radiation(sec, omega[:2], rho=1025.0, g=g, dofs=route_dofs)
         times = []
         for _ in range(max(1, int(repeat) // 2)):
             t0 = time.perf_counter()
-            ds = frank_radiation(sec, omega, rho=1025.0, g=g)
+            ds = frank_radiation(sec, omega, rho=1025.0, g=g, dofs=route_dofs)
             times.append((time.perf_counter() - t0) / K.size)
         med = float(np.median(times)) * 1e6
         rows.append({"panels": int(ds.attrs["panels"]), "lid": "auto", "lid_panels": int(ds.attrs["lid_panels"]),
