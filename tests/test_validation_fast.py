@@ -1,0 +1,85 @@
+"""Fast comparisons of the validation package, with thresholds.
+
+Each test names its source of truth in its docstring; the report
+(``python -m validation``) runs the same functions over more cases.
+"""
+import numpy as np
+import pytest
+
+from validation import box_closed_form, pdstrip_series60, s175, sections2d, todd_hydrostatics
+
+
+def test_semicircle_all_routes_within_half_percent_of_ursell():
+    """Ursell (1949) semicircle heave file (validation/section2d_semicircle_ursell_vugts): a33* over
+    Ka 0.05-2.5 and b33* to Ka 1 within 0.5 % of the peak, for lewis, conformal and frank."""
+    c = sections2d.compare_semicircle_ursell()
+    assert len(c.curves) == 6
+    assert c.passed, c.summary()
+
+
+def test_routes_agree_on_a_lewis_form():
+    """Lewis form H0 1.6, sigma 0.92 (THEORY §3.7 test vector): lewis and conformal within 0.5 % of Frank."""
+    c = sections2d.compare_routes()
+    assert c.passed, c.summary()
+
+
+def test_conformal_vs_frank_on_series60_stations():
+    """Todd's Series 60 Cb 0.70 stations 2, 5, 10, 15, 18: conformal within 0.5 % of Frank on the same offsets."""
+    c = sections2d.compare_routes_series60()
+    assert len(c.curves) == 10
+    assert c.passed, c.summary()
+
+
+def test_todd_hydrostatics():
+    """Todd (1963) parent particulars (validation/series60_todd1963_offsets/SOURCE.md): Cb 0.70 parent Cb and Cp
+    within 0.5 %, LCB within 0.2 % L (issue 4); all five parents Cb, Cp within 1 %, LCB within 0.2 % L."""
+    c = todd_hydrostatics.compare()
+    i = list(c.curves[0].x).index(0.70)
+    for cu in c.curves[:2]:
+        assert abs(cu.computed[i] - 1) <= 5e-3, cu.label
+    assert abs(c.curves[2].computed[i] - 1) <= 2e-3
+    assert c.passed, c.summary()
+    assert np.all(np.abs(c.curves[2].computed - 1) <= 2e-3)
+
+
+def test_box_closed_form_limits_and_report():
+    """Closed form of issue 5 (Jensen et al. 2004/2008): heave/zeta -> 1 and pitch/(k zeta) -> 1 in long head
+    waves at Fn 0; the stripcore-vs-closed-form comparison is produced (reported, no threshold)."""
+    w = np.array([1e-3, 5e-3])
+    hv, pv = box_closed_form.closed_form(w, length=100.0, beam=20.0, draft=5.0)
+    k = w**2 / 9.81
+    np.testing.assert_allclose(hv, 1.0, atol=1e-3)
+    np.testing.assert_allclose(pv / k, 1.0, atol=1e-3)
+    c = box_closed_form.compare(froude_numbers=(0.0,), headings_deg=(180.0,), section_method="conformal",
+                                wavelength_over_length=np.linspace(0.5, 3.0, 11))
+    assert c.threshold is None and c.passed is None
+    assert np.isfinite(c.max_deviation) and c.figure is not None
+    # long waves: both tend to the hydrostatic limit, so they must agree there (a check that can fail)
+    for cu in c.curves:
+        assert abs(cu.computed[np.argmax(cu.x)] - cu.reference[np.argmax(cu.x)]) < 0.1, cu.label
+
+
+def test_pdstrip_series60_zero_speed_motions():
+    """PDStrip run on the Series 60 Cb 0.70 (validation/series60_pdstrip_reference), head seas, Fn 0:
+    heave/zeta and pitch/(k zeta) within 5 % of the PDStrip peak for lambda/L >= 0.4 (code to code at
+    zero speed, where strip formulations differ only in their section solution)."""
+    c = pdstrip_series60.compare_motions(speeds=(0.0,), section_method="conformal")
+    for cu in c.curves:
+        assert cu.max_deviation <= 0.05, f"{cu.label}: {cu.max_deviation:.1%}"
+
+
+def test_pdstrip_series60_zero_speed_midship_vbm_about_waterline():
+    """PDStrip midship VBM about the still waterline (vbm_wl = M_keel + T F_x, SOURCE.md), head seas, Fn 0:
+    within 10 % of the PDStrip peak for lambda/L >= 0.4; the keel-axis values would differ by up to 28 %."""
+    c = pdstrip_series60.compare_midship_loads(speeds=(0.0,), section_method="conformal")
+    cu = c.curve("VBM Fn 0")
+    assert cu.max_deviation <= 0.10, f"{cu.max_deviation:.1%}"
+
+
+def test_s175_head_seas_zero_speed_vs_veres():
+    """ShipX/VERES 4.02.3 S175 run (validation/s175_shipx_mss; VERES heading 0 = head seas), Fn 0, head seas:
+    heave/zeta and pitch/(k zeta) within 5 % of the VERES peak for 0.4 <= lambda/L <= 3."""
+    c = s175.compare(headings=(("head", 0.0),), speeds=(0.0,), section_method="conformal")
+    assert len(c.curves) == 2
+    for cu in c.curves:
+        assert cu.max_deviation <= 0.05, f"{cu.label}: {cu.max_deviation:.1%}"
