@@ -1313,7 +1313,8 @@ def frank_radiation(section, omega, *, rho, g, **options):
     singular_values : bool, default False
         Add ``min_singular_value`` (omega, symmetry_class) to the output: the
         smallest singular value of the symmetric / antisymmetric system
-        matrices of the finer panelling (it dips at irregular frequencies).
+        matrices of the finer panelling (it dips at irregular frequencies;
+        nan for a class that ``dofs`` leaves out).
     waterline_clustering, bilge_clustering : float, default 1.0
     interpolation : {"auto", "pchip", "linear"}
         Panelling options (:func:`panelling`).
@@ -1586,4 +1587,4 @@ def print_benchmark(rows=None):
 __all__ = ["frank_radiation", "wave_excitation", "radiation_potentials", "panelling", "Panelling",
            "solve_panelling", "FrankSolution", "choose_panel_count", "irregular_wavenumbers",
            "near_irregular_frequency", "benchmark", "print_benchmark", "FrankInputError", "FrankSolveError",
-           "DEFAULT_TOLERANCE"]
+           "DEFAULT_TOLERANCE", "CLASS_SYMMETRIC", "CLASS_ANTISYMMETRIC", "CLASS_DIFFRACTION", "CLASS_ALL"]
