@@ -165,22 +165,18 @@ class Section:
         if abs(y[-1]) <= tol and y.size > 2:
             fail("zero-waterline-breadth", "waterline half-breadth is zero but the section has points "
                  "off the centreline (a submerged body is not a surface-piercing section)", y.size - 1)
-        # With z non-decreasing, the contour can only overlap itself along a
-        # horizontal run that turns back; proper crossings are tested below.
+        # With z non-decreasing (checked above) two non-adjacent segments can
+        # only meet at a depth shared by a horizontal run between them, and
+        # then only if the run turns back on itself (a vertex of segment i at
+        # depth z0 is the run's first point; segment j reaches z0 only at the
+        # run's last point). So "no backtracking along horizontal runs" is the
+        # whole self-intersection test here: linear in the number of points.
         flat = np.abs(np.diff(z)) <= tol
         dy_steps = np.diff(y)
-        for i in range(1, y.size - 1):
-            if flat[i - 1] and flat[i] and dy_steps[i - 1] * dy_steps[i] < 0:
-                fail("self-intersecting", "contour turns back on itself along a horizontal run", i + 1)
-        if y.size > 3:
-            pts = np.column_stack([y, z])
-            hit = _segments_intersect(pts, pts)
-            iu = np.triu_indices(hit.shape[0], k=2)
-            crossing = hit[iu]
-            if crossing.any():
-                k = int(np.argmax(crossing))
-                i, j = iu[0][k], iu[1][k]
-                fail("self-intersecting", f"segment {i}-{i+1} crosses segment {j}-{j+1}", int(j))
+        back = flat[:-1] & flat[1:] & (dy_steps[:-1] * dy_steps[1:] < 0)
+        if back.any():
+            i = int(np.argmax(back)) + 2
+            fail("self-intersecting", "contour turns back on itself along a horizontal run", i)
 
     # ------------------------------------------------------------------ data
     @property

@@ -244,17 +244,12 @@ def auto_route(section, omega, *, rho, g, tolerance=None, dofs=None, frank_optio
         reason = f"multipoles did not converge: {err}"
     if "frank" not in ROUTES:  # pragma: no cover - frank registers on import of sections
         raise RuntimeError(f"method='auto' needs the Frank route for this section ({reason})")
-    ds = ROUTES["frank"](section, omega, rho=rho, g=g, **dict(frank_options or {}))
+    frank_options = dict(frank_options or {})
     if dofs is not None:
-        ds = ds.sel(influenced_dof=list(_ordered(dofs)), radiating_dof=list(_ordered(dofs)))
+        frank_options["dofs"] = dofs
+    ds = ROUTES["frank"](section, omega, rho=rho, g=g, **frank_options)
     ds.attrs.update(method="auto", auto_choice="frank", auto_reason=reason)
     return ds
-
-
-def _ordered(dofs):
-    from .multipole import _dof_selection
-
-    return _dof_selection(dofs)
 
 
 ROUTES["auto"] = auto_route

@@ -97,7 +97,7 @@ def _solve_station(section, omega, method, rho, g, options, clipped, index, unco
         return np.asarray(a, float), np.asarray(b, float)
     unconverged = [] if unconverged is None else unconverged
     opts = dict(options)
-    if method in ("lewis", "conformal", "auto"):
+    if method in ("lewis", "conformal", "frank", "auto"):
         opts.setdefault("dofs", ("Heave",))      # strip theory of vertical motions needs heave only
     try:
         ds = _radiation(section, omega, method, rho, g, opts, index, unconverged)

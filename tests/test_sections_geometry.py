@@ -171,3 +171,30 @@ def test_resample_rejects_bad_arguments():
                    {"n_points": 10, "waterline_clustering": -1}):
         with pytest.raises(ValueError):
             sec.resample(**kwargs)
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from sections.geometry import _segments_intersect  # noqa: E402
+
+
+@settings(max_examples=300, deadline=None)
+@given(steps=st.lists(st.tuples(st.floats(-2.0, 2.0), st.sampled_from([0.0, 0.0, 0.5, 1.0])),
+                      min_size=3, max_size=25))
+def test_linear_self_intersection_rule_agrees_with_brute_force(steps):
+    """Second method: a section accepted by the linear-time rule (monotone depth, no backtracking
+    along horizontal runs) has no pair of crossing segments by the O(n^2) orientation test."""
+    y = [0.0]
+    z = [-10.0]
+    for dy, dz in steps:
+        y.append(max(y[-1] + dy, 0.1))
+        z.append(min(z[-1] + dz, 0.0))
+    z[-1] = 0.0
+    try:
+        sec = Section(y, z)
+    except InvalidSectionError:
+        return
+    pts = np.column_stack([sec.y, sec.z])
+    hit = _segments_intersect(pts, pts)
+    assert not np.any(np.triu(hit, k=2))
