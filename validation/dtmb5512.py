@@ -73,7 +73,8 @@ def compare(*, speeds=SPEEDS, section_method="frank", theory="ordinary", lambda_
     """Heave/ζ and pitch/(kζ) at the measured points, per speed.
 
     Deviation figures over λ/L >= ``lambda_min``; the threshold is the issue's
-    absolute 0.1 (non-dimensional).
+    absolute 0.1 (non-dimensional), applied to the Fn 0 and 0.28 curves (the
+    other speeds are reported).
 
     Parameters
     ----------
@@ -114,8 +115,11 @@ def compare(*, speeds=SPEEDS, section_method="frank", theory="ordinary", lambda_
                        source=SOURCE, xlabel="λ/L", ylabel=ylab, ncols=2, short="Irvine et al. 2008 (IIHR)")
     for ax in fig.axes:
         ax.axvline(lambda_min, color="0.6", lw=0.8, ls=":")
+    tested = tuple(c.label for c in curves if c.label.split()[-1] in ("0", "0.28"))
     return Comparison("dtmb5512", "DTMB 5512 heave and pitch vs Irvine et al. (2008)", SOURCE, curves,
                       threshold=THRESHOLD_ABS, absolute=True, domain=f"λ/L >= {lambda_min:g}",
+                      threshold_on=tested or None,
                       notes=(f"hull from the IIHR mesh sections (sonar-dome loop left out), ρ {RHO:g}, KG {KG} m, "
                              f"k_yy {KYY_OVER_L} L, mass = displacement of the offsets; section method "
-                             f"{section_method}, theory {theory}"), figure=fig)
+                             f"{section_method}, theory {theory}; the threshold (issue 5) applies to Fn 0 and 0.28, "
+                             "the other speeds are reported"), figure=fig)

@@ -92,15 +92,19 @@ def write_report(comparisons, out_dir, *, errors=(), elapsed=None):
              "A comparison without a threshold is reported only (code-to-code or approximate references).", ""]
     if elapsed is not None:
         lines += [f"Run time {elapsed:.0f} s.", ""]
-    lines += ["| comparison | reference | max deviation | abs max | rms deviation | threshold | result |",
-              "|---|---|---|---|---|---|---|"]
+    lines += ["Columns: max/rms over all curves of the comparison; 'tested' is the figure held against the "
+              "threshold (over the curves the threshold applies to, see each section).", "",
+              "| comparison | reference | max deviation | abs max | rms deviation | tested | threshold | result |",
+              "|---|---|---|---|---|---|---|---|"]
     for c in comparisons:
         thr = "—" if c.threshold is None else (f"{c.threshold:g} (abs)" if c.absolute else f"{c.threshold:.1%}")
         res = {None: "reported", True: "pass", False: "**FAIL**"}[c.passed]
+        tested = "—" if c.threshold is None else (f"{c.thresholded_max:.3g}" if c.absolute
+                                                    else _fmt_pct(c.thresholded_max))
         lines.append(f"| [{c.name}](#{c.name}) | {c.source} | {_fmt_pct(c.max_deviation)} | {c.max_abs:.3g} | "
-                     f"{_fmt_pct(c.rms_deviation)} | {thr} | {res} |")
+                     f"{_fmt_pct(c.rms_deviation)} | {tested} | {thr} | {res} |")
     for name, msg in errors:
-        lines.append(f"| {name} | — | — | — | — | — | **ERROR**: {msg} |")
+        lines.append(f"| {name} | — | — | — | — | — | — | **ERROR**: {msg} |")
     lines.append("")
     for c in comparisons:
         png = f"{c.name}.png"
@@ -113,6 +117,8 @@ def write_report(comparisons, out_dir, *, errors=(), elapsed=None):
                   f"* reference: {c.source}", f"* compared points: {c.domain}"]
         if c.notes:
             lines.append(f"* notes: {c.notes}")
+        if c.threshold_on is not None:
+            lines.append(f"* threshold applies to: {', '.join(c.threshold_on)}")
         lines += ["", "| curve | max deviation | abs max | rms deviation | points |", "|---|---|---|---|---|"]
         for cu in c.curves:
             lines.append(f"| {cu.label} | {_fmt_pct(cu.max_deviation)} | {cu.max_abs:.3g} | "

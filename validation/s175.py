@@ -109,13 +109,15 @@ def compare(*, headings=HEADINGS, speeds=SPEEDS, section_method="frank", theory=
             panels.append([len(curves), len(curves) + 1])
             tag = f"{label} (mu {np.degrees(mu):.0f} deg) Fn {fn:g}"
             curves.append(Curve(f"heave {tag}", lam[sel], v["heave_amp_over_zeta"][sel], heave))
-            curves.append(Curve(f"pitch {tag}", lam[sel], v["pitch_amp_over_k_zeta"][sel], pitch))
+            # beam-sea pitch is ~0 in both codes (a few % of head-sea pitch): drawn, not in the deviation figures
+            curves.append(Curve(f"pitch {tag}", lam[sel], v["pitch_amp_over_k_zeta"][sel], pitch,
+                                None if label != "beam" else np.zeros(sel.sum(), bool)))
     fig = curve_figure(curves, title=f"S175 heave/ζ and pitch/(kζ) vs VERES ({section_method}, {theory})",
                        source=SOURCE, xlabel="λ/L", ylabel="heave/ζ, pitch/(kζ)", panels=panels, ncols=2,
                        short="VERES")
     for ax, idx in zip(fig.axes, panels):
         ax.set_title(curves[idx[0]].label.replace("heave ", ""), fontsize=9)
     return Comparison("s175", "S175 heave and pitch vs VERES (code to code)", SOURCE, curves, threshold=None,
-                      domain=f"{lambda_range[0]:g} <= λ/L <= {lambda_range[1]:g}",
+                      domain=f"{lambda_range[0]:g} <= λ/L <= {lambda_range[1]:g} (beam-sea pitch drawn, not compared)",
                       notes=(f"VERES heading 0 = head seas converted to mu = 180 deg - heading; KG {KG} m, "
                              f"k_yy {KYY} m, section method {section_method}, theory {theory}"), figure=fig)
