@@ -12,6 +12,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from reference_tables import LEWIS_TEST_VECTOR, SEMICIRCLE, SEMICIRCLE_NU33_CONVERGED
 from sections import ConvergenceError
 from sections.lewis import admissible_range, lewis_map
 from sections.multipole import infinite_frequency_added_mass, move_roll_axis, solve
@@ -21,25 +22,8 @@ RHO = 1025.0
 CIRCLE = lewis_map(1.0, 1.0, np.pi / 4)  # exact semicircle of radius 1: c = [1, 0, 0]
 AREA = np.pi / 2
 
-# THEORY §3.7, semicircle: KR, mu33, nu33, Abar3, mu22, nu22, Abar2
-THEORY_SEMICIRCLE = np.array([
-    [0.1, 1.4096, 1.7352, 0.1651, 1.1568, 0.0640, 0.0317],
-    [0.2, 0.9875, 1.3753, 0.2940, 1.2822, 0.2501, 0.1254],
-    [0.4, 0.7004, 0.9537, 0.4896, 1.1742, 0.7216, 0.4259],
-    [0.6, 0.6145, 0.6962, 0.6275, 0.8116, 0.8958, 0.7118],
-    [0.8, 0.5957, 0.5210, 0.7238, 0.5396, 0.8484, 0.9236],
-    [1.0, 0.6050, 0.3965, 0.7892, 0.3820, 0.7472, 1.0835],
-    [1.2, 0.6262, 0.3058, 0.8318, 0.2932, 0.6485, 1.2112],
-    [1.5, 0.6649, 0.2117, 0.8652, 0.2259, 0.5266, 1.3644],
-    [2.0, 0.7266, 0.1209, 0.8716, 0.1887, 0.3844, 1.5545],
-])
-# THEORY §3.7, Lewis H0 = 1.6, sigma = 0.92: K y_w, a33/rhoA, b33/rhoA omega, a22, b22, a44/rhoA yw^2, b44
-THEORY_LEWIS = np.array([
-    [0.25, 1.4664, 1.7428, 0.8953, 0.1964, 0.1027, 0.0092],
-    [0.5, 1.1241, 1.1632, 0.8034, 0.5380, 0.0944, 0.0195],
-    [1.0, 1.0360, 0.5860, 0.3509, 0.6317, 0.0794, 0.0137],
-    [1.5, 1.1075, 0.3141, 0.1649, 0.4959, 0.0780, 0.0065],
-])
+THEORY_SEMICIRCLE = SEMICIRCLE  # THEORY §3.7 (tests/reference_tables.py)
+THEORY_LEWIS = LEWIS_TEST_VECTOR
 
 
 def _omega(K, length=1.0):
@@ -89,7 +73,7 @@ def test_semicircle_heave_and_sway_against_theory_table():
     assert np.all(_within(amp2, t[:, 6], 3e-3))
     hi = solve(CIRCLE, _omega([2.0, 2.5]), dofs=("Heave",))
     nu_hi = hi.damping[:, 0, 0] / (RHO * AREA * _omega([2.0, 2.5]))
-    np.testing.assert_allclose(nu_hi, [0.12075, 0.07287], rtol=2e-3)
+    np.testing.assert_allclose(nu_hi, [SEMICIRCLE_NU33_CONVERGED[2.0], SEMICIRCLE_NU33_CONVERGED[2.5]], rtol=2e-3)
 
 
 def test_semicircle_roll_about_centre_vanishes():
