@@ -6,7 +6,6 @@ Issue 5: heave/ζ and pitch/(kζ) within 0.1 (absolute) of the measurements for
 λ/L >= 0.8 at Fn 0 and 0.28 (Frank sections, ordinary strip theory, the engine's
 defaults otherwise).
 """
-import numpy as np
 import pytest
 
 from validation import dtmb5512

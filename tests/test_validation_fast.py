@@ -4,7 +4,6 @@ Each test names its source of truth in its docstring; the report
 (``python -m validation``) runs the same functions over more cases.
 """
 import numpy as np
-import pytest
 
 from validation import box_closed_form, pdstrip_series60, s175, sections2d, todd_hydrostatics
 

@@ -16,4 +16,6 @@ and rms deviation normalised by the reference peak, threshold, figure):
 ``python -m validation`` writes ``validation/report/index.md``. This package
 imports ``sections`` and ``stripcore``; they never import it.
 """
-from .common import Comparison, Curve  # noqa: F401
+from .common import Comparison, Curve  # noqa: F401  (re-exported)
+
+__all__ = ["Comparison", "Curve"]

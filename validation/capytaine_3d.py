@@ -9,7 +9,9 @@ Capytaine from its mesh. Amplitudes only (Capytaine's exp(−iωt) convention do
 not change them); Capytaine pitch about +y is bow-down positive like the project's.
 Irregular frequencies: the highest frequency used (λ/L = 0.4) lies below the first
 irregular frequency of both hulls (Wigley I ≈ 10 rad/s vs 7.2; Series 60 ≈ 1.4 vs
-1.1 rad/s), so no lid is used.
+1.1 rad/s), so no lid is used. Mesh convergence (measured, Wigley I, head seas,
+λ/L 0.8–2): 41 stations × 8 panels per half girth and 61 × 12 agree within 1.1 %
+in heave and 0.3 % in pitch (largest at λ/L 0.8, where heave/ζ is 0.095).
 
 Install with ``pip install .[validation]``; every function raises ImportError
 without Capytaine (the tests skip).

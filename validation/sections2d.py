@@ -162,7 +162,6 @@ def compare_routes_series60(*, stations=(2, 5, 10, 15, 18), kyw=np.linspace(0.1,
     import stripcore
 
     h = stripcore.hulls.series60(0.70)
-    labels = list(getattr(h, "labels", []) or [])
     curves, panels = [], []
     for st in stations:
         x = h.length / 2 - st * h.length / 20
