@@ -115,6 +115,32 @@ def _solve_station(section, omega, method, rho, g, options, clipped, index, unco
     return np.asarray(a, float), np.asarray(b, float)
 
 
+def _memoised_solver(hull_sections, method, rho, g, options, clipped, unconverged):
+    """Station solver that solves each distinct (section shape, frequencies) pair once.
+
+    Parallel-middle-body hulls and boxes repeat the same section at many
+    stations; their coefficients are identical, so they are solved once and
+    shared (the clipped/unconverged records are kept per station).
+    """
+    memo = {}
+
+    def solve(i, freqs, record=True):
+        sec = hull_sections[i]
+        key = (sec.y.tobytes(), sec.z.tobytes(), np.asarray(freqs, float).tobytes())
+        if key not in memo:
+            was_clipped, was_unconverged = [], []
+            ab = _solve_station(sec, freqs, method, rho, g, options, was_clipped, i, was_unconverged)
+            memo[key] = (ab, bool(was_clipped), bool(was_unconverged))
+        ab, was_clipped, was_unconverged = memo[key]
+        if record and was_clipped:
+            clipped.append(i)
+        if record and was_unconverged:
+            unconverged.append(i)
+        return ab
+
+    return solve
+
+
 def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=9.81, frequencies="auto",
                          table_points=TABLE_POINTS, table_tolerance=TABLE_TOLERANCE, interpolation="spline",
                          progress=None, **options) -> SectionCoefficients:
@@ -165,12 +191,13 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
     if interpolation not in ("spline", "pchip"):
         raise ValueError(f"section_coefficients: interpolation must be 'spline' or 'pchip', got {interpolation!r}")
     interp = CubicSpline if interpolation == "spline" else PchipInterpolator
+    solve = _memoised_solver(hull_sections, method, rho, g, options, clipped, unconv)
     use_table = frequencies == "table" or (frequencies == "auto" and uniq.size > table_points)
     name = method if isinstance(method, str) else getattr(method, "__name__", "callable")
     if not use_table:
         pos = np.searchsorted(uniq, om)
         for n, i in enumerate(present):
-            ai, bi = _solve_station(hull_sections[i], uniq, method, rho, g, options, clipped, i, unconv)
+            ai, bi = solve(i, uniq)
             a[i], b[i] = ai[pos], bi[pos]
             if progress:
                 progress(n + 1, len(present))
@@ -188,9 +215,9 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         err = 0.0
         probed = {}
         for i in probe:
-            ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i, unconv)
+            ag, bg = solve(i, grid)
             probed[i] = (ag, bg)
-            am, bm = _solve_station(hull_sections[i], mid, method, rho, g, options, [], i, [])
+            am, bm = solve(i, mid, record=False)
             lg, lm = np.log(grid), np.log(mid)
             ea = np.abs(interp(lg, ag)(lm) - am).max() / np.abs(ag).max()
             eb = np.abs(interp(lg, bg)(lm) - bm).max() / max(np.abs(bg).max(), 1e-300)
@@ -206,7 +233,7 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         if i in probed:           # already solved on the final table while measuring the error
             ag, bg = probed[i]
         else:
-            ag, bg = _solve_station(hull_sections[i], grid, method, rho, g, options, clipped, i, unconv)
+            ag, bg = solve(i, grid)
         a[i] = interp(lg, ag)(lo_)
         b[i] = interp(lg, bg)(lo_)
         if progress:

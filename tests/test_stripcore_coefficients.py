@@ -42,3 +42,34 @@ def test_zero_frequency_clamped():
     assert c.omega[0] == OMEGA_FLOOR and np.all(np.isfinite(c.added_mass))
     with pytest.raises(ValueError):
         section_coefficients([s], [1.0], "lewis", frequencies="dense")
+
+
+@pytest.mark.parametrize("frequencies", ["exact", "table"])
+def test_identical_stations_are_solved_once(frequencies):
+    """A box-like hull repeats one section: the provider solves each distinct shape once per
+    frequency set and gives every station the same coefficients (counted with a callable
+    provider; truth: the section problem depends on the shape only)."""
+    calls = []
+
+    def provider(section, omega):
+        calls.append(section.beam)
+        ds = sections.radiation(section, omega, method="lewis", dofs=("Heave",))
+        return (ds.added_mass.values[:, 0, 0], ds.radiation_damping.values[:, 0, 0])
+
+    box = sections.Section.rectangle(10.0, 4.0, n=9, bilge_radius=1.0)
+    other = sections.Section.rectangle(8.0, 4.0, n=9, bilge_radius=1.0)
+    stations = [None, box, box, box, other, box, None]
+    om = np.linspace(0.2, 2.0, 60 if frequencies == "table" else 7)
+    res = section_coefficients(stations, om, method=provider, frequencies=frequencies, table_points=8)
+    np.testing.assert_array_equal(res.added_mass[1], res.added_mass[5])
+    np.testing.assert_array_equal(res.damping[2], res.damping[3])
+    assert not np.allclose(res.added_mass[4], res.added_mass[1])
+    if frequencies == "exact":
+        assert len(calls) == 2  # one per distinct shape
+    else:
+        # per table level: grid and probe midpoints, once per distinct shape among the probed
+        # stations (2: box, other); the unprobed box stations reuse the grid solve
+        levels, n = 1, 8
+        while n < res.n_solved:
+            n, levels = 2 * n - 1, levels + 1
+        assert len(calls) == 2 * 2 * levels
