@@ -47,7 +47,7 @@ def validate_omega(omega) -> np.ndarray:
     return arr
 
 
-def radiation(section, omega, method: str = "conformal", *, rho: float = DEFAULT_RHO,
+def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
               g: float = DEFAULT_G, **options):
     """Added mass, radiation damping and radiated waves of a ship section.
 
@@ -57,11 +57,15 @@ def radiation(section, omega, method: str = "conformal", *, rho: float = DEFAULT
         The half-section (offsets), or a mapping for the mapping routes.
     omega : float or array_like
         Radian frequencies [rad/s], > 0. In strip theory pass :math:`|\\omega_e|`.
-    method : {"lewis", "conformal", ...}
-        ``"lewis"``: Lewis form of the section's :math:`B, T, \\sigma` with the
-        Ursell–Tasai multipoles; ``"conformal"``: N-term close-fit mapping of
-        the offsets (THEORY §2.2) with the multipoles. Further routes
-        register themselves in :data:`ROUTES`.
+    method : {"auto", "lewis", "conformal", "frank"}
+        ``"auto"`` (default): the close-fit conformal route where the fit is
+        good and the multipoles converge, else Frank (:func:`auto_route`; the
+        choice is in the ``auto_choice`` attribute). ``"lewis"``: Lewis form of
+        the section's :math:`B, T, \\sigma` with the Ursell–Tasai multipoles;
+        ``"conformal"``: N-term close-fit mapping of the offsets (THEORY §2.2)
+        with the multipoles; ``"frank"``: Frank close-fit panels with
+        irregular-frequency removal (:mod:`sections.frank`). Routes are
+        registered in :data:`ROUTES`.
     rho : float
         Water density [kg/m³], default 1025.
     g : float
@@ -220,8 +224,10 @@ def auto_route(section, omega, *, rho, g, tolerance=None, dofs=None, frank_optio
     from . import conformal
     from .errors import ConvergenceError, MappingFitError
 
-    if not isinstance(section, Section):
-        raise TypeError("radiation(method='auto') needs a Section (offsets), not a mapping")
+    if isinstance(section, ConformalMap):  # a given map: nothing to choose
+        ds = ROUTES["conformal"](section, omega, rho=rho, g=g, tolerance=tolerance, dofs=dofs)
+        ds.attrs.update(method="auto", auto_choice="conformal", auto_reason="a conformal map was given")
+        return ds
     reason = None
     try:
         mapping = conformal.fit_best(section)
