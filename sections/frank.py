@@ -594,36 +594,24 @@ def _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, s
             pot = complex(RP[i, m, j], 0.0)
             der = complex(RD[i, m, j], 0.0) if body else complex(0.0, 0.0)
             for part in range(2):
+                # part 0: node a -> split point; part 1: split point -> node b
+                k0 = a if part == 0 else b
+                sd = s_first[s] if part == 0 else -s_first[s]
+                gn = gk[i, k0]
+                ln_ = gpk[i, k0]
+                en = ek[i, k0]
+                g1 = gs_up
+                l1 = gps_up
+                if sd > 0:
+                    g1 = g1.conjugate()
+                    l1 = l1.conjugate()
+                    if on_cut[i, k0]:
+                        gn = gn.conjugate()
+                        ln_ = ln_.conjugate()
                 if part == 0:
-                    sd = s_first[s]
-                    k0 = a
-                    ga = gk[i, a]
-                    la = gpk[i, a]
-                    ea = ek[i, a]
-                    g1 = gs_up
-                    l1 = gps_up
-                    if sd > 0:
-                        g1 = g1.conjugate()
-                        l1 = l1.conjugate()
-                        if on_cut[i, k0]:
-                            ga = ga.conjugate()
-                            la = la.conjugate()
-                    gA, lA, eA, gB, lB, eB = ga, la, ea, g1, l1, es
+                    gA, lA, eA, gB, lB, eB = gn, ln_, en, g1, l1, es
                 else:
-                    sd = -s_first[s]
-                    k0 = b
-                    gb = gk[i, b]
-                    lb = gpk[i, b]
-                    eb_ = ek[i, b]
-                    g1 = gs_up
-                    l1 = gps_up
-                    if sd > 0:
-                        g1 = g1.conjugate()
-                        l1 = l1.conjugate()
-                        if on_cut[i, k0]:
-                            gb = gb.conjugate()
-                            lb = lb.conjugate()
-                    gA, lA, eA, gB, lB, eB = g1, l1, es, gb, lb, eb_
+                    gA, lA, eA, gB, lB, eB = g1, l1, es, gn, ln_, en
                 pot += -2.0 * ((lB - lA) * inv_ieb[m, j]).real
                 Z = (eB - eA) * inv_eb[m, j]
                 if sd > 0:
