@@ -94,7 +94,7 @@ import time
 import numpy as np
 
 from .errors import MappingFitError
-from .geometry import Section, _segments_intersect
+from .geometry import Section, _segments_intersect, polyline_distance
 from .lewis import lewis_map
 from .mapping import ConformalMap
 
@@ -350,18 +350,6 @@ def _geometric_univalence(c, b, n_check):
         return (f"contour crosses itself (segments near theta={theta[iu[0][k]]:.4f} "
                 f"and {theta[iu[1][k]]:.4f})")
     return None
-
-
-def _polyline_distance(py, pd, yk, dk):
-    """Distance [m] of every point (py, pd) from the offset polyline (yk, dk)."""
-    ay, ad = yk[:-1], dk[:-1]
-    ey, ed = np.diff(yk), np.diff(dk)
-    len2 = np.maximum(ey * ey + ed * ed, 1e-300)
-    t = ((py[:, None] - ay) * ey + (pd[:, None] - ad) * ed) / len2
-    t = np.clip(t, 0.0, 1.0)
-    qy = ay + t * ey - py[:, None]
-    qd = ad + t * ed - pd[:, None]
-    return np.sqrt((qy * qy + qd * qd).min(axis=1))
 
 
 def _decay_problem(a, max_tail, max_ratio):
@@ -670,7 +658,7 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         # and still bulge or wiggle between them (sparse offsets at a bulb)
         th_chk = np.linspace(0.0, _HALF_PI, 8 * n_terms + 4 * yk.size + 1)
         py, pd, _, _ = _contour(coef, th_chk, b)
-        gap = _polyline_distance(py, pd, yk, dk)
+        gap = polyline_distance(py, pd, yk, dk)
         info["max_contour_deviation"] = float(gap.max())
         if gap.max() > max_relative_deviation * size:
             i = int(np.argmax(gap))

@@ -25,6 +25,31 @@ _UNITS_ADDED_MASS = "Sway/Heave rows x Sway/Heave cols: kg/m; Roll x Sway/Heave:
 _UNITS_DAMPING = "Sway/Heave x Sway/Heave: kg/(m s); Roll x Sway/Heave: kg/s; Roll x Roll: kg m/s"
 
 
+def select_dofs(dofs, error=ValueError, prefix="dofs"):
+    """The requested dofs as a list in :data:`DOFS` order (``None``: all three).
+
+    Parameters
+    ----------
+    dofs : str, sequence of str or None
+        A subset of ``("Sway", "Heave", "Roll")``.
+    error : type
+        ``ValueError`` subclass raised for anything else.
+    prefix : str
+        Start of the error message (names the caller).
+    """
+    if dofs is None:
+        return list(DOFS)
+    if isinstance(dofs, str):
+        dofs = (dofs,)
+    try:
+        dofs = list(dofs)
+    except TypeError:
+        raise error(f"{prefix} must be a non-empty subset of {DOFS}, got {dofs!r}") from None
+    if not dofs or any(not isinstance(d, str) or d not in DOFS for d in dofs):
+        raise error(f"{prefix} must be a non-empty subset of {DOFS}, got {dofs!r}")
+    return [d for d in DOFS if d in dofs]
+
+
 def _clean_attrs(attrs):
     out = {}
     for k, v in attrs.items():
@@ -112,4 +137,4 @@ def radiation_dataset(omega, added_mass, radiation_damping, wave_amplitude_ratio
     return xr.Dataset(data, coords=coords, attrs=_clean_attrs(all_attrs))
 
 
-__all__ = ["DOFS", "CONVENTIONS", "radiation_dataset"]
+__all__ = ["DOFS", "CONVENTIONS", "radiation_dataset", "select_dofs"]

@@ -119,7 +119,7 @@ import time
 import numba
 import numpy as np
 
-from .dataset import DOFS, radiation_dataset
+from .dataset import DOFS, radiation_dataset, select_dofs
 from .errors import InvalidSectionError
 from .geometry import Section
 from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table, g_table4, rankine_panel_integrals
@@ -1085,17 +1085,7 @@ _ROUTE_OPTIONS = {"panels", "tolerance", "irregular_frequency_removal", "lid", "
 
 def _dof_selection(dofs):
     """The requested dofs in dataset order (``None``: all), or FrankInputError."""
-    if dofs is None:
-        return list(DOFS)
-    if isinstance(dofs, str):
-        dofs = (dofs,)
-    try:
-        dofs = list(dofs)
-    except TypeError:
-        raise FrankInputError(f"frank: dofs must be a non-empty subset of {DOFS}, got {dofs!r}") from None
-    if not dofs or any(not isinstance(d, str) or d not in DOFS for d in dofs):
-        raise FrankInputError(f"frank: dofs must be a non-empty subset of {DOFS}, got {dofs!r}")
-    return [d for d in DOFS if d in dofs]
+    return select_dofs(dofs, FrankInputError, "frank: dofs")
 
 
 def _classes(dofs, diffraction=False):

@@ -54,6 +54,24 @@ def _segments_intersect(p, q):
     return ((d1 * d2) < 0) & ((d3 * d4) < 0)
 
 
+def polyline_distance(py, pd, yk, dk):
+    """Distance [m] of every point ``(py, pd)`` from the polyline through ``(yk, dk)``.
+
+    Each point is projected onto every segment (clamped to its ends) and the
+    smallest distance is kept; O(points x segments).
+    """
+    py, pd = np.asarray(py, float), np.asarray(pd, float)
+    yk, dk = np.asarray(yk, float), np.asarray(dk, float)
+    ay, ad = yk[:-1], dk[:-1]
+    ey, ed = np.diff(yk), np.diff(dk)
+    len2 = np.maximum(ey * ey + ed * ed, 1e-300)
+    t = ((py[:, None] - ay) * ey + (pd[:, None] - ad) * ed) / len2
+    t = np.clip(t, 0.0, 1.0)
+    qy = ay + t * ey - py[:, None]
+    qd = ad + t * ed - pd[:, None]
+    return np.sqrt((qy * qy + qd * qd).min(axis=1))
+
+
 class Section:
     """Immersed half-section of a ship, from offsets.
 
@@ -516,4 +534,4 @@ def _count(name, value, minimum):
         raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
 
 
-__all__ = ["Section", "GEOMETRY_RTOL"]
+__all__ = ["Section", "GEOMETRY_RTOL", "polyline_distance"]

@@ -234,14 +234,9 @@ def _solve_adaptive(mapping, K, symmetric, tolerance, min_multipoles, max_multip
 
 
 def _dof_selection(dofs):
-    from .dataset import DOFS
+    from .dataset import select_dofs
 
-    if isinstance(dofs, str):
-        dofs = (dofs,)
-    unknown = [d for d in dofs if d not in DOFS]
-    if unknown or not dofs:
-        raise ValueError(f"dofs must be a non-empty subset of {DOFS}, got {dofs!r}")
-    return [d for d in DOFS if d in dofs]
+    return select_dofs(dofs)
 
 
 def solve(mapping: ConformalMap, omega, *, g: float = 9.81, rho: float = 1025.0,

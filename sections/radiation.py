@@ -109,9 +109,10 @@ def _contour_deviation(mapping, section):
     A Lewis form matches B, T and A by construction but may misrepresent the
     shape (bulbs, V forms); THEORY §5.10 asks to check the contour distance.
     """
-    theta = np.linspace(0.0, 0.5 * np.pi, 1025)
-    y, d = mapping.contour(theta)
-    dist = np.hypot(y[None, :] - section.y[:, None], d[None, :] - section.depth[:, None]).min(axis=1)
+    from .geometry import polyline_distance
+
+    y, d = mapping.contour(np.linspace(0.0, 0.5 * np.pi, 1025))
+    dist = polyline_distance(section.y, section.depth, y, d)
     return float(dist.max() / max(section.half_breadth, section.draft))
 
 
