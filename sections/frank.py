@@ -275,19 +275,63 @@ def _rankine(pf, normals, all_nodes, pa_idx, pb_idx, nb, nl):
     # RP[i, m, j] = int ln r - int ln r1 over panel j (m = 0) or its mirror (m = 1);
     # RD the normal derivative at body field points. Zero for lid rows and lid columns:
     # on z = 0, r = r1 exactly.
+    # Closed form of rankine_panel_integrals (THEORY §4.4) with s = (p - q)/e:
+    #   int ln r = Re(s0 ln s0 - s1 ln s1) - L,  d/dn = Re(nc/e (ln s0 - ln s1)),
+    # where ln|s| = ln|p - q| and arg s0 - arg s1 = arg(p - qa) - arg(p - qb) (wrapped to
+    # (-pi, pi]: both args lie in the same half plane). The logarithm and the angle are
+    # taken once per (field point, node) instead of four complex logarithms per
+    # (field point, panel): nodes are shared by neighbouring panels.
     n_f = pf.size
     n_pan = pa_idx.shape[1]
+    n_nodes = all_nodes.size
     RP = np.zeros((n_f, 2, n_pan))
     RD = np.zeros((n_f, 2, n_pan))
+    lr = np.empty((2, n_nodes))      # ln|p - q|, ln|p - conj q|
+    th = np.empty((2, n_nodes))      # their arguments
+    pi = math.pi
     for i in range(nb):
         p = pf[i]
         nc = normals[i]
+        for k in range(n_nodes):
+            q = all_nodes[k]
+            dy = p.real - q.real
+            dz0 = p.imag - q.imag
+            dz1 = p.imag + q.imag
+            lr[0, k] = 0.5 * math.log(dy * dy + dz0 * dz0)
+            th[0, k] = math.atan2(dz0, dy)
+            lr[1, k] = 0.5 * math.log(dy * dy + dz1 * dz1)
+            th[1, k] = math.atan2(dz1, dy)
         for m in range(2):
             for j in range(nb):
-                pa = all_nodes[pa_idx[m, j]]
-                pb = all_nodes[pb_idx[m, j]]
-                r_pot, r_der = rankine_panel_integrals(p, nc, pa, pb, m == 0 and j == i)
-                i_pot, i_der = rankine_panel_integrals(p, nc, pa.conjugate(), pb.conjugate(), False)
+                a = pa_idx[m, j]
+                b = pb_idx[m, j]
+                qa = all_nodes[a]
+                d = all_nodes[b] - qa
+                L = abs(d)
+                e = d / L
+                if m == 0 and j == i:
+                    r_pot = L * (math.log(0.5 * L) - 1.0)
+                    r_der = pi
+                else:
+                    s0 = (p - qa) * e.conjugate()
+                    dth = th[0, a] - th[0, b]
+                    if dth > pi:
+                        dth -= 2.0 * pi
+                    elif dth <= -pi:
+                        dth += 2.0 * pi
+                    f = nc * e.conjugate()
+                    r_pot = s0.real * lr[0, a] - (s0.real - L) * lr[0, b] - s0.imag * dth - L
+                    r_der = f.real * (lr[0, a] - lr[0, b]) - f.imag * dth
+                # image panel: ends conj(qa), conj(qb), direction conj(e)
+                s0 = (p - qa.conjugate()) * e
+                dth = th[1, a] - th[1, b]
+                if dth > pi:
+                    dth -= 2.0 * pi
+                elif dth <= -pi:
+                    dth += 2.0 * pi
+                f = nc * e
+                i_pot = s0.real * lr[1, a] - (s0.real - L) * lr[1, b] - s0.imag * dth - L
+                i_der = f.real * (lr[1, a] - lr[1, b]) - f.imag * dth
                 RP[i, m, j] = r_pot - i_pot
                 RD[i, m, j] = r_der - i_der
     return RP, RD
@@ -313,8 +357,30 @@ _WATERLINE_WIDTH = 0.15
 _CORNER_WIDTH = 0.08
 
 
+class _Contour:
+    """A fine polyline of the contour (corners kept), its arc length, and the node densities.
+
+    Frequency- and N-independent: built once per section by the route and shared by every
+    panelling of it (pilots, N and 2N), so the density of :func:`_node_arclengths` is
+    computed once per (contour, clustering).
+    """
+
+    def __init__(self, y, z, s):
+        self.y, self.z, self.s = y, z, s
+        self._density = {}
+
+    def __iter__(self):
+        return iter((self.y, self.z, self.s))
+
+    def density(self, waterline_clustering, bilge_clustering):
+        key = (float(waterline_clustering), float(bilge_clustering))
+        if key not in self._density:
+            self._density[key] = _arc_density(self.y, self.z, self.s, *key)
+        return self._density[key]
+
+
 def _dense_contour(section, interpolation):
-    """A fine polyline of the contour (corners kept) and its arc length."""
+    """The fine contour (:class:`_Contour`) a panelling is placed on."""
     if interpolation == "linear" or (interpolation == "auto" and section.n_points < 5):
         y, z = section.y, section.z
     else:
@@ -327,26 +393,14 @@ def _dense_contour(section, interpolation):
             d = section
         y, z = d.y, d.z
     s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(z)))])
-    return y, z, s
+    return _Contour(y, z, s)
 
 
-def _node_arclengths(y, z, s, counts_or_n, waterline_clustering, bilge_clustering,
-                     corner_angle=np.radians(25.0)):
-    """Arc-length positions of the panel nodes, and the per-piece panel counts.
+def _arc_density(y, z, s, waterline_clustering, bilge_clustering, corner_angle=np.radians(25.0)):
+    """The node density of :func:`_node_arclengths` on a grid of the arc length.
 
-    Density along the arc (N-independent, so that panellings of different
-    N are samples of one smooth map and the error expands in powers of 1/N):
-
-    .. math:: \\rho(s)=1+c_b\\frac{L}{\\pi/2}\\tilde\\kappa(s)
-              +c_w\\frac{e^{-(L-s)/(0.15L)}}{0.15}
-              +c_b\\sum_{\\rm corners}\\frac{\\Delta\\theta_c}{\\pi/2}\\frac{e^{-|s-s_c|/(0.08L)}}{0.08},
-
-    :math:`\\tilde\\kappa` the curvature (turning per length, corners
-    excluded) smoothed over :math:`L/12`; a keel that is a corner of the
-    mirrored contour (V forms) is clustered like a corner. Corners split the contour into
-    pieces that receive panel counts in proportion to their share of
-    :math:`\\int\\rho`; inside a piece the nodes are equally spaced in the
-    cumulative density.
+    Returns ``(grid, cdf, corners, breaks_cdf)``: the grid, the cumulative density on it, the
+    arc lengths of the corners and the cumulative density at the piece breaks.
     """
     L = s[-1]
     heading = np.unwrap(np.arctan2(np.diff(z), np.diff(y)))
@@ -374,7 +428,28 @@ def _node_arclengths(y, z, s, counts_or_n, waterline_clustering, bilge_clusterin
         dens += bilge_clustering * tc / (0.5 * np.pi) / _CORNER_WIDTH * np.exp(-np.abs(grid - sc) / (_CORNER_WIDTH * L))
     cdf = np.concatenate([[0.0], np.cumsum(0.5 * (dens[1:] + dens[:-1]) * h)])
     breaks = np.concatenate([[0.0], corners, [L]])
-    cb = np.interp(breaks, grid, cdf)
+    return grid, cdf, corners, np.interp(breaks, grid, cdf)
+
+
+def _node_arclengths(contour, counts_or_n, waterline_clustering, bilge_clustering):
+    """Arc-length positions of the panel nodes, and the per-piece panel counts.
+
+    Density along the arc (N-independent, so that panellings of different
+    N are samples of one smooth map and the error expands in powers of 1/N):
+
+    .. math:: \\rho(s)=1+c_b\\frac{L}{\\pi/2}\\tilde\\kappa(s)
+              +c_w\\frac{e^{-(L-s)/(0.15L)}}{0.15}
+              +c_b\\sum_{\\rm corners}\\frac{\\Delta\\theta_c}{\\pi/2}\\frac{e^{-|s-s_c|/(0.08L)}}{0.08},
+
+    :math:`\\tilde\\kappa` the curvature (turning per length, corners
+    excluded) smoothed over :math:`L/12`; a keel that is a corner of the
+    mirrored contour (V forms) is clustered like a corner. Corners split the contour into
+    pieces that receive panel counts in proportion to their share of
+    :math:`\\int\\rho`; inside a piece the nodes are equally spaced in the
+    cumulative density. ``contour`` is a :class:`_Contour` (its density is cached).
+    """
+    grid, cdf, corners, cb = contour.density(waterline_clustering, bilge_clustering)
+    L = contour.s[-1]
     if np.ndim(counts_or_n) == 0:
         n = int(counts_or_n)
         share = np.diff(cb) / cb[-1] * n
@@ -427,8 +502,9 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
         Panels per corner-to-corner piece (overrides the allocation; used to
         double a panelling exactly for Richardson extrapolation).
     contour : tuple, optional
-        The fine contour ``(y, z, s)`` of :func:`_dense_contour` for this
-        section and ``interpolation`` (computed once and reused by the route).
+        The fine contour of :func:`_dense_contour` for this section and
+        ``interpolation`` (computed once and reused by the route, with its
+        node density), or a tuple ``(y, z, s)``.
 
     Returns
     -------
@@ -443,8 +519,12 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
             raise FrankInputError(f"frank: {name} must be finite and >= 0, got {v!r}")
     if interpolation not in ("auto", "pchip", "linear"):
         raise FrankInputError(f"frank: interpolation must be 'auto', 'pchip' or 'linear', got {interpolation!r}")
-    y, z, s = contour if contour is not None else _dense_contour(section, interpolation)
-    arc, counts = _node_arclengths(y, z, s, int(n_panels) if piece_counts is None else piece_counts,
+    if contour is None:
+        contour = _dense_contour(section, interpolation)
+    elif not isinstance(contour, _Contour):
+        contour = _Contour(*contour)
+    y, z, s = contour
+    arc, counts = _node_arclengths(contour, int(n_panels) if piece_counts is None else piece_counts,
                                    float(waterline_clustering), float(bilge_clustering))
     body = np.interp(arc, s, y) + 1j * np.interp(arc, s, z)
     body[0] = complex(0.0, body[0].imag)
@@ -1060,8 +1140,9 @@ def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, ric
     base = panelling(section, _PILOT_LEVELS[0], lid=lid, **panel_options)
     for n in _PILOT_LEVELS:
         factor = n // _PILOT_LEVELS[0]
-        pm = panelling(section, n, lid=lid, piece_counts=[factor * c for c in base.piece_counts],
-                       **panel_options)
+        pm = base if factor == 1 else panelling(section, n, lid=lid,
+                                                piece_counts=[factor * c for c in base.piece_counts],
+                                                **panel_options)
         f.append(solve_panelling(pm, Kp, classes=classes).Z)
     yw = section.half_breadth
     if richardson:
