@@ -115,6 +115,11 @@ def _solve_station(section, omega, method, rho, g, options, clipped, index, unco
     return np.asarray(a, float), np.asarray(b, float)
 
 
+def _shape_key(section):
+    """Identity of a station shape (equal offsets give equal coefficients)."""
+    return section.y.tobytes(), section.z.tobytes()
+
+
 def _memoised_solver(hull_sections, method, rho, g, options, clipped, unconverged):
     """Station solver that solves each distinct (section shape, frequencies) pair once.
 
@@ -124,17 +129,17 @@ def _memoised_solver(hull_sections, method, rho, g, options, clipped, unconverge
     """
     memo = {}
 
-    def solve(i, freqs, record=True):
+    def solve(i, freqs):
         sec = hull_sections[i]
-        key = (sec.y.tobytes(), sec.z.tobytes(), np.asarray(freqs, float).tobytes())
+        key = _shape_key(sec) + (np.asarray(freqs, float).tobytes(),)
         if key not in memo:
             was_clipped, was_unconverged = [], []
             ab = _solve_station(sec, freqs, method, rho, g, options, was_clipped, i, was_unconverged)
             memo[key] = (ab, bool(was_clipped), bool(was_unconverged))
         ab, was_clipped, was_unconverged = memo[key]
-        if record and was_clipped:
+        if was_clipped:
             clipped.append(i)
-        if record and was_unconverged:
+        if was_unconverged:
             unconverged.append(i)
         return ab
 
@@ -215,9 +220,14 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         err = 0.0
         probed = {}
         for i in probe:
-            ag, bg = solve(i, grid)
-            probed[i] = (ag, bg)
-            am, bm = solve(i, mid, record=False)
+            # one solve over the table and its midpoints: the section route's per-call work
+            # (panel-count choice, panellings, fits) is done once for both
+            both = np.concatenate([grid, mid])
+            order = np.argsort(both)
+            a_both, b_both = np.empty_like(both), np.empty_like(both)
+            a_both[order], b_both[order] = solve(i, both[order])
+            ag, bg, am, bm = a_both[:n], b_both[:n], a_both[n:], b_both[n:]
+            probed[_shape_key(hull_sections[i])] = (ag, bg)
             lg, lm = np.log(grid), np.log(mid)
             ea = np.abs(interp(lg, ag)(lm) - am).max() / np.abs(ag).max()
             eb = np.abs(interp(lg, bg)(lm) - bm).max() / max(np.abs(bg).max(), 1e-300)
@@ -230,8 +240,9 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
                            f"{table_tolerance:.1e} with {n} points; use frequencies='exact'")
     lg, lo_ = np.log(grid), np.log(om)
     for k, i in enumerate(present):
-        if i in probed:           # already solved on the final table while measuring the error
-            ag, bg = probed[i]
+        key = _shape_key(hull_sections[i])
+        if key in probed:         # this shape was solved on the final table while measuring the error
+            ag, bg = probed[key]
         else:
             ag, bg = solve(i, grid)
         a[i] = interp(lg, ag)(lo_)

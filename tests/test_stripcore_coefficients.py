@@ -67,9 +67,10 @@ def test_identical_stations_are_solved_once(frequencies):
     if frequencies == "exact":
         assert len(calls) == 2  # one per distinct shape
     else:
-        # per table level: grid and probe midpoints, once per distinct shape among the probed
-        # stations (2: box, other); the unprobed box stations reuse the grid solve
+        # per table level: one solve over the grid and its midpoints per distinct shape among
+        # the probed stations (2: box, other); the unprobed box stations reuse the probe's
+        # final-grid values
         levels, n = 1, 8
         while n < res.n_solved:
             n, levels = 2 * n - 1, levels + 1
-        assert len(calls) == 2 * 2 * levels
+        assert len(calls) == 2 * levels

@@ -94,11 +94,14 @@ def test_section_solves_once_per_station(hull):
         r = stripcore.rao(hull, wavelength_over_length=np.linspace(0.5, 2, 4), wave_direction=np.linspace(0.5, 3, nmu),
                           forward_speed=np.linspace(0, 5, nU), section_method=provider, frequencies="exact")
         assert len(calls) == n and set(calls) == {np.unique(np.abs(r.encounter_omega.values)).size}
-    # table mode: one solve per station on the table, plus the midpoints of the three probe stations
+    # table mode: one solve per station; the three probe stations solve the table and its
+    # midpoints in that one call (2 n_table - 1 frequencies)
     calls.clear()
-    stripcore.rao(hull, wavelength_over_length=np.linspace(0.5, 2, 4), wave_direction=np.linspace(0.5, 3, 4),
-                  forward_speed=np.linspace(0, 5, 3), section_method=provider, frequencies="table")
-    assert len(calls) == n + 3
+    r = stripcore.rao(hull, wavelength_over_length=np.linspace(0.5, 2, 4), wave_direction=np.linspace(0.5, 3, 4),
+                      forward_speed=np.linspace(0, 5, 3), section_method=provider, frequencies="table")
+    n_table = int(r.attrs["section_frequencies_solved"])
+    assert len(calls) == n
+    assert sorted(calls).count(2 * n_table - 1) == 3 and set(calls) == {n_table, 2 * n_table - 1}
 
 
 def test_table_interpolation_error_measured_and_small(hull):
