@@ -54,17 +54,34 @@ def standard_case(method=None):
     return ds, dt, float(ds.attrs["section_seconds"]), method
 
 
-def _child(method):
+#: Environment of the timed interpreters: one core (numba and BLAS single-threaded).
+ONE_CORE = {"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
+            "MKL_NUM_THREADS": "1"}
+
+
+def _child(method, repeat=0):
     t0 = time.perf_counter()
     import stripcore  # noqa: F401  (import time is part of cold)
     ds, dt, sec, m = standard_case(method)
-    print(json.dumps({"total": time.perf_counter() - t0, "run": dt, "section": sec, "method": m,
-                      "closure": float(ds.attrs["max_load_closure"])}))
+    out = {"total": time.perf_counter() - t0, "run": dt, "section": sec, "method": m,
+           "closure": float(ds.attrs["max_load_closure"])}
+    warm = []
+    for _ in range(int(repeat)):
+        ds, dt, sec, _m = standard_case(method)
+        warm.append((dt, sec, float(ds.attrs["strip_seconds"])))
+    if warm:
+        best = min(warm)
+        out.update(warm=best[0], warm_section=best[1], warm_strip=best[2],
+                   warm_median=float(np.median([w[0] for w in warm])),
+                   frequencies=ds.attrs["section_frequencies"],
+                   frequencies_solved=int(ds.attrs["section_frequencies_solved"]),
+                   table_error=float(ds.attrs["section_table_error"]))
+    print(json.dumps(out))
 
 
-def _spawn(method, cache_dir):
-    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
-    code = f"from stripcore.bench import _child; _child({method!r})"
+def _spawn(method, cache_dir, repeat=0):
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir, **ONE_CORE)
+    code = f"from stripcore.bench import _child; _child({method!r}, {int(repeat)})"
     t0 = time.perf_counter()
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
     res = json.loads(out.stdout.strip().splitlines()[-1])
@@ -73,40 +90,53 @@ def _spawn(method, cache_dir):
 
 
 def main(repeat=3, cold=True, method=None, stream=sys.stdout):
-    """Print the benchmark table; returns the figures as a dict."""
+    """Print the benchmark table; returns the figures as a dict.
+
+    With ``cold`` (default) every timing is taken in fresh single-threaded
+    interpreters (:data:`ONE_CORE`): a cold one with an empty numba cache, one
+    re-using that cache, and one that runs the case once and then ``repeat``
+    more times for the warm figure (best and median). Without ``cold`` the warm runs are taken
+    in this interpreter, with its thread settings.
+    """
     method = method or available_method()
     res = {"method": method}
+    repeat = max(1, int(repeat))
     if cold:
         with tempfile.TemporaryDirectory(prefix="stripcore-numba-") as cache:
             res["cold"] = _spawn(method, cache)
             res["cold_cached"] = _spawn(method, cache)
-    standard_case(method)
-    warm = []
-    secs = []
-    for _ in range(max(1, int(repeat))):
-        ds, dt, sec, _m = standard_case(method)
-        warm.append(dt)
-        secs.append(sec)
-    i = int(np.argmin(warm))
-    res["warm"] = warm[i]
-    res["warm_section"] = secs[i]
-    res["warm_strip"] = float(ds.attrs["strip_seconds"])
-    res["closure"] = float(ds.attrs["max_load_closure"])
+            wm = _spawn(method, cache, repeat)
+        for k in ("warm", "warm_section", "warm_strip", "warm_median"):
+            res[k] = wm[k]
+        cc = res["cold_cached"]
+        res["closure"] = max(res["cold"]["closure"], cc["closure"])
+        freq, solved, terr = wm["frequencies"], wm["frequencies_solved"], wm["table_error"]
+        where = "fresh interpreter, one core"
+    else:
+        standard_case(method)
+        warm = []
+        for _ in range(repeat):
+            ds, dt, sec, _m = standard_case(method)
+            warm.append((dt, sec, float(ds.attrs["strip_seconds"])))
+        res["warm"], res["warm_section"], res["warm_strip"] = min(warm)
+        res["warm_median"] = float(np.median([w[0] for w in warm]))
+        res["closure"] = float(ds.attrs["max_load_closure"])
+        freq, solved, terr = (ds.attrs["section_frequencies"], int(ds.attrs["section_frequencies_solved"]),
+                              float(ds.attrs["section_table_error"]))
+        where = "this interpreter"
     p = lambda s: print(s, file=stream)  # noqa: E731
     p("stripcore bench — standard case: Series 60 Cb 0.70, 21 stations, 30 frequencies, 7 headings, "
       "3 speeds, 21 cuts")
-    from sections.radiation import ROUTES
-    p(f"section method: {method}" + ("" if method == "frank" or "frank" in ROUTES
-                                     else "  (frank not available in sections yet)"))
-    p(f"section frequencies: {ds.attrs['section_frequencies']} ({ds.attrs['section_frequencies_solved']} per "
-      f"station, measured table error {ds.attrs['section_table_error']:.1e})")
+    p(f"section method: {method}" + ("  (with the irregular-frequency lid)" if method == "frank" else ""))
+    p(f"section frequencies: {freq} ({solved} per station, measured table error {terr:.1e})")
     if cold:
         c, cc = res["cold"], res["cold_cached"]
         p(f"cold (fresh interpreter, empty numba cache): {c['wall']:8.3f} s   (of which the run {c['run']:.3f} s)")
         p(f"cold (fresh interpreter, numba cache filled):{cc['wall']:8.3f} s   (of which the run {cc['run']:.3f} s)")
-    p(f"warm (best of {len(warm)}):                       {res['warm']:8.3f} s")
+    p(f"warm (best of {repeat}, median {res['warm_median']:.3f} s; {where}): {res['warm']:6.3f} s")
     p(f"share in section hydrodynamics (warm):        {100 * res['warm_section'] / res['warm']:7.1f} %"
-      f"   (sections {res['warm_section']:.3f} s, strip theory + loads {res['warm_strip']:.3f} s)")
+      f"   (sections {res['warm_section']:.3f} s, strip theory + loads {res['warm_strip']:.3f} s, "
+      f"hull and the rest {res['warm'] - res['warm_section'] - res['warm_strip']:.3f} s)")
     p(f"load closure max |Q(xF)|,|M(xF)| / max:       {res['closure']:.1e}")
     return res
 
