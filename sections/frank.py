@@ -206,6 +206,10 @@ class Panelling:
         self.dirs = np.ascontiguousarray(np.stack([e, -e.conjugate()]))
         pf = self.midpoints
         X = pf.real[:, None] - all_nodes.real[None, :]
+        # A node at the field point's abscissa up to round-off (a wall, a vertical panel) is on the
+        # cut of ln u and E1: snap it there, so that it takes the exact one-sided values instead of
+        # a branch chosen by the sign of a round-off error (and a vertical panel is not split).
+        X[np.abs(X) <= _CUT_SNAP * np.abs(all_nodes).max()] = 0.0
         W = (pf.imag[:, None] + all_nodes.imag[None, :]) - 1j * X
         on_cut = X == 0.0
         W = np.where(on_cut, W.real + 0j, W)     # +0.0 imaginary part: upper side of the cut
@@ -214,7 +218,7 @@ class Panelling:
         self.W = np.ascontiguousarray(W)
         self.LW = np.ascontiguousarray(LW)
         self.on_cut = np.ascontiguousarray(on_cut)
-        side, splits = _sides_and_splits(pf, all_nodes, self.pa_idx, self.pb_idx)
+        side, splits = _sides_and_splits(pf, all_nodes, self.pa_idx, self.pb_idx, X)
         self.side = side
         self.splits = splits
         self.RP, self.RD = _rankine(pf, self.normals, all_nodes, self.pa_idx, self.pb_idx, nb, nl)
@@ -235,9 +239,10 @@ class Panelling:
         return pm, nc, L, np.stack([n2, n3, n4])
 
 
-def _sides_and_splits(pf, all_nodes, pa_idx, pb_idx):
+def _sides_and_splits(pf, all_nodes, pa_idx, pb_idx, X):
     """Side of every (field point, panel) pair (+1: X > 0, -1: X < 0, 0: the panel straddles the
-    field point's abscissa) and the split points of the straddling panels, in (i, m, j) order."""
+    field point's abscissa) and the split points of the straddling panels, in (i, m, j) order.
+    ``X`` (field point, node): the snapped abscissa differences of :meth:`Panelling._precompute`."""
     n_f = pf.size
     n_pan = pa_idx.shape[1]
     y = pf.real[:, None, None]
@@ -245,10 +250,10 @@ def _sides_and_splits(pf, all_nodes, pa_idx, pb_idx):
     yb = all_nodes[pb_idx].real[None]
     za = all_nodes[pa_idx].imag[None]
     zb = all_nodes[pb_idx].imag[None]
-    xa = y - ya
-    xb = y - yb
+    xa = X[:, pa_idx]                          # (n_f, 2, n_pan)
+    xb = X[:, pb_idx]
     straddle = xa * xb < 0.0
-    xm = y - 0.5 * (ya + yb)
+    xm = 0.5 * (xa + xb)
     side = np.where(xm < 0.0, -1, 1).astype(np.int8)
     side[straddle] = 0
     ii, mm, jj = np.nonzero(straddle)          # lexicographic: field point, then m, then panel
@@ -351,6 +356,9 @@ def _lid_nodes(half_breadth, first_width, max_width):
     y[-1] = 0.0
     return y
 
+
+#: Relative distance (to the section size) below which a node is on a field point's vertical.
+_CUT_SNAP = 1e-10
 
 #: Width (fraction of the arc length) of the waterline and corner clustering.
 _WATERLINE_WIDTH = 0.15

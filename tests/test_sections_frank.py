@@ -525,3 +525,32 @@ def test_pinned_fixed_panelling_values(case):
                                   classes=frank.CLASS_SYMMETRIC)
     assert abs(heave.Z[q, 1, 1] - PINNED[case]["Z33"]) <= 1e-12 * abs(PINNED[case]["Z33"])
     assert np.all(heave.Z[:, 0, 0] == 0)
+
+
+def test_round_off_on_a_wall_does_not_change_the_solution():
+    """Wall nodes one ulp off the wall's abscissa (y = 10 -+ 2e-15 m, what a spline through the
+    offsets returns) give the solution of the exact wall, to round-off. Truth: the Green function
+    and its panel integrals are continuous in the abscissa difference X (THEORY §4.3). Regression:
+    a panel from a node on a field point's vertical to one an ulp inside was given the X > 0
+    representation while its inner node carried the X < 0 branch of ln u and E1 (the sway
+    diffraction force of the rectangle was off by 1-70 %); nodes within 1e-10 (relative)
+    of a field point's vertical are now put on it, and the side follows the snapped X."""
+    base = Section.rectangle(20.0, 8.0, bilge_radius=2.0)
+    K = np.array([0.01, 0.05, 0.1, 0.15])
+    for n in (24, 48):
+        pm = frank.panelling(base, n, lid=True, interpolation="linear")
+        wall = np.flatnonzero(pm.nodes.real == 10.0)
+        assert wall.size >= 4
+        exact = frank.solve_panelling(pm, K, classes=frank.CLASS_ALL)
+        lo, hi = np.nextafter(10.0, 0.0), np.nextafter(10.0, 20.0)
+        patterns = ({wall[3]: hi}, {wall[3]: lo}, {wall[-9]: lo, wall[-5]: hi, wall[-4]: lo},
+                    {k: (lo if j % 2 else hi) for j, k in enumerate(wall[1:-1])})
+        for pattern in patterns:   # one node outside / inside the wall, a spline's pattern, alternating
+            nodes = pm.nodes.copy()
+            for k, y in pattern.items():
+                nodes[k] = complex(y, nodes[k].imag)
+            noisy = frank.solve_panelling(frank.Panelling(pm.section, nodes, pm.n_body, pm.n_lid), K,
+                                          classes=frank.CLASS_ALL)
+            for name in ("Z", "fd", "fh", "farfield"):
+                a, b = getattr(exact, name), getattr(noisy, name)
+                np.testing.assert_allclose(b, a, rtol=0, atol=1e-9 * np.abs(a).max(), err_msg=name)
