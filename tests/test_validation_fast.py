@@ -82,3 +82,16 @@ def test_s175_head_seas_zero_speed_vs_veres():
     assert len(c.curves) == 2
     for cu in c.curves:
         assert cu.max_deviation <= 0.05, f"{cu.label}: {cu.max_deviation:.1%}"
+
+
+def test_s175_at_speed_modified_theory_vs_veres():
+    """ShipX/VERES 4.02.3 S175 run at Fn 0.248 (validation/s175_shipx_mss), head and bow seas: VERES is an
+    STF code and STF's coefficients are the modified (Tasai/Söding) form (THEORY §5.8), so with
+    theory='modified' heave/zeta and pitch/(k zeta) agree within 7 % of the VERES peak for
+    0.4 <= lambda/L <= 3 (measured 3.3-5.8 %; the ordinary form is 10-11 % off in pitch; THEORY §5.10
+    reports about 2 % for an independent implementation with close-fit sections)."""
+    c = s175.compare(headings=(("head", 0.0), ("bow", 30.0)), speeds=(0.248,), section_method="conformal",
+                     theory="modified")
+    assert len(c.curves) == 4
+    for cu in c.curves:
+        assert cu.max_deviation <= 0.07, f"{cu.label}: {cu.max_deviation:.1%}"
