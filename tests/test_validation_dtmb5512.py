@@ -21,9 +21,13 @@ def comparison():
     "pitch Fn 0",
     pytest.param("heave Fn 0.28", marks=pytest.mark.xfail(
         strict=True,
-        reason="measured deviation: stripcore heave/zeta at Fn 0.28, lambda/L 0.846 is 0.240 against 0.356 "
-               "measured (|dev| 0.116 > 0.1; 0.111 with theory='modified'), on the steep flank of the heave "
-               "response below resonance; reported, threshold not loosened")),
+        reason="strip-theory limitation, not an input or engine error (validation/dtmb5512_sensitivity.py): "
+               "heave/zeta at Fn 0.28, lambda/L 0.846 is 0.240 against 0.356 measured (|dev| 0.116 > 0.1; "
+               "0.111 modified) on the steep flank next to the computed heave cancellation (minimum 0.04 at "
+               "lambda/L 0.76, measured >= 0.11); transom end terms, sonar-dome loop, KG, stations, "
+               "frank/auto and STF excitation change it by <= 0.01, k_yy 0.25 L gives 0.102; the same "
+               "flank deficit appears at every speed incl. Fn 0, where 3-D Capytaine fills the minimum; "
+               "+-0.5 % digitisation in f_e is +-0.019 here; threshold not loosened")),
     "pitch Fn 0.28",
 ])
 def test_dtmb5512_within_0p1_of_measurements(comparison, label):
@@ -39,3 +43,22 @@ def test_dtmb5512_hull_matches_mesh_hydrostatics():
     assert h.volume == pytest.approx(0.08311, rel=5e-3)
     assert h.draft == pytest.approx(0.132)
     assert abs(h.lcb) < 0.005 * h.length
+
+
+def test_sensitivity_variants_start_from_the_validation_hull():
+    """validation/dtmb5512_sensitivity.py varies one input at a time from the hull of dtmb5512.hull().
+
+    Independent figures (SOURCE.md notes, from the station CSV): the detached dome loop has areas
+    0.0032, 0.0021, 0.0007 m^2 at x = 1.525, 1.530, 1.535 m (trapezoid over 1.520-1.540: 3.0e-5 m^3);
+    the mesh displaces 86.0 kg of fresh water at T = 0.135 m.
+    """
+    import numpy as np
+
+    from validation import dtmb5512_sensitivity as sens
+
+    h0, h1 = dtmb5512.hull(), sens.build_hull()
+    assert np.array_equal(h0.x, h1.x)
+    assert np.array_equal(np.asarray(h0.area), np.asarray(h1.area))
+    assert sens.build_hull(dome_loop=True).volume - h0.volume == pytest.approx(3.0e-5, rel=0.05)
+    assert sens.build_hull(draft=0.135).volume * dtmb5512.RHO == pytest.approx(86.0, abs=0.05)
+    assert sens.build_hull(x_aft=-1.515).x[0] == pytest.approx(-1.51)

@@ -11,6 +11,39 @@ deck; the detached sonar-dome loop forward of the FP, part 1, is left out),
 design draught 0.132 m, fresh water (ρ = 1000 kg/m³). Masses: displacement of
 the offsets (83.1 kg; FRyDoM used 86.0 kg), LCG = LCB, KG 0.162 m (FRyDoM),
 k_yy = 0.26 L (FRyDoM's 53.88 kg m²; not verified against Irvine's table).
+
+Heave at Fn 0.28 (the strict xfail of ``tests/test_validation_dtmb5512.py``):
+at λ/L 0.846 stripcore gives 0.240 against 0.356 measured (|dev| 0.116; 0.111
+modified). Investigated one input or option at a time
+(:mod:`validation.dtmb5512_sensitivity` reproduces the numbers); none is an
+input or engine error that explains it:
+
+* transom end terms (THEORY §5.8 keeps them for a transom stern at speed, the
+  engine's default): the first station, x = -1.52 m, is dry, so m'(x_A) = 0 and
+  the end terms vanish here; starting at the last wet station (-1.51 m,
+  transom immersion 0.004 m; -1.50 m, 0.013 m) changes this point by <= 0.001;
+* the detached sonar-dome loop (part 1) joined to part 0: +0.03 kg of
+  displacement, heave change <= 0.004; the dome itself (x 1.2-1.52 m) is part 0
+  and is included;
+* KG ± 0.02 m: ± 0.001; 25 or 80 stations: <= 0.003; Frank and auto identical;
+  Lewis 0.103 (Lewis misrepresents the dome sections, THEORY §5.10); the
+  conformal route fails on the dome stations; STF excitation (exact
+  Froude–Krylov and 2-D diffraction, §5.8) 0.107 (0.101 with modified);
+  k_yy 0.25 L 0.102, 0.24 L 0.089 (an unverified input: report only);
+  the draught that displaces 86.0 kg (0.135 m) 0.133;
+* the engine's ordinary and modified forms follow §5.3–5.5 (conservation form,
+  sections at |ω_e|, effective-wave velocity at ω, Smith factor): no bug found;
+* the point lies on the steep flank next to the computed heave cancellation
+  (minimum 0.04 at λ/L 0.76 where the measurements stay >= 0.11); the computed
+  curve reaches 0.356 2.1 % lower in frequency. The same deficit on that flank
+  appears at every speed (Fn 0: -0.054 at λ/L 0.99; 0.19: -0.083 at 0.84;
+  0.34: -0.076 at 0.94; 0.41: -0.082 at 0.99), including Fn 0, where
+  Capytaine 3-D fills the strip-theory minimum (heave 0.19 against 0.13 at
+  λ/L 0.8; 0.276 against 0.237 at 0.99, measured 0.290). The gap is a
+  limitation of strip theory near the heave cancellation, not of the inputs;
+* digitisation: ±0.005 in amplitude (the two digitisations agree to 0.000 at
+  this point), ±0.5 % in f_e is ±0.019 in our heave here, so the 0.016 excess
+  over the threshold is of the order of the frequency uncertainty.
 """
 from __future__ import annotations
 
