@@ -112,7 +112,6 @@ Capytaine/WAMIT.
 """
 from __future__ import annotations
 
-import collections
 import math
 import time
 
@@ -122,7 +121,7 @@ import numpy as np
 from .dataset import DOFS, radiation_dataset, select_dofs
 from .errors import InvalidSectionError
 from .geometry import Section
-from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table, g_table4, rankine_panel_integrals
+from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row, rankine_panel_integrals
 from .radiation import register, validate_omega
 
 #: Default relative tolerance of the coefficients (normalised, see :func:`choose_panel_count`).
@@ -472,167 +471,6 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
 # =============================================================================================
 # Per-frequency kernel
 # =============================================================================================
-@numba.njit(cache=True)
-def _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym, gk, gpk, ek, Fq):
-    """g, g + ln u and e^u for every (field point, node) pair at wave number K (into gk, gpk, ek)."""
-    n_f = pf.size
-    n_nodes = all_nodes.size
-    lnK = math.log(K)
-    for k in range(n_nodes):
-        Fq[k] = np.exp(1j * K * all_nodes[k].conjugate())
-    lo, hi = TABLE_LOG_RANGE
-    for i in range(n_f):
-        Ei = np.exp(-1j * K * pf[i])
-        # whole row inside the table's range: the branch-free evaluation
-        lw_min = np.inf
-        lw_max = -np.inf
-        for k in range(n_nodes):
-            v = LW[i, k].real
-            if v < lw_min:
-                lw_min = v
-            if v > lw_max:
-                lw_max = v
-        if lnK + lw_min >= lo and lnK + lw_max < hi:
-            k = 0
-            while k + 4 <= n_nodes:
-                r = g_table4(K * W[i, k], lnK + LW[i, k], K * W[i, k + 1], lnK + LW[i, k + 1],
-                             K * W[i, k + 2], lnK + LW[i, k + 2], K * W[i, k + 3], lnK + LW[i, k + 3],
-                             centres, coef)
-                gk[i, k] = r[0]
-                gpk[i, k] = r[1]
-                gk[i, k + 1] = r[2]
-                gpk[i, k + 1] = r[3]
-                gk[i, k + 2] = r[4]
-                gpk[i, k + 2] = r[5]
-                gk[i, k + 3] = r[6]
-                gpk[i, k + 3] = r[7]
-                k += 4
-            while k < n_nodes:
-                g, gp = g_table(K * W[i, k], lnK + LW[i, k], centres, coef)
-                gk[i, k] = g
-                gpk[i, k] = gp
-                k += 1
-            for k in range(n_nodes):
-                ek[i, k] = Ei * Fq[k]
-        else:
-            for k in range(n_nodes):
-                ek[i, k] = Ei * Fq[k]
-            for k in range(n_nodes):
-                g, gp = g_fast(K * W[i, k], lnK + LW[i, k], ek[i, k], centres, coef, series, asym)
-                gk[i, k] = g
-                gpk[i, k] = gp
-
-@numba.njit(cache=True)
-def _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym, wk):
-    """P[i, m, j] = int G over panel j (m=0) or its mirror (m=1) at field point i; D its
-    normal derivative (body field points only). Without the 1/(2 pi). Into the work arrays
-    ``wk`` (:class:`_Work`); every entry of P and of D is written."""
-    n_f = pf.size
-    n_pan = pa_idx.shape[1]
-    P = wk.P
-    D = wk.D
-    gk = wk.gk
-    gpk = wk.gpk
-    ek = wk.ek
-    lnK = math.log(K)
-    _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym, gk, gpk, ek, wk.Fq)
-    inv_eb = wk.inv_eb
-    inv_ieb = wk.inv_ieb
-    for m in range(2):
-        for j in range(n_pan):
-            eb = dirs[m, j].conjugate()
-            inv_ieb[m, j] = 1.0 / (1j * K * eb)
-    two_pi_k = TWO_PI / K
-    for i in range(n_f):
-        nc = normals[i]
-        body = i < nb
-        for m in range(2):
-            for j in range(n_pan):
-                sd = side[i, m, j]
-                if sd == 0:
-                    P[i, m, j] = RP[i, m, j]
-                    continue
-                a = pa_idx[m, j]
-                b = pb_idx[m, j]
-                ga = gk[i, a]
-                gb = gk[i, b]
-                la = gpk[i, a]
-                lb = gpk[i, b]
-                if sd > 0 and (on_cut[i, a] or on_cut[i, b]):
-                    if on_cut[i, a]:
-                        ga = ga.conjugate()
-                        la = la.conjugate()
-                    if on_cut[i, b]:
-                        gb = gb.conjugate()
-                        lb = lb.conjugate()
-                fs = float(sd)
-                Z = (ek[i, b] - ek[i, a]) * inv_eb[m, j]
-                # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
-                Zs = fs * complex(Z.real, fs * Z.imag)
-                P[i, m, j] = RP[i, m, j] - 2.0 * ((lb - la) * inv_ieb[m, j]).real + two_pi_k * Zs
-                if body:
-                    W1 = nc * Z
-                    D[i, m, j] = (RD[i, m, j] + 2.0 * (nc * (gb - ga) * inv_eb[m, j]).real
-                                  - TWO_PI * 1j * complex(W1.real, fs * W1.imag))
-        # panels split at the field point's abscissa
-        for s in range(s_start[i], s_start[i + 1]):
-            m = s_m[s]
-            j = s_j[s]
-            a = pa_idx[m, j]
-            b = pb_idx[m, j]
-            ws = s_w[s]
-            us = K * ws
-            if ws == 0.0:
-                gs_up = complex(0.0, 0.0)
-                gps_up = complex(-0.5772156649015329, 0.0)
-                es = complex(1.0, 0.0)
-            else:
-                es = complex(math.exp(us), 0.0)
-                gs_up, gps_up = g_fast(complex(us, 0.0), complex(lnK + s_lw[s], math.pi), es,
-                                       centres, coef, series, asym)
-            pot = complex(RP[i, m, j], 0.0)
-            der = complex(RD[i, m, j], 0.0) if body else complex(0.0, 0.0)
-            for part in range(2):
-                # part 0: node a -> split point; part 1: split point -> node b
-                k0 = a if part == 0 else b
-                sd = s_first[s] if part == 0 else -s_first[s]
-                gn = gk[i, k0]
-                ln_ = gpk[i, k0]
-                en = ek[i, k0]
-                g1 = gs_up
-                l1 = gps_up
-                if sd > 0:
-                    g1 = g1.conjugate()
-                    l1 = l1.conjugate()
-                    if on_cut[i, k0]:
-                        gn = gn.conjugate()
-                        ln_ = ln_.conjugate()
-                if part == 0:
-                    gA, lA, eA, gB, lB, eB = gn, ln_, en, g1, l1, es
-                else:
-                    gA, lA, eA, gB, lB, eB = g1, l1, es, gn, ln_, en
-                pot += -2.0 * ((lB - lA) * inv_ieb[m, j]).real
-                Z = (eB - eA) * inv_eb[m, j]
-                if sd > 0:
-                    pot += TWO_PI / K * Z
-                else:
-                    pot -= TWO_PI / K * Z.conjugate()
-                if body:
-                    der += 2.0 * (nc * (gB - gA) * inv_eb[m, j]).real
-                    if sd > 0:
-                        der += -TWO_PI * 1j * nc * Z
-                    else:
-                        der += -TWO_PI * 1j * (nc * Z).conjugate()
-            P[i, m, j] = pot
-            if body:
-                D[i, m, j] = der
-
-
-#: Work arrays of the per-frequency kernel, allocated once per batch (:func:`_solve_all`).
-_Work = collections.namedtuple("_Work", ["P", "D", "gk", "gpk", "ek", "Fq", "inv_eb", "inv_ieb",
-                                         "MS", "MA", "RS", "RA"])
-
 #: Bits of the ``classes`` argument of the kernel: symmetric class (heave), antisymmetric class
 #: (sway, roll), beam-sea diffraction (the diffraction columns of the classes solved).
 CLASS_SYMMETRIC = 1
@@ -640,202 +478,531 @@ CLASS_ANTISYMMETRIC = 2
 CLASS_DIFFRACTION = 4
 CLASS_ALL = 7
 
+# Layout of the per-frequency kernel, and why:
+# * complex quantities of the hot loops are held as separate float64 real / imaginary arrays and the
+#   inner loops run over unsigned indices: then LLVM vectorises them (complex structs, and numba's
+#   negative-index wraparound on signed indices, keep such loops scalar);
+# * the panel integrals over panel j and over its mirror are computed row by row into a small buffer
+#   and combined at once into the symmetric / antisymmetric system matrices, which are the augmented
+#   matrices [M | right-hand sides] of an in-place LU (no P, D arrays, no copies for LAPACK);
+# * everything that does not depend on the frequency (split arrays, side and cut signs, row ranges
+#   of ln w, n_2 n_3 n_4) is set up once per batch in _solve_all; nothing is allocated per frequency;
+# * no numpy.linalg in the kernels: its numba wrappers cost seconds of compilation per
+#   specialisation, and at these sizes the LU below is about as fast as LAPACK through the wrapper.
+
 
 @numba.njit(cache=True)
-def _work_arrays(n_f, n_pan, n_nodes, nb, classes):
-    diff = 1 if classes & CLASS_DIFFRACTION else 0
-    c = np.complex128
-    return _Work(np.empty((n_f, 2, n_pan), dtype=c), np.empty((nb, 2, n_pan), dtype=c),
-                 np.empty((n_f, n_nodes), dtype=c), np.empty((n_f, n_nodes), dtype=c),
-                 np.empty((n_f, n_nodes), dtype=c), np.empty(n_nodes, dtype=c),
-                 np.empty((2, n_pan), dtype=c), np.empty((2, n_pan), dtype=c),
-                 np.empty((n_pan, n_pan), dtype=c), np.empty((n_pan, n_pan), dtype=c),
-                 np.zeros((n_pan, 1 + diff), dtype=c), np.zeros((n_pan, 2 + diff), dtype=c))
+def _lu_solve(Ar, Ai, n, m):
+    """Solve in place the complex system held in the augmented split arrays ``[A | B]`` (numba).
+
+    Gaussian elimination with partial pivoting (pivot: largest :math:`|\\mathrm{Re}|+|\\mathrm{Im}|`,
+    as LAPACK's izamax), right-looking row updates over unsigned indices (vectorised by LLVM), then
+    back substitution.
+
+    Parameters
+    ----------
+    Ar, Ai : ndarray of float, shape (>= n, >= n + m)
+        Real and imaginary parts of ``[A | B]``, A of shape (n, n), B of shape (n, m). On return
+        columns n .. n + m - 1 hold the solution :math:`A^{-1}B`, the others the LU factors.
+    n, m : int
+
+    Returns
+    -------
+    bool
+        False if a pivot is zero or not finite (singular or non-finite matrix; no valid solution).
+    """
+    for k in range(n):
+        p = k
+        best = abs(Ar[k, k]) + abs(Ai[k, k])
+        for i in range(k + 1, n):
+            v = abs(Ar[i, k]) + abs(Ai[i, k])
+            if v > best:
+                best = v
+                p = i
+        if not (best > 0.0 and best < np.inf):
+            return False
+        kr = Ar[k]
+        ki = Ai[k]
+        if p != k:
+            pr_ = Ar[p]
+            pi_ = Ai[p]
+            for j0 in range(n + m):
+                j = numba.uint64(j0)
+                t = kr[j]
+                kr[j] = pr_[j]
+                pr_[j] = t
+                t = ki[j]
+                ki[j] = pi_[j]
+                pi_[j] = t
+        pr = kr[k]
+        pi = ki[k]
+        d = pr * pr + pi * pi
+        ir = pr / d
+        ii = -pi / d
+        for i in range(k + 1, n):
+            rr = Ar[i]
+            ri = Ai[i]
+            ar = rr[k]
+            ai = ri[k]
+            lr = ar * ir - ai * ii
+            li = ar * ii + ai * ir
+            for j0 in range(k + 1, n + m):
+                j = numba.uint64(j0)
+                xr = kr[j]
+                xi = ki[j]
+                rr[j] -= lr * xr - li * xi
+                ri[j] -= lr * xi + li * xr
+    for c in range(n, n + m):
+        for i in range(n - 1, -1, -1):
+            sr = Ar[i, c]
+            si = Ai[i, c]
+            for j in range(i + 1, n):
+                xr = Ar[j, c]
+                xi = Ai[j, c]
+                sr -= Ar[i, j] * xr - Ai[i, j] * xi
+                si -= Ar[i, j] * xi + Ai[i, j] * xr
+            pr = Ar[i, i]
+            pi = Ai[i, i]
+            d = pr * pr + pi * pi
+            Ar[i, c] = (sr * pr + si * pi) / d
+            Ai[i, c] = (si * pr - sr * pi) / d
+    return True
 
 
 @numba.njit(cache=True)
-def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-                     s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
-                     centres, coef, series, asym, want_sv, classes, wk):
+def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
+                 gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di):
+    """g, g + ln u and e^u for every (field point, node) pair at wave number K, split real / imaginary
+    (into gr, gi, gpr, gpi, er, ei); e^{iK conj q} at the nodes into Fq, e^{-iK p} at the field points
+    into Ei. ``lw_lo``, ``lw_hi``: row minima / maxima of Re ln w (frequency-independent)."""
+    n_f = pf.size
+    n_nodes = all_nodes.size
+    nh = n_nodes // 2
+    lnK = math.log(K)
+    # e^{iK conj q} = e^{Kz}(cos Ky + i sin Ky); the mirror node -conj(q) gives the conjugate
+    for k in range(nh):
+        q = all_nodes[k]
+        ez = math.exp(K * q.imag)
+        c = math.cos(K * q.real)
+        s = math.sin(K * q.real)
+        Fq[k] = complex(ez * c, ez * s)
+        Fq[k + nh] = complex(ez * c, -(ez * s))
+    lo, hi = TABLE_LOG_RANGE
+    for i in range(n_f):
+        p = pf[i]
+        ez = math.exp(K * p.imag)
+        c = math.cos(K * p.real)
+        s = math.sin(K * p.real)
+        ea = ez * c
+        eb = -(ez * s)
+        Ei[i] = complex(ea, eb)
+        eri = er[i]
+        eii = ei[i]
+        for k0 in range(n_nodes):
+            k = numba.uint64(k0)
+            fr = Fq[k].real
+            fi = Fq[k].imag
+            eri[k] = ea * fr - eb * fi
+            eii[k] = ea * fi + eb * fr
+        if lnK + lw_lo[i] >= lo and lnK + lw_hi[i] < hi:
+            # whole row inside the table's range: the branch-free, vectorised evaluation
+            g_table_row(K, lnK, Wr[i], Wi[i], LWr[i], LWi[i], n_nodes, cell, dr, di, gr[i], gi[i], gpr[i], gpi[i])
+        else:
+            for k in range(n_nodes):
+                g, gp = g_fast(complex(K * Wr[i, k], K * Wi[i, k]), complex(lnK + LWr[i, k], LWi[i, k]),
+                               complex(er[i, k], ei[i, k]), centres, coef, series, asym)
+                gr[i, k] = g.real
+                gi[i, k] = g.imag
+                gpr[i, k] = gp.real
+                gpi[i, k] = gp.imag
+
+
+@numba.njit(cache=True)
+def _assemble_row(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
+                  RP, RD, buf):
+    """P (and, for a body row, D) over every panel j (m = 0) and its mirror (m = 1) at field point i,
+    into ``buf`` rows [P0r, P0i, P1r, P1i, D0r, D0i, D1r, D1i]; without the 1/(2 pi). The entries of
+    panels split at the field point's abscissa (side 0) are garbage here (see _split_entry)."""
+    two_pi_k = TWO_PI / K
+    ncr = nc.real
+    nci = nc.imag
+    eri = er[i]
+    eii = ei[i]
+    gpri = gpr[i]
+    gpii = gpi[i]
+    gri = gr[i]
+    gii = gi[i]
+    one = numba.uint64(1)
+    for m in range(2):
+        base = numba.uint64(m * nh)        # panel j of half m runs from node base + j to base + j + 1
+        pr_ = buf[2 * m]
+        pi_ = buf[2 * m + 1]
+        dr_ = buf[4 + 2 * m]
+        di_ = buf[5 + 2 * m]
+        rp = RP[i, m]
+        rd = RD[i, m]
+        sg = sgn[i, m]
+        fa_ = ca[i, m]
+        fb_ = cb[i, m]
+        vr_ = ivr[m]
+        vi_ = ivi[m]
+        wr_ = iir[m]
+        wi_ = iii[m]
+        for j0 in range(n_pan):
+            j = numba.uint64(j0)
+            a = base + j
+            b = a + one
+            dEr = eri[b] - eri[a]
+            dEi = eii[b] - eii[a]
+            vr = vr_[j]
+            vi = vi_[j]
+            Zr = dEr * vr - dEi * vi
+            Zi = dEr * vi + dEi * vr
+            fs = sg[j]
+            # on the cut (X = 0) a panel on the side X > 0 takes the lower-side (conjugate) node values
+            fa = fa_[j]
+            fb = fb_[j]
+            dLr = gpri[b] - gpri[a]
+            dLi = fb * gpii[b] - fa * gpii[a]
+            # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
+            pr_[j] = (rp[j] - 2.0 * (dLr * wr_[j] - dLi * wi_[j])) + two_pi_k * (fs * Zr)
+            pi_[j] = two_pi_k * Zi
+            if body:
+                dGr = gri[b] - gri[a]
+                dGi = fb * gii[b] - fa * gii[a]
+                tr = ncr * dGr - nci * dGi
+                ti = ncr * dGi + nci * dGr
+                w1r = ncr * Zr - nci * Zi
+                w1i = ncr * Zi + nci * Zr
+                dr_[j] = (rd[j] + 2.0 * (tr * vr - ti * vi)) + TWO_PI * (fs * w1i)
+                di_[j] = -TWO_PI * w1r
+
+
+@numba.njit(cache=True)
+def _split_entry(K, lnK, i, k_a, k_b, first, ws, lws, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
+                 gr, gi, gpr, gpi, er, ei, centres, coef, series, asym):
+    """P and D (complex, without 1/(2 pi)) over a panel split at the field point's abscissa: node a ->
+    split point on side ``first``, split point -> node b on the other side. ``ws`` = Y of the split
+    point (<= 0), ``lws`` = ln(-ws), ``rp``, ``rd`` the Rankine parts."""
+    us = K * ws
+    if ws == 0.0:
+        gs_up = complex(0.0, 0.0)
+        gps_up = complex(-0.5772156649015329, 0.0)
+        es = complex(1.0, 0.0)
+    else:
+        es = complex(math.exp(us), 0.0)
+        gs_up, gps_up = g_fast(complex(us, 0.0), complex(lnK + lws, math.pi), es, centres, coef, series, asym)
+    pot = complex(rp, 0.0)
+    der = complex(rd, 0.0) if body else complex(0.0, 0.0)
+    for part in range(2):
+        # part 0: node a -> split point; part 1: split point -> node b
+        k0 = k_a if part == 0 else k_b
+        sd = first if part == 0 else -first
+        on_cut = cut_a if part == 0 else cut_b
+        gn = complex(gr[i, k0], gi[i, k0])
+        ln_ = complex(gpr[i, k0], gpi[i, k0])
+        en = complex(er[i, k0], ei[i, k0])
+        g1 = gs_up
+        l1 = gps_up
+        if sd > 0:
+            g1 = g1.conjugate()
+            l1 = l1.conjugate()
+            if on_cut:
+                gn = gn.conjugate()
+                ln_ = ln_.conjugate()
+        if part == 0:
+            gA, lA, eA, gB, lB, eB = gn, ln_, en, g1, l1, es
+        else:
+            gA, lA, eA, gB, lB, eB = g1, l1, es, gn, ln_, en
+        pot += -2.0 * ((lB - lA) * inv_ieb).real
+        Z = (eB - eA) * inv_eb
+        if sd > 0:
+            pot += TWO_PI / K * Z
+        else:
+            pot -= TWO_PI / K * Z.conjugate()
+        if body:
+            der += 2.0 * (nc * (gB - gA) * inv_eb).real
+            if sd > 0:
+                der += -TWO_PI * 1j * nc * Z
+            else:
+                der += -TWO_PI * 1j * (nc * Z).conjugate()
+    return pot, der
+
+
+@numba.njit(cache=True)
+def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, on_cut,
+                     s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, centres, coef, series, asym,
+                     classes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, ivr, ivi, sgn, ca, cb, n2, n3, n4,
+                     gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di, iir, iii, buf,
+                     ASr, ASi, AAr, AAi, PSr, PSi, PAr, PAi, phr, phi_, want_sv, MS_out, MA_out, phi):
     """One frequency: radiation (heave; sway, roll) and diffraction of the beam-sea wave.
 
     Returns (Z[3,3] = -2 sum phi_k n_j L, i.e. (a - i b/omega)/rho; farfield[3] = sum gamma L e^{iK conj p}
-    over the whole contour; phi[3, nb] per unit velocity; fk[3], fd[3], fh[3] per unit
-    rho g zeta; sv[2] minimum singular values (sym, anti) or nan).
-    Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects
-    the symmetric / antisymmetric systems and the diffraction columns; the entries of a class
-    not solved are zero (sv nan)."""
+    over the whole contour; fk[3], fd[3], fh[3] per unit rho g zeta; status 0, or 1 / 2 if the
+    symmetric / antisymmetric system is singular or not finite). The radiation potentials per unit
+    velocity go into ``phi`` (3, nb), the system matrices into MS_out, MA_out if ``want_sv``.
+    Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects the
+    symmetric / antisymmetric systems and the diffraction columns; the entries of a class not solved
+    are zero. The other arguments are the frequency-independent and work arrays of _solve_all
+    (PS, PA: the potential matrices, transposed; phr, phi_: potential work, sym columns 0-1,
+    anti columns 2-4)."""
+    n_f = pf.size
     n_pan = nb + nl
+    nh = all_nodes.size // 2
     do_s = (classes & CLASS_SYMMETRIC) != 0
     do_a = (classes & CLASS_ANTISYMMETRIC) != 0
     do_d = (classes & CLASS_DIFFRACTION) != 0
-    _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym, wk)
-    P = wk.P
-    D = wk.D
+    ns = 2 if do_d else 1
+    na = 3 if do_d else 2
+    lnK = math.log(K)
     inv2pi = 1.0 / TWO_PI
-    MS = wk.MS
-    MA = wk.MA
-    if do_s:
-        for i in range(nb):
-            for j in range(n_pan):
-                MS[i, j] = (D[i, 0, j] + D[i, 1, j]) * inv2pi
-        for i in range(nb, n_pan):
-            for j in range(n_pan):
-                MS[i, j] = -K * (P[i, 0, j] + P[i, 1, j]) * inv2pi
-            MS[i, i] += 1.0
-    if do_a:
-        for i in range(nb):
-            for j in range(n_pan):
-                MA[i, j] = (D[i, 0, j] - D[i, 1, j]) * inv2pi
-        for i in range(nb, n_pan):
-            for j in range(n_pan):
-                MA[i, j] = -K * (P[i, 0, j] - P[i, 1, j]) * inv2pi
-            MA[i, i] += 1.0
-    # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti] (rows >= nb stay 0)
-    RS = wk.RS
-    RA = wk.RA
-    dS = np.empty(nb, dtype=np.complex128)
-    dA = np.empty(nb, dtype=np.complex128)
-    n2 = np.empty(nb)
-    n3 = np.empty(nb)
-    n4 = np.empty(nb)
-    ezc = np.empty(nb)
-    ezs = np.empty(nb)
+    _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
+                 gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di)
+    for m in range(2):
+        for j in range(n_pan):
+            v = 1.0 / (1j * K * dirs[m, j].conjugate())
+            iir[m, j] = v.real
+            iii[m, j] = v.imag
+    for i in range(n_f):
+        body = i < nb
+        nc = normals[i]
+        _assemble_row(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
+                      RP, RD, buf)
+        for s in range(s_start[i], s_start[i + 1]):
+            m = s_m[s]
+            j = s_j[s]
+            a = pa_idx[m, j]
+            b = pb_idx[m, j]
+            pot, der = _split_entry(K, lnK, i, a, b, s_first[s], s_w[s], s_lw[s], RP[i, m, j], RD[i, m, j], nc,
+                                    complex(ivr[m, j], ivi[m, j]), complex(iir[m, j], iii[m, j]), body,
+                                    on_cut[i, a], on_cut[i, b], gr, gi, gpr, gpi, er, ei,
+                                    centres, coef, series, asym)
+            buf[2 * m, j] = pot.real
+            buf[2 * m + 1, j] = pot.imag
+            if body:
+                buf[4 + 2 * m, j] = der.real
+                buf[5 + 2 * m, j] = der.imag
+        p0r = buf[0]
+        p0i = buf[1]
+        p1r = buf[2]
+        p1i = buf[3]
+        d0r = buf[4]
+        d0i = buf[5]
+        d1r = buf[6]
+        d1i = buf[7]
+        if body:
+            if do_s:
+                msr = ASr[i]
+                msi = ASi[i]
+                for j0 in range(n_pan):
+                    j = numba.uint64(j0)
+                    msr[j] = (d0r[j] + d1r[j]) * inv2pi
+                    msi[j] = (d0i[j] + d1i[j]) * inv2pi
+                for j in range(n_pan):
+                    PSr[j, i] = (p0r[j] + p1r[j]) * inv2pi
+                    PSi[j, i] = (p0i[j] + p1i[j]) * inv2pi
+            if do_a:
+                mar = AAr[i]
+                mai = AAi[i]
+                for j0 in range(n_pan):
+                    j = numba.uint64(j0)
+                    mar[j] = (d0r[j] - d1r[j]) * inv2pi
+                    mai[j] = (d0i[j] - d1i[j]) * inv2pi
+                for j in range(n_pan):
+                    PAr[j, i] = (p0r[j] - p1r[j]) * inv2pi
+                    PAi[j, i] = (p0i[j] - p1i[j]) * inv2pi
+        else:
+            # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
+            if do_s:
+                msr = ASr[i]
+                msi = ASi[i]
+                for j0 in range(n_pan):
+                    j = numba.uint64(j0)
+                    msr[j] = -K * (p0r[j] + p1r[j]) * inv2pi
+                    msi[j] = -K * (p0i[j] + p1i[j]) * inv2pi
+                msr[i] += 1.0
+            if do_a:
+                mar = AAr[i]
+                mai = AAi[i]
+                for j0 in range(n_pan):
+                    j = numba.uint64(j0)
+                    mar[j] = -K * (p0r[j] - p1r[j]) * inv2pi
+                    mai[j] = -K * (p0i[j] - p1i[j]) * inv2pi
+                mar[i] += 1.0
+    # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti] (lid rows 0);
+    # Ei = e^{Kz}(cos Ky - i sin Ky), dS = K e^{Kz}(n3 c - n2 s), dA = -i K e^{Kz}(n2 c + n3 s)
+    for i in range(n_pan):
+        for c in range(n_pan, n_pan + 3):
+            ASr[i, c] = 0.0
+            ASi[i, c] = 0.0
+            AAr[i, c] = 0.0
+            AAi[i, c] = 0.0
     for i in range(nb):
-        y = pf[i].real
-        z = pf[i].imag
-        n2[i] = normals[i].real
-        n3[i] = normals[i].imag
-        n4[i] = y * n3[i] - z * n2[i]
-        ez = math.exp(K * z)
-        c = math.cos(K * y)
-        s = math.sin(K * y)
-        ezc[i] = ez * c
-        ezs[i] = ez * s
-        dS[i] = K * ez * (n3[i] * c - n2[i] * s)
-        dA[i] = -1j * K * ez * (n2[i] * c + n3[i] * s)
-        RS[i, 0] = n3[i]
-        RA[i, 0] = n2[i]
-        RA[i, 1] = n4[i]
+        ezc = Ei[i].real
+        ezs = -Ei[i].imag
+        ASr[i, n_pan] = n3[i]
+        AAr[i, n_pan] = n2[i]
+        AAr[i, n_pan + 1] = n4[i]
         if do_d:
-            RS[i, 1] = -dS[i]
-            RA[i, 2] = -dA[i]
-    sv = np.full(2, np.nan)
+            ASr[i, n_pan + 1] = -(K * ezc * n3[i] - K * ezs * n2[i])
+            AAi[i, n_pan + 2] = K * ezc * n2[i] + K * ezs * n3[i]
     if want_sv:
-        if do_s:
-            sv[0] = np.linalg.svd(MS)[1].min()
-        if do_a:
-            sv[1] = np.linalg.svd(MA)[1].min()
-    # potentials on the body (diffraction: column 1 of phiS, 2 of phiA)
-    phiS = np.zeros((nb, 2), dtype=np.complex128)
-    phiA = np.zeros((nb, 3), dtype=np.complex128)
-    ns = RS.shape[1]
-    na = RA.shape[1]
+        for i in range(n_pan):
+            for j in range(n_pan):
+                MS_out[i, j] = complex(ASr[i, j], ASi[i, j]) if do_s else 0.0
+                MA_out[i, j] = complex(AAr[i, j], AAi[i, j]) if do_a else 0.0
+    status = 0
     if do_s:
-        GS = np.linalg.solve(MS, RS)
-        for i in range(nb):
-            for j in range(n_pan):
-                ps = (P[i, 0, j] + P[i, 1, j]) * inv2pi
-                for c in range(ns):
-                    phiS[i, c] += ps * GS[j, c]
+        if not _lu_solve(ASr, ASi, n_pan, ns):
+            status = 1
     else:
-        GS = np.zeros((n_pan, ns), dtype=np.complex128)
+        for i in range(n_pan):
+            ASr[i, n_pan] = 0.0
     if do_a:
-        GA = np.linalg.solve(MA, RA)
-        for i in range(nb):
-            for j in range(n_pan):
-                pa = (P[i, 0, j] - P[i, 1, j]) * inv2pi
-                for c in range(na):
-                    phiA[i, c] += pa * GA[j, c]
+        if not _lu_solve(AAr, AAi, n_pan, na):
+            status = 2
     else:
-        GA = np.zeros((n_pan, na), dtype=np.complex128)
-    phi = np.empty((3, nb), dtype=np.complex128)
+        for i in range(n_pan):
+            AAr[i, n_pan] = 0.0
+            AAr[i, n_pan + 1] = 0.0
+    # potentials on the body, sum_j P_ij gamma_j (axpy over the body rows: the transposed P vectorises)
+    for c in range(5):
+        for i in range(nb):
+            phr[c, i] = 0.0
+            phi_[c, i] = 0.0
+    for c in range(5):
+        if (c < 2 and (not do_s or c >= ns)) or (c >= 2 and (not do_a or c - 2 >= na)):
+            continue
+        if c < 2:
+            Pr, Pi, Ar_, Ai_, col = PSr, PSi, ASr, ASi, n_pan + c
+        else:
+            Pr, Pi, Ar_, Ai_, col = PAr, PAi, AAr, AAi, n_pan + c - 2
+        hr = phr[c]
+        hi = phi_[c]
+        for j in range(n_pan):
+            xr = Ar_[j, col]
+            xi = Ai_[j, col]
+            pr_ = Pr[j]
+            pi_ = Pi[j]
+            for i0 in range(nb):
+                i = numba.uint64(i0)
+                hr[i] += pr_[i] * xr - pi_[i] * xi
+                hi[i] += pr_[i] * xi + pi_[i] * xr
     for i in range(nb):
-        phi[0, i] = phiA[i, 0]
-        phi[1, i] = phiS[i, 0]
-        phi[2, i] = phiA[i, 1]
+        phi[0, i] = complex(phr[2, i], phi_[2, i])
+        phi[1, i] = complex(phr[0, i], phi_[0, i])
+        phi[2, i] = complex(phr[3, i], phi_[3, i])
     Z = np.zeros((3, 3), dtype=np.complex128)
-    nj = (n2, n3, n4)
     for i in range(nb):
         L = lengths[i]
-        # heave
         Z[1, 1] += -2.0 * phi[1, i] * n3[i] * L
-        for jj in (0, 2):
-            for kk in (0, 2):
-                Z[jj, kk] += -2.0 * phi[kk, i] * nj[jj][i] * L
+        Z[0, 0] += -2.0 * phi[0, i] * n2[i] * L
+        Z[0, 2] += -2.0 * phi[2, i] * n2[i] * L
+        Z[2, 0] += -2.0 * phi[0, i] * n4[i] * L
+        Z[2, 2] += -2.0 * phi[2, i] * n4[i] * L
     # far field: sum over the whole contour (body + lid, both halves) of gamma int e^{iK conj p'}
     farfield = np.zeros(3, dtype=np.complex128)
-    Fq = wk.Fq                         # e^{iK conj q} at the nodes, from _node_values
     for j in range(n_pan):
-        eb = dirs[0, j].conjugate()
-        I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) / (1j * K * eb)
+        I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) * complex(iir[0, j], iii[0, j])
         sym = 2.0 * I.real
         anti = 2j * I.imag
-        farfield[1] += GS[j, 0] * sym
-        farfield[0] += GA[j, 0] * anti
-        farfield[2] += GA[j, 1] * anti
+        farfield[1] += complex(ASr[j, n_pan], ASi[j, n_pan]) * sym
+        farfield[0] += complex(AAr[j, n_pan], AAi[j, n_pan]) * anti
+        farfield[2] += complex(AAr[j, n_pan + 1], AAi[j, n_pan + 1]) * anti
     # excitation per unit rho g zeta_a
     fk = np.zeros(3, dtype=np.complex128)
     fd = np.zeros(3, dtype=np.complex128)
     fh = np.zeros(3, dtype=np.complex128)
     for i in range(nb):
         L = lengths[i]
-        symI = ezc[i]
-        antiI = -1j * ezs[i]
-        fk[1] += -2.0 * symI * n3[i] * L
+        ezc = Ei[i].real
+        ezs = -Ei[i].imag
+        dS = K * ezc * n3[i] - K * ezs * n2[i]
+        dA = complex(0.0, -(K * ezc * n2[i] + K * ezs * n3[i]))
+        antiI = complex(0.0, -ezs)
+        fk[1] += -2.0 * ezc * n3[i] * L
         fk[0] += -2.0 * antiI * n2[i] * L
         fk[2] += -2.0 * antiI * n4[i] * L
         if do_d:
-            fd[1] += -2.0 * phiS[i, 1] * n3[i] * L
-            fd[0] += -2.0 * phiA[i, 2] * n2[i] * L
-            fd[2] += -2.0 * phiA[i, 2] * n4[i] * L
-        fh[1] += 2.0 * phi[1, i] * dS[i] * L
-        fh[0] += 2.0 * phi[0, i] * dA[i] * L
-        fh[2] += 2.0 * phi[2, i] * dA[i] * L
-    return Z, farfield, phi, fk, fd, fh, sv
+            fd[1] += -2.0 * complex(phr[1, i], phi_[1, i]) * n3[i] * L
+            pd = complex(phr[4, i], phi_[4, i])
+            fd[0] += -2.0 * pd * n2[i] * L
+            fd[2] += -2.0 * pd * n4[i] * L
+        fh[1] += 2.0 * phi[1, i] * dS * L
+        fh[0] += 2.0 * phi[0, i] * dA * L
+        fh[2] += 2.0 * phi[2, i] * dA * L
+    return Z, farfield, fk, fd, fh, status
 
 
 @numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
                centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL):
+    """All wave numbers ``Ks`` of one panelling (numba): the frequency-independent set-up and the work
+    arrays once, then :func:`_solve_frequency` per wave number.
+
+    Returns (Z (n, 3, 3), farfield (n, 3), fk, fd, fh (n, 3), M (n, 2, n_pan, n_pan) the symmetric /
+    antisymmetric system matrices if ``want_sv`` (else shape (0, 2, 0, 0)), phi (n, 3, nb) if
+    ``want_phi`` (else (0, 3, nb)), status (n,) 0 or the class (1 / 2) whose system is singular)."""
     n = Ks.size
+    n_f = pf.size
+    n_pan = nb + nl
+    n_nodes = all_nodes.size
+    nh = n_nodes // 2
+    for m in range(2):
+        for j in range(n_pan):
+            if pa_idx[m, j] != m * nh + j or pb_idx[m, j] != m * nh + j + 1:
+                raise ValueError("frank: unexpected node order of the panelling")
     Zs = np.empty((n, 3, 3), dtype=np.complex128)
     ffs = np.empty((n, 3), dtype=np.complex128)
     fks = np.empty((n, 3), dtype=np.complex128)
     fds = np.empty((n, 3), dtype=np.complex128)
     fhs = np.empty((n, 3), dtype=np.complex128)
-    svs = np.empty((n, 2))
+    status = np.zeros(n, dtype=np.int64)
     phis = np.zeros((n if want_phi else 0, 3, nb), dtype=np.complex128)
-    wk = _work_arrays(pf.size, nb + nl, all_nodes.size, nb, classes)
+    Ms = np.zeros((n if want_sv else 0, 2, n_pan if want_sv else 0, n_pan if want_sv else 0),
+                  dtype=np.complex128)
+    # frequency-independent parts
+    # (explicit loops throughout: numpy array expressions and slice assignments cost much compile time)
+    Wr = np.empty((n_f, n_nodes))
+    Wi = np.empty((n_f, n_nodes))
+    LWr = np.empty((n_f, n_nodes))
+    LWi = np.empty((n_f, n_nodes))
+    lw_lo = np.empty(n_f)
+    lw_hi = np.empty(n_f)
+    for i in range(n_f):
+        lo = np.inf
+        hi = -np.inf
+        for k in range(n_nodes):
+            Wr[i, k] = W[i, k].real
+            Wi[i, k] = W[i, k].imag
+            v = LW[i, k].real
+            LWr[i, k] = v
+            LWi[i, k] = LW[i, k].imag
+            lo = min(lo, v)
+            hi = max(hi, v)
+        lw_lo[i] = lo
+        lw_hi[i] = hi
+    ivr = np.empty((2, n_pan))
+    ivi = np.empty((2, n_pan))
+    sgn = np.empty((n_f, 2, n_pan))
+    ca = np.ones((n_f, 2, n_pan))
+    cb = np.ones((n_f, 2, n_pan))
     for m in range(2):
-        for j in range(nb + nl):
-            wk.inv_eb[m, j] = 1.0 / dirs[m, j].conjugate()
-    for q in range(n):
-        Z, ff, phi, fk, fd, fh, sv = _solve_frequency(
-            Ks[q], pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-            s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, centres, coef, series, asym, want_sv,
-            classes, wk)
-        Zs[q] = Z
-        ffs[q] = ff
-        fks[q] = fk
-        fds[q] = fd
-        fhs[q] = fh
-        svs[q] = sv
-        if want_phi:
-            phis[q] = phi
-    return Zs, ffs, fks, fds, fhs, svs, phis
-@numba.njit(cache=True)
-def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
-    """K -> infinity: G = ln(r/r1) (Phi = 0 on z = 0), body panels only. Returns Z (real) / rho."""
-    MS = np.empty((nb, nb))
-    MA = np.empty((nb, nb))
-    inv2pi = 1.0 / TWO_PI
-    for i in range(nb):
-        for j in range(nb):
-            MS[i, j] = (RD[i, 0, j] + RD[i, 1, j]) * inv2pi
-            MA[i, j] = (RD[i, 0, j] - RD[i, 1, j]) * inv2pi
+        for j in range(n_pan):
+            v = 1.0 / dirs[m, j].conjugate()
+            ivr[m, j] = v.real
+            ivi[m, j] = v.imag
+    for i in range(n_f):
+        for m in range(2):
+            for j in range(n_pan):
+                sd = side[i, m, j]
+                sgn[i, m, j] = float(sd)
+                if sd > 0:
+                    if on_cut[i, pa_idx[m, j]]:
+                        ca[i, m, j] = -1.0
+                    if on_cut[i, pb_idx[m, j]]:
+                        cb[i, m, j] = -1.0
     n2 = np.empty(nb)
     n3 = np.empty(nb)
     n4 = np.empty(nb)
@@ -843,20 +1010,89 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
         n2[i] = normals[i].real
         n3[i] = normals[i].imag
         n4[i] = pf[i].real * n3[i] - pf[i].imag * n2[i]
-    RS = np.empty((nb, 1))
-    RA = np.empty((nb, 2))
-    RS[:, 0] = n3
-    RA[:, 0] = n2
-    RA[:, 1] = n4
-    GS = np.linalg.solve(MS, RS)
-    GA = np.linalg.solve(MA, RA)
+    # work arrays
+    gr = np.empty((n_f, n_nodes))
+    gi = np.empty((n_f, n_nodes))
+    gpr = np.empty((n_f, n_nodes))
+    gpi = np.empty((n_f, n_nodes))
+    er = np.empty((n_f, n_nodes))
+    ei = np.empty((n_f, n_nodes))
+    Fq = np.empty(n_nodes, dtype=np.complex128)
+    Ei = np.empty(n_f, dtype=np.complex128)
+    cell = np.empty(n_nodes, dtype=np.uint64)
+    dr = np.empty(n_nodes)
+    di = np.empty(n_nodes)
+    iir = np.empty((2, n_pan))
+    iii = np.empty((2, n_pan))
+    buf = np.zeros((8, n_pan))
+    ASr = np.zeros((n_pan, n_pan + 3))
+    ASi = np.zeros((n_pan, n_pan + 3))
+    AAr = np.zeros((n_pan, n_pan + 3))
+    AAi = np.zeros((n_pan, n_pan + 3))
+    PSr = np.zeros((n_pan, nb))
+    PSi = np.zeros((n_pan, nb))
+    PAr = np.zeros((n_pan, nb))
+    PAi = np.zeros((n_pan, nb))
+    phr = np.zeros((5, nb))
+    phi_ = np.zeros((5, nb))
+    phi = np.zeros((3, nb), dtype=np.complex128)
+    no_m = np.zeros((1, 1), dtype=np.complex128)
+    for q in range(n):
+        MS_out = Ms[q, 0] if want_sv else no_m
+        MA_out = Ms[q, 1] if want_sv else no_m
+        Z, ff, fk, fd, fh, st = _solve_frequency(
+            Ks[q], pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, on_cut,
+            s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, centres, coef, series, asym,
+            classes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, ivr, ivi, sgn, ca, cb, n2, n3, n4,
+            gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di, iir, iii, buf,
+            ASr, ASi, AAr, AAi, PSr, PSi, PAr, PAi, phr, phi_, want_sv, MS_out, MA_out, phi)
+        for a in range(3):
+            for b in range(3):
+                Zs[q, a, b] = Z[a, b]
+            ffs[q, a] = ff[a]
+            fks[q, a] = fk[a]
+            fds[q, a] = fd[a]
+            fhs[q, a] = fh[a]
+            if want_phi:
+                for i in range(nb):
+                    phis[q, a, i] = phi[a, i]
+        status[q] = st
+    return Zs, ffs, fks, fds, fhs, Ms, phis, status
+
+
+@numba.njit(cache=True)
+def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
+    """K -> infinity: G = ln(r/r1) (Phi = 0 on z = 0), body panels only. Returns Z (real) / rho, and
+    False if a system is singular."""
+    inv2pi = 1.0 / TWO_PI
+    n2 = np.empty(nb)
+    n3 = np.empty(nb)
+    n4 = np.empty(nb)
+    for i in range(nb):
+        n2[i] = normals[i].real
+        n3[i] = normals[i].imag
+        n4[i] = pf[i].real * n3[i] - pf[i].imag * n2[i]
+    # augmented [M | rhs] for the split-complex LU (imaginary parts zero)
+    MS = np.zeros((nb, nb + 1))
+    MA = np.zeros((nb, nb + 2))
+    zs = np.zeros((nb, nb + 1))
+    za = np.zeros((nb, nb + 2))
+    for i in range(nb):
+        for j in range(nb):
+            MS[i, j] = (RD[i, 0, j] + RD[i, 1, j]) * inv2pi
+            MA[i, j] = (RD[i, 0, j] - RD[i, 1, j]) * inv2pi
+        MS[i, nb] = n3[i]
+        MA[i, nb] = n2[i]
+        MA[i, nb + 1] = n4[i]
+    ok = _lu_solve(MS, zs, nb, 1)
+    ok = _lu_solve(MA, za, nb, 2) and ok
     phi = np.zeros((3, nb))
     for i in range(nb):
         for j in range(nb):
-            phi[1, i] += (RP[i, 0, j] + RP[i, 1, j]) * inv2pi * GS[j, 0]
+            phi[1, i] += (RP[i, 0, j] + RP[i, 1, j]) * inv2pi * MS[j, nb]
             pa = (RP[i, 0, j] - RP[i, 1, j]) * inv2pi
-            phi[0, i] += pa * GA[j, 0]
-            phi[2, i] += pa * GA[j, 1]
+            phi[0, i] += pa * MA[j, nb]
+            phi[2, i] += pa * MA[j, nb + 1]
     Z = np.zeros((3, 3))
     for i in range(nb):
         L = lengths[i]
@@ -865,7 +1101,7 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
             nj = n2[i] if jj == 0 else n4[i]
             for kk in (0, 2):
                 Z[jj, kk] += -2.0 * phi[kk, i] * nj * L
-    return Z
+    return Z, ok
 
 
 # =============================================================================================
@@ -950,13 +1186,29 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
     classes = int(classes)
     if not (classes & (CLASS_SYMMETRIC | CLASS_ANTISYMMETRIC)) or classes & ~CLASS_ALL:
         raise FrankInputError(f"frank: classes must include the symmetric or antisymmetric bit, got {classes!r}")
+    def fail(why):
+        return FrankSolveError(f"frank: panel system of {pm.section!r} ({pm.n_body} body + {pm.n_lid} "
+                               f"lid panels) could not be solved: {why}")
+
     try:
-        out = _solve_all(K, *_kernel_args(pm), bool(singular_values), bool(potentials), classes)
-        Z_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
-    except Exception as exc:            # LinAlgError or a numba-raised error: name the section instead
-        raise FrankSolveError(f"frank: panel system of {pm.section!r} ({pm.n_body} body + {pm.n_lid} "
-                              f"lid panels) could not be solved: {exc}") from exc
-    return FrankSolution(pm, K, *out, Z_inf)
+        Z, ff, fk, fd, fh, M, phi, status = _solve_all(K, *_kernel_args(pm), bool(singular_values),
+                                                       bool(potentials), classes)
+        Z_inf, ok_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
+    except Exception as exc:            # a numba-raised error: name the section instead
+        raise fail(exc) from exc
+    if status.any():
+        q = int(np.argmax(status != 0))
+        cls = "symmetric" if status[q] == 1 else "antisymmetric"
+        raise fail(f"singular or non-finite {cls} matrix at K = {K[q]!r}")
+    if not ok_inf:
+        raise fail("singular infinite-frequency matrix")
+    sv = np.full((K.size, 2), np.nan)
+    if singular_values:
+        # outside the kernel: numpy's SVD, so that the numba kernels need no numpy.linalg
+        for c, bit in enumerate((CLASS_SYMMETRIC, CLASS_ANTISYMMETRIC)):
+            if classes & bit:
+                sv[:, c] = np.linalg.svd(M[:, c], compute_uv=False).min(axis=-1)
+    return FrankSolution(pm, K, Z, ff, fk, fd, fh, sv, phi, Z_inf)
 
 
 # =============================================================================================

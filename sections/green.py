@@ -100,6 +100,16 @@ def fast_table():
     return (_TABLE_CENTRES, _TABLE_COEF, _SERIES_COEF, _ASYMPTOTIC_COEF)
 
 
+# Split real / imaginary copies of the table, cell index a * _N_THETA + b, for g_table_row. They are
+# module globals on purpose: numba freezes them into the compiled code as read-only constants, and
+# only then can LLVM prove that the table loads do not alias the output stores and vectorise the
+# Horner loop with gather loads (with the table passed as an argument the loop stays scalar).
+_TAB_CR = np.ascontiguousarray(_TABLE_COEF.real.reshape(_N_RHO * _N_THETA, _N_TAYLOR))
+_TAB_CI = np.ascontiguousarray(_TABLE_COEF.imag.reshape(_N_RHO * _N_THETA, _N_TAYLOR))
+_TAB_C0R = np.ascontiguousarray(_TABLE_CENTRES.real.ravel())
+_TAB_C0I = np.ascontiguousarray(_TABLE_CENTRES.imag.ravel())
+
+
 @numba.njit(cache=True)
 def _g_small(uu, lu, ee, series):
     # E1 = -gamma - ln u - S(u): g + ln u = e^u(-gamma - S) + (1 - e^u) ln u
@@ -122,7 +132,7 @@ def _g_large(uu, lu, asym):
     return gv, gv + lu
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def g_table(u, log_u, centres, coef):
     """:func:`g_fast` without the range checks: valid only for :math:`10^{-8}\\le|u|<50`.
 
@@ -152,7 +162,7 @@ def g_table(u, log_u, centres, coef):
     return s, s + lu
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _table_cell(lr, li):
     a = int((lr - _LOG_R0) * _INV_D_RHO)
     if a >= _N_RHO:
@@ -167,7 +177,7 @@ def _table_cell(lr, li):
     return a, b
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _table_finish(s, log_u):
     lu = complex(log_u.real, abs(log_u.imag))
     if log_u.imag < 0.0:
@@ -219,7 +229,71 @@ def g_table4(u0, l0, u1, l1, u2, l2, u3, l3, centres, coef):
     return g0, p0, g1, p1, g2, p2, g3, p3
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
+def g_table_row(K, ln_K, wr, wi, lwr, lwi, n, cell, dr, di, gr, gi, gpr, gpi):
+    """:func:`g_table` of a row of arguments :math:`u_k=Kw_k`, split real/imaginary arrays (numba).
+
+    The same operations as :func:`g_table` in the same order (so bitwise the same values), arranged for
+    SIMD: a first loop finds the table cells and the offsets from the cell centres, a second runs the
+    Horner recurrences with the loop over ``k`` innermost, which LLVM vectorises with gather loads from
+    the (frozen, read-only) table; about 2x faster per value than :func:`g_table4`. Loop indices are
+    unsigned so that numba emits no negative-index wraparound, which would block the vectorisation.
+    Valid only for :math:`10^{-8}\\le|u_k|<50` (the caller checks the range of the row).
+
+    Parameters
+    ----------
+    K, ln_K : float
+        Wave number :math:`K>0` and :math:`\\ln K`.
+    wr, wi, lwr, lwi : ndarray of float, shape (>= n,)
+        Real and imaginary parts of :math:`w_k` and of :math:`\\ln w_k` (the sign of ``lwi`` selects the
+        side of the cut, as ``log_u.imag`` in :func:`g_table`).
+    n : int
+        Number of values.
+    cell : ndarray of uint64, shape (>= n,)
+        Scratch (table cell of every value).
+    dr, di : ndarray of float, shape (>= n,)
+        Scratch (offsets from the cell centres).
+    gr, gi, gpr, gpi : ndarray of float, shape (>= n,)
+        Output: real and imaginary parts of :math:`g(u_k)` and of :math:`g(u_k)+\\ln u_k`.
+    """
+    for k0 in range(n):
+        k = numba.uint64(k0)
+        a = int((ln_K + lwr[k] - _LOG_R0) * _INV_D_RHO)
+        if a >= _N_RHO:
+            a = _N_RHO - 1
+        elif a < 0:
+            a = 0
+        b = int((abs(lwi[k]) - _HALF_PI) * _INV_D_THETA)
+        if b < 0:
+            b = 0
+        elif b >= _N_THETA:
+            b = _N_THETA - 1
+        c = numba.uint64(a * _N_THETA + b)
+        cell[k] = c
+        dr[k] = K * wr[k] - _TAB_C0R[c]
+        di[k] = abs(K * wi[k]) - _TAB_C0I[c]
+    for k0 in range(n):
+        k = numba.uint64(k0)
+        c = cell[k]
+        sr = _TAB_CR[c, _N_TAYLOR - 1]
+        si = _TAB_CI[c, _N_TAYLOR - 1]
+        x = dr[k]
+        y = di[k]
+        for m in range(_N_TAYLOR - 2, -1, -1):
+            t = sr * x - si * y + _TAB_CR[c, m]
+            si = sr * y + si * x + _TAB_CI[c, m]
+            sr = t
+        # lower side: g(conj u) = conj g(u); g + ln u = g + (ln K + ln w) on either side
+        li = lwi[k]
+        if li < 0.0:
+            si = -si
+        gr[k] = sr
+        gi[k] = si
+        gpr[k] = sr + (ln_K + lwr[k])
+        gpi[k] = si + li
+
+
+@numba.njit(cache=True)
 def g_fast(u, log_u, eu, centres, coef, series, asym):
     """Fast :math:`g(u)=e^uE_1(u)` and :math:`g(u)+\\ln u` for :math:`\\mathrm{Re}\\,u\\le0` (numba).
 
@@ -485,4 +559,5 @@ def panel_integrals(p, nc, pa, pb, K, self_panel):
 
 
 __all__ = ["green", "green_gradient", "panel_integrals", "rankine_panel_integrals", "g_fast", "g_table", "g_table4",
+           "g_table_row",
            "fast_table", "FAST_R0", "FAST_R1", "TWO_PI"]
