@@ -730,220 +730,26 @@ def _split_entry(K, lnK, i, k_a, k_b, first, ws, lws, rp, rd, nc, inv_eb, inv_ie
 
 
 @numba.njit(cache=True)
-def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, on_cut,
-                     s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, centres, coef, series, asym,
-                     classes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, ivr, ivi, sgn, ca, cb, n2, n3, n4,
-                     gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di, iir, iii, buf,
-                     ASr, ASi, AAr, AAi, PSr, PSi, PAr, PAi, phr, phi_, want_sv, MS_out, MA_out, phi):
-    """One frequency: radiation (heave; sway, roll) and diffraction of the beam-sea wave.
-
-    Returns (Z[3,3] = -2 sum phi_k n_j L, i.e. (a - i b/omega)/rho; farfield[3] = sum gamma L e^{iK conj p}
-    over the whole contour; fk[3], fd[3], fh[3] per unit rho g zeta; status 0, or 1 / 2 if the
-    symmetric / antisymmetric system is singular or not finite). The radiation potentials per unit
-    velocity go into ``phi`` (3, nb), the system matrices into MS_out, MA_out if ``want_sv``.
-    Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects the
-    symmetric / antisymmetric systems and the diffraction columns; the entries of a class not solved
-    are zero. The other arguments are the frequency-independent and work arrays of _solve_all
-    (PS, PA: the potential matrices, transposed; phr, phi_: potential work, sym columns 0-1,
-    anti columns 2-4)."""
-    n_f = pf.size
-    n_pan = nb + nl
-    nh = all_nodes.size // 2
-    do_s = (classes & CLASS_SYMMETRIC) != 0
-    do_a = (classes & CLASS_ANTISYMMETRIC) != 0
-    do_d = (classes & CLASS_DIFFRACTION) != 0
-    ns = 2 if do_d else 1
-    na = 3 if do_d else 2
-    lnK = math.log(K)
-    inv2pi = 1.0 / TWO_PI
-    _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
-                 gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di)
-    for m in range(2):
-        for j in range(n_pan):
-            v = 1.0 / (1j * K * dirs[m, j].conjugate())
-            iir[m, j] = v.real
-            iii[m, j] = v.imag
-    for i in range(n_f):
-        body = i < nb
-        nc = normals[i]
-        _assemble_row(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
-                      RP, RD, buf)
-        for s in range(s_start[i], s_start[i + 1]):
-            m = s_m[s]
-            j = s_j[s]
-            a = pa_idx[m, j]
-            b = pb_idx[m, j]
-            pot, der = _split_entry(K, lnK, i, a, b, s_first[s], s_w[s], s_lw[s], RP[i, m, j], RD[i, m, j], nc,
-                                    complex(ivr[m, j], ivi[m, j]), complex(iir[m, j], iii[m, j]), body,
-                                    on_cut[i, a], on_cut[i, b], gr, gi, gpr, gpi, er, ei,
-                                    centres, coef, series, asym)
-            buf[2 * m, j] = pot.real
-            buf[2 * m + 1, j] = pot.imag
-            if body:
-                buf[4 + 2 * m, j] = der.real
-                buf[5 + 2 * m, j] = der.imag
-        p0r = buf[0]
-        p0i = buf[1]
-        p1r = buf[2]
-        p1i = buf[3]
-        d0r = buf[4]
-        d0i = buf[5]
-        d1r = buf[6]
-        d1i = buf[7]
-        if body:
-            if do_s:
-                msr = ASr[i]
-                msi = ASi[i]
-                for j0 in range(n_pan):
-                    j = numba.uint64(j0)
-                    msr[j] = (d0r[j] + d1r[j]) * inv2pi
-                    msi[j] = (d0i[j] + d1i[j]) * inv2pi
-                for j in range(n_pan):
-                    PSr[j, i] = (p0r[j] + p1r[j]) * inv2pi
-                    PSi[j, i] = (p0i[j] + p1i[j]) * inv2pi
-            if do_a:
-                mar = AAr[i]
-                mai = AAi[i]
-                for j0 in range(n_pan):
-                    j = numba.uint64(j0)
-                    mar[j] = (d0r[j] - d1r[j]) * inv2pi
-                    mai[j] = (d0i[j] - d1i[j]) * inv2pi
-                for j in range(n_pan):
-                    PAr[j, i] = (p0r[j] - p1r[j]) * inv2pi
-                    PAi[j, i] = (p0i[j] - p1i[j]) * inv2pi
-        else:
-            # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
-            if do_s:
-                msr = ASr[i]
-                msi = ASi[i]
-                for j0 in range(n_pan):
-                    j = numba.uint64(j0)
-                    msr[j] = -K * (p0r[j] + p1r[j]) * inv2pi
-                    msi[j] = -K * (p0i[j] + p1i[j]) * inv2pi
-                msr[i] += 1.0
-            if do_a:
-                mar = AAr[i]
-                mai = AAi[i]
-                for j0 in range(n_pan):
-                    j = numba.uint64(j0)
-                    mar[j] = -K * (p0r[j] - p1r[j]) * inv2pi
-                    mai[j] = -K * (p0i[j] - p1i[j]) * inv2pi
-                mar[i] += 1.0
-    # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti] (lid rows 0);
-    # Ei = e^{Kz}(cos Ky - i sin Ky), dS = K e^{Kz}(n3 c - n2 s), dA = -i K e^{Kz}(n2 c + n3 s)
-    for i in range(n_pan):
-        for c in range(n_pan, n_pan + 3):
-            ASr[i, c] = 0.0
-            ASi[i, c] = 0.0
-            AAr[i, c] = 0.0
-            AAi[i, c] = 0.0
-    for i in range(nb):
-        ezc = Ei[i].real
-        ezs = -Ei[i].imag
-        ASr[i, n_pan] = n3[i]
-        AAr[i, n_pan] = n2[i]
-        AAr[i, n_pan + 1] = n4[i]
-        if do_d:
-            ASr[i, n_pan + 1] = -(K * ezc * n3[i] - K * ezs * n2[i])
-            AAi[i, n_pan + 2] = K * ezc * n2[i] + K * ezs * n3[i]
-    if want_sv:
-        for i in range(n_pan):
-            for j in range(n_pan):
-                MS_out[i, j] = complex(ASr[i, j], ASi[i, j]) if do_s else 0.0
-                MA_out[i, j] = complex(AAr[i, j], AAi[i, j]) if do_a else 0.0
-    status = 0
-    if do_s:
-        if not _lu_solve(ASr, ASi, n_pan, ns):
-            status = 1
-    else:
-        for i in range(n_pan):
-            ASr[i, n_pan] = 0.0
-    if do_a:
-        if not _lu_solve(AAr, AAi, n_pan, na):
-            status = 2
-    else:
-        for i in range(n_pan):
-            AAr[i, n_pan] = 0.0
-            AAr[i, n_pan + 1] = 0.0
-    # potentials on the body, sum_j P_ij gamma_j (axpy over the body rows: the transposed P vectorises)
-    for c in range(5):
-        for i in range(nb):
-            phr[c, i] = 0.0
-            phi_[c, i] = 0.0
-    for c in range(5):
-        if (c < 2 and (not do_s or c >= ns)) or (c >= 2 and (not do_a or c - 2 >= na)):
-            continue
-        if c < 2:
-            Pr, Pi, Ar_, Ai_, col = PSr, PSi, ASr, ASi, n_pan + c
-        else:
-            Pr, Pi, Ar_, Ai_, col = PAr, PAi, AAr, AAi, n_pan + c - 2
-        hr = phr[c]
-        hi = phi_[c]
-        for j in range(n_pan):
-            xr = Ar_[j, col]
-            xi = Ai_[j, col]
-            pr_ = Pr[j]
-            pi_ = Pi[j]
-            for i0 in range(nb):
-                i = numba.uint64(i0)
-                hr[i] += pr_[i] * xr - pi_[i] * xi
-                hi[i] += pr_[i] * xi + pi_[i] * xr
-    for i in range(nb):
-        phi[0, i] = complex(phr[2, i], phi_[2, i])
-        phi[1, i] = complex(phr[0, i], phi_[0, i])
-        phi[2, i] = complex(phr[3, i], phi_[3, i])
-    Z = np.zeros((3, 3), dtype=np.complex128)
-    for i in range(nb):
-        L = lengths[i]
-        Z[1, 1] += -2.0 * phi[1, i] * n3[i] * L
-        Z[0, 0] += -2.0 * phi[0, i] * n2[i] * L
-        Z[0, 2] += -2.0 * phi[2, i] * n2[i] * L
-        Z[2, 0] += -2.0 * phi[0, i] * n4[i] * L
-        Z[2, 2] += -2.0 * phi[2, i] * n4[i] * L
-    # far field: sum over the whole contour (body + lid, both halves) of gamma int e^{iK conj p'}
-    farfield = np.zeros(3, dtype=np.complex128)
-    for j in range(n_pan):
-        I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) * complex(iir[0, j], iii[0, j])
-        sym = 2.0 * I.real
-        anti = 2j * I.imag
-        farfield[1] += complex(ASr[j, n_pan], ASi[j, n_pan]) * sym
-        farfield[0] += complex(AAr[j, n_pan], AAi[j, n_pan]) * anti
-        farfield[2] += complex(AAr[j, n_pan + 1], AAi[j, n_pan + 1]) * anti
-    # excitation per unit rho g zeta_a
-    fk = np.zeros(3, dtype=np.complex128)
-    fd = np.zeros(3, dtype=np.complex128)
-    fh = np.zeros(3, dtype=np.complex128)
-    for i in range(nb):
-        L = lengths[i]
-        ezc = Ei[i].real
-        ezs = -Ei[i].imag
-        dS = K * ezc * n3[i] - K * ezs * n2[i]
-        dA = complex(0.0, -(K * ezc * n2[i] + K * ezs * n3[i]))
-        antiI = complex(0.0, -ezs)
-        fk[1] += -2.0 * ezc * n3[i] * L
-        fk[0] += -2.0 * antiI * n2[i] * L
-        fk[2] += -2.0 * antiI * n4[i] * L
-        if do_d:
-            fd[1] += -2.0 * complex(phr[1, i], phi_[1, i]) * n3[i] * L
-            pd = complex(phr[4, i], phi_[4, i])
-            fd[0] += -2.0 * pd * n2[i] * L
-            fd[2] += -2.0 * pd * n4[i] * L
-        fh[1] += 2.0 * phi[1, i] * dS * L
-        fh[0] += 2.0 * phi[0, i] * dA * L
-        fh[2] += 2.0 * phi[2, i] * dA * L
-    return Z, farfield, fk, fd, fh, status
-
-
-@numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
                centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL):
-    """All wave numbers ``Ks`` of one panelling (numba): the frequency-independent set-up and the work
-    arrays once, then :func:`_solve_frequency` per wave number.
+    """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
 
-    Returns (Z (n, 3, 3), farfield (n, 3), fk, fd, fh (n, 3), M (n, 2, n_pan, n_pan) the symmetric /
-    antisymmetric system matrices if ``want_sv`` (else shape (0, 2, 0, 0)), phi (n, 3, nb) if
-    ``want_phi`` (else (0, 3, nb)), status (n,) 0 or the class (1 / 2) whose system is singular)."""
+    The frequency-independent set-up and the work arrays once, then per wave number: node values
+    (:func:`_node_values`), the rows of the symmetric / antisymmetric systems (:func:`_assemble_row`,
+    :func:`_split_entry`), the LU solves (:func:`_lu_solve`), potentials, Z, far field and excitation.
+    One function rather than a per-frequency kernel called from a loop: every numba function
+    re-optimises the code of all its callees, so a shallower call tree compiles faster.
+
+    Returns (Z (n, 3, 3) = -2 sum phi_k n_j L, i.e. (a - i b/omega)/rho; farfield (n, 3) = sum gamma
+    int e^{iK conj p} over the whole contour; fk, fd, fh (n, 3) per unit rho g zeta; M (n, 2, n_pan,
+    n_pan) the symmetric / antisymmetric system matrices if ``want_sv`` (else shape (0, 2, 0, 0));
+    phi (n, 3, nb) the radiation potentials per unit velocity if ``want_phi`` (else (0, 3, nb));
+    status (n,) 0, or 1 / 2 if the symmetric / antisymmetric system is singular or not finite).
+    Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects the
+    symmetric / antisymmetric systems and the diffraction columns; the entries of a class not solved
+    are zero. Work arrays: PS, PA the potential matrices (transposed), phr, phi_ the potentials
+    (symmetric columns 0-1, antisymmetric 2-4)."""
     n = Ks.size
     n_f = pf.size
     n_pan = nb + nl
@@ -1035,28 +841,200 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     PAi = np.zeros((n_pan, nb))
     phr = np.zeros((5, nb))
     phi_ = np.zeros((5, nb))
-    phi = np.zeros((3, nb), dtype=np.complex128)
-    no_m = np.zeros((1, 1), dtype=np.complex128)
+    phi1 = np.zeros((3, nb), dtype=np.complex128)
+    inv2pi = 1.0 / TWO_PI
+    do_s = (classes & CLASS_SYMMETRIC) != 0
+    do_a = (classes & CLASS_ANTISYMMETRIC) != 0
+    do_d = (classes & CLASS_DIFFRACTION) != 0
+    ns = 2 if do_d else 1
+    na = 3 if do_d else 2
     for q in range(n):
-        MS_out = Ms[q, 0] if want_sv else no_m
-        MA_out = Ms[q, 1] if want_sv else no_m
-        Z, ff, fk, fd, fh, st = _solve_frequency(
-            Ks[q], pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, on_cut,
-            s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, centres, coef, series, asym,
-            classes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, ivr, ivi, sgn, ca, cb, n2, n3, n4,
-            gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di, iir, iii, buf,
-            ASr, ASi, AAr, AAi, PSr, PSi, PAr, PAi, phr, phi_, want_sv, MS_out, MA_out, phi)
+        K = Ks[q]
+        lnK = math.log(K)
+        _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
+                     gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di)
+        for m in range(2):
+            for j in range(n_pan):
+                v = 1.0 / (1j * K * dirs[m, j].conjugate())
+                iir[m, j] = v.real
+                iii[m, j] = v.imag
+        for i in range(n_f):
+            body = i < nb
+            nc = normals[i]
+            _assemble_row(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
+                          RP, RD, buf)
+            for s in range(s_start[i], s_start[i + 1]):
+                m = s_m[s]
+                j = s_j[s]
+                a = pa_idx[m, j]
+                b = pb_idx[m, j]
+                pot, der = _split_entry(K, lnK, i, a, b, s_first[s], s_w[s], s_lw[s], RP[i, m, j], RD[i, m, j], nc,
+                                        complex(ivr[m, j], ivi[m, j]), complex(iir[m, j], iii[m, j]), body,
+                                        on_cut[i, a], on_cut[i, b], gr, gi, gpr, gpi, er, ei,
+                                        centres, coef, series, asym)
+                buf[2 * m, j] = pot.real
+                buf[2 * m + 1, j] = pot.imag
+                if body:
+                    buf[4 + 2 * m, j] = der.real
+                    buf[5 + 2 * m, j] = der.imag
+            p0r = buf[0]
+            p0i = buf[1]
+            p1r = buf[2]
+            p1i = buf[3]
+            d0r = buf[4]
+            d0i = buf[5]
+            d1r = buf[6]
+            d1i = buf[7]
+            if body:
+                if do_s:
+                    msr = ASr[i]
+                    msi = ASi[i]
+                    for j0 in range(n_pan):
+                        j = numba.uint64(j0)
+                        msr[j] = (d0r[j] + d1r[j]) * inv2pi
+                        msi[j] = (d0i[j] + d1i[j]) * inv2pi
+                    for j in range(n_pan):
+                        PSr[j, i] = (p0r[j] + p1r[j]) * inv2pi
+                        PSi[j, i] = (p0i[j] + p1i[j]) * inv2pi
+                if do_a:
+                    mar = AAr[i]
+                    mai = AAi[i]
+                    for j0 in range(n_pan):
+                        j = numba.uint64(j0)
+                        mar[j] = (d0r[j] - d1r[j]) * inv2pi
+                        mai[j] = (d0i[j] - d1i[j]) * inv2pi
+                    for j in range(n_pan):
+                        PAr[j, i] = (p0r[j] - p1r[j]) * inv2pi
+                        PAi[j, i] = (p0i[j] - p1i[j]) * inv2pi
+            else:
+                # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
+                if do_s:
+                    msr = ASr[i]
+                    msi = ASi[i]
+                    for j0 in range(n_pan):
+                        j = numba.uint64(j0)
+                        msr[j] = -K * (p0r[j] + p1r[j]) * inv2pi
+                        msi[j] = -K * (p0i[j] + p1i[j]) * inv2pi
+                    msr[i] += 1.0
+                if do_a:
+                    mar = AAr[i]
+                    mai = AAi[i]
+                    for j0 in range(n_pan):
+                        j = numba.uint64(j0)
+                        mar[j] = -K * (p0r[j] - p1r[j]) * inv2pi
+                        mai[j] = -K * (p0i[j] - p1i[j]) * inv2pi
+                    mar[i] += 1.0
+        # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti] (lid rows 0);
+        # Ei = e^{Kz}(cos Ky - i sin Ky), dS = K e^{Kz}(n3 c - n2 s), dA = -i K e^{Kz}(n2 c + n3 s)
+        for i in range(n_pan):
+            for c in range(n_pan, n_pan + 3):
+                ASr[i, c] = 0.0
+                ASi[i, c] = 0.0
+                AAr[i, c] = 0.0
+                AAi[i, c] = 0.0
+        for i in range(nb):
+            ezc = Ei[i].real
+            ezs = -Ei[i].imag
+            ASr[i, n_pan] = n3[i]
+            AAr[i, n_pan] = n2[i]
+            AAr[i, n_pan + 1] = n4[i]
+            if do_d:
+                ASr[i, n_pan + 1] = -(K * ezc * n3[i] - K * ezs * n2[i])
+                AAi[i, n_pan + 2] = K * ezc * n2[i] + K * ezs * n3[i]
+        if want_sv:
+            for i in range(n_pan):
+                for j in range(n_pan):
+                    Ms[q, 0, i, j] = complex(ASr[i, j], ASi[i, j]) if do_s else 0.0
+                    Ms[q, 1, i, j] = complex(AAr[i, j], AAi[i, j]) if do_a else 0.0
+        if do_s:
+            if not _lu_solve(ASr, ASi, n_pan, ns):
+                status[q] = 1
+        else:
+            for i in range(n_pan):
+                ASr[i, n_pan] = 0.0
+        if do_a:
+            if not _lu_solve(AAr, AAi, n_pan, na):
+                status[q] = 2
+        else:
+            for i in range(n_pan):
+                AAr[i, n_pan] = 0.0
+                AAr[i, n_pan + 1] = 0.0
+        # potentials on the body, sum_j P_ij gamma_j (axpy over the body rows: the transposed P vectorises)
+        for c in range(5):
+            for i in range(nb):
+                phr[c, i] = 0.0
+                phi_[c, i] = 0.0
+        for c in range(5):
+            if (c < 2 and (not do_s or c >= ns)) or (c >= 2 and (not do_a or c - 2 >= na)):
+                continue
+            if c < 2:
+                Pr, Pi, Ar_, Ai_, col = PSr, PSi, ASr, ASi, n_pan + c
+            else:
+                Pr, Pi, Ar_, Ai_, col = PAr, PAi, AAr, AAi, n_pan + c - 2
+            hr = phr[c]
+            hi = phi_[c]
+            for j in range(n_pan):
+                xr = Ar_[j, col]
+                xi = Ai_[j, col]
+                pr_ = Pr[j]
+                pi_ = Pi[j]
+                for i0 in range(nb):
+                    i = numba.uint64(i0)
+                    hr[i] += pr_[i] * xr - pi_[i] * xi
+                    hi[i] += pr_[i] * xi + pi_[i] * xr
+        phi = phis[q] if want_phi else phi1
+        for i in range(nb):
+            phi[0, i] = complex(phr[2, i], phi_[2, i])
+            phi[1, i] = complex(phr[0, i], phi_[0, i])
+            phi[2, i] = complex(phr[3, i], phi_[3, i])
+        Z = Zs[q]
         for a in range(3):
             for b in range(3):
-                Zs[q, a, b] = Z[a, b]
-            ffs[q, a] = ff[a]
-            fks[q, a] = fk[a]
-            fds[q, a] = fd[a]
-            fhs[q, a] = fh[a]
-            if want_phi:
-                for i in range(nb):
-                    phis[q, a, i] = phi[a, i]
-        status[q] = st
+                Z[a, b] = 0.0
+        for i in range(nb):
+            L = lengths[i]
+            Z[1, 1] += -2.0 * phi[1, i] * n3[i] * L
+            Z[0, 0] += -2.0 * phi[0, i] * n2[i] * L
+            Z[0, 2] += -2.0 * phi[2, i] * n2[i] * L
+            Z[2, 0] += -2.0 * phi[0, i] * n4[i] * L
+            Z[2, 2] += -2.0 * phi[2, i] * n4[i] * L
+        # far field: sum over the whole contour (body + lid, both halves) of gamma int e^{iK conj p'}
+        farfield = ffs[q]
+        for a in range(3):
+            farfield[a] = 0.0
+        for j in range(n_pan):
+            I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) * complex(iir[0, j], iii[0, j])
+            sym = 2.0 * I.real
+            anti = 2j * I.imag
+            farfield[1] += complex(ASr[j, n_pan], ASi[j, n_pan]) * sym
+            farfield[0] += complex(AAr[j, n_pan], AAi[j, n_pan]) * anti
+            farfield[2] += complex(AAr[j, n_pan + 1], AAi[j, n_pan + 1]) * anti
+        # excitation per unit rho g zeta_a
+        fk = fks[q]
+        fd = fds[q]
+        fh = fhs[q]
+        for a in range(3):
+            fk[a] = 0.0
+            fd[a] = 0.0
+            fh[a] = 0.0
+        for i in range(nb):
+            L = lengths[i]
+            ezc = Ei[i].real
+            ezs = -Ei[i].imag
+            dS = K * ezc * n3[i] - K * ezs * n2[i]
+            dA = complex(0.0, -(K * ezc * n2[i] + K * ezs * n3[i]))
+            antiI = complex(0.0, -ezs)
+            fk[1] += -2.0 * ezc * n3[i] * L
+            fk[0] += -2.0 * antiI * n2[i] * L
+            fk[2] += -2.0 * antiI * n4[i] * L
+            if do_d:
+                fd[1] += -2.0 * complex(phr[1, i], phi_[1, i]) * n3[i] * L
+                pd = complex(phr[4, i], phi_[4, i])
+                fd[0] += -2.0 * pd * n2[i] * L
+                fd[2] += -2.0 * pd * n4[i] * L
+            fh[1] += 2.0 * phi[1, i] * dS * L
+            fh[0] += 2.0 * phi[0, i] * dA * L
+            fh[2] += 2.0 * phi[2, i] * dA * L
     return Zs, ffs, fks, fds, fhs, Ms, phis, status
 
 
@@ -1084,8 +1062,9 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
         MS[i, nb] = n3[i]
         MA[i, nb] = n2[i]
         MA[i, nb + 1] = n4[i]
-    ok = _lu_solve(MS, zs, nb, 1)
-    ok = _lu_solve(MA, za, nb, 2) and ok
+    # right-hand-side counts as variables, not literals (a literal argument is a separate specialisation)
+    ok = _lu_solve(MS, zs, nb, MS.shape[1] - nb)
+    ok = _lu_solve(MA, za, nb, MA.shape[1] - nb) and ok
     phi = np.zeros((3, nb))
     for i in range(nb):
         for j in range(nb):
