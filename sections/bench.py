@@ -11,9 +11,10 @@ Prints the median wall time per (section, frequency) of the standard cases:
   section), all three modes.
 * **Frank** — :func:`sections.frank.benchmark`: the per-frequency kernel at 24
   and 48 panels per half-section, with and without the lid (radiation in
-  heave, sway, roll and beam-sea diffraction, one panelling), the batched
-  throughput, and the default route (automatic panel count with the
-  Richardson pair) on a rounded rectangle.
+  heave, sway, roll and beam-sea diffraction, one panelling; and heave
+  alone, the strip-theory case), the batched throughput, and the default
+  route (automatic panel count with the Richardson pair) on a rounded
+  rectangle.
 
 Each figure is the median over sections and repeats of (batch time / number
 of frequencies), after one warm-up call that compiles the numba kernels.
@@ -104,7 +105,8 @@ def run(repeats: int = 5, sections_count: int = 20, include_frank: bool = True):
                     case = f"Frank default route ({row['panels']} panels, Richardson, lid)"
                     note = "rectangle 20x8 m, bilge 2 m; automatic panel count, whole call"
                 else:
-                    case = f"Frank {row['panels']} panels, {'lid' if row['lid'] else 'no lid'}"
+                    case = (f"Frank {row['panels']} panels, {'lid' if row['lid'] else 'no lid'}"
+                            f"{', heave only' if row.get('dofs') == 'heave' else ''}")
                     note = (f"{row['lid_panels']} lid panels; setup {row['setup_ms']:.1f} ms once; "
                             f"{row['frequencies_per_second']:.0f} freq/s batched")
                 rows.append((case, row["us_per_frequency"] * 1e-6, note))

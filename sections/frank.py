@@ -121,6 +121,7 @@ import numpy as np
 from .dataset import DOFS, radiation_dataset, select_dofs
 from .errors import InvalidSectionError
 from .geometry import Section
+from ._lapack import lu_solve as _lu_solve
 from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row, rankine_panel_integrals
 from .radiation import register, validate_omega
 
@@ -492,84 +493,6 @@ CLASS_ALL = 7
 
 
 @numba.njit(cache=True)
-def _lu_solve(Ar, Ai, n, m):
-    """Solve in place the complex system held in the augmented split arrays ``[A | B]`` (numba).
-
-    Gaussian elimination with partial pivoting (pivot: largest :math:`|\\mathrm{Re}|+|\\mathrm{Im}|`,
-    as LAPACK's izamax), right-looking row updates over unsigned indices (vectorised by LLVM), then
-    back substitution.
-
-    Parameters
-    ----------
-    Ar, Ai : ndarray of float, shape (>= n, >= n + m)
-        Real and imaginary parts of ``[A | B]``, A of shape (n, n), B of shape (n, m). On return
-        columns n .. n + m - 1 hold the solution :math:`A^{-1}B`, the others the LU factors.
-    n, m : int
-
-    Returns
-    -------
-    bool
-        False if a pivot is zero or not finite (singular or non-finite matrix; no valid solution).
-    """
-    for k in range(n):
-        p = k
-        best = abs(Ar[k, k]) + abs(Ai[k, k])
-        for i in range(k + 1, n):
-            v = abs(Ar[i, k]) + abs(Ai[i, k])
-            if v > best:
-                best = v
-                p = i
-        if not (best > 0.0 and best < np.inf):
-            return False
-        kr = Ar[k]
-        ki = Ai[k]
-        if p != k:
-            pr_ = Ar[p]
-            pi_ = Ai[p]
-            for j0 in range(n + m):
-                j = numba.uint64(j0)
-                t = kr[j]
-                kr[j] = pr_[j]
-                pr_[j] = t
-                t = ki[j]
-                ki[j] = pi_[j]
-                pi_[j] = t
-        pr = kr[k]
-        pi = ki[k]
-        d = pr * pr + pi * pi
-        ir = pr / d
-        ii = -pi / d
-        for i in range(k + 1, n):
-            rr = Ar[i]
-            ri = Ai[i]
-            ar = rr[k]
-            ai = ri[k]
-            lr = ar * ir - ai * ii
-            li = ar * ii + ai * ir
-            for j0 in range(k + 1, n + m):
-                j = numba.uint64(j0)
-                xr = kr[j]
-                xi = ki[j]
-                rr[j] -= lr * xr - li * xi
-                ri[j] -= lr * xi + li * xr
-    for c in range(n, n + m):
-        for i in range(n - 1, -1, -1):
-            sr = Ar[i, c]
-            si = Ai[i, c]
-            for j in range(i + 1, n):
-                xr = Ar[j, c]
-                xi = Ai[j, c]
-                sr -= Ar[i, j] * xr - Ai[i, j] * xi
-                si -= Ar[i, j] * xi + Ai[i, j] * xr
-            pr = Ar[i, i]
-            pi = Ai[i, i]
-            d = pr * pr + pi * pi
-            Ar[i, c] = (sr * pr + si * pi) / d
-            Ai[i, c] = (si * pr - sr * pi) / d
-    return True
-
-
-@numba.njit(cache=True)
 def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
                  gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di):
     """g, g + ln u and e^u for every (field point, node) pair at wave number K, split real / imaginary
@@ -676,6 +599,25 @@ def _assemble_row(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi,
                 w1i = ncr * Zi + nci * Zr
                 dr_[j] = (rd[j] + 2.0 * (tr * vr - ti * vi)) + TWO_PI * (fs * w1i)
                 di_[j] = -TWO_PI * w1r
+
+
+@numba.njit(cache=True)
+def _combine(dst, a, b, sign, scale, scale2, n):
+    """dst[j] = (scale * (a[j] + sign * b[j])) * scale2 for j < n: the symmetric (sign 1) or
+    antisymmetric (-1) combination of a panel and its mirror (one small function for all eight uses:
+    less code to compile)."""
+    for j0 in range(n):
+        j = numba.uint64(j0)
+        dst[j] = (scale * (a[j] + sign * b[j])) * scale2
+
+
+@numba.njit(cache=True)
+def _combine_c(dst, ar, ai, br, bi, sign, scale, scale2, n):
+    """Complex dst[j] = (scale * (a[j] + sign * b[j])) * scale2 from split a, b (j < n): a row of the
+    symmetric (sign 1) or antisymmetric (-1) system from a panel and its mirror."""
+    for j0 in range(n):
+        j = numba.uint64(j0)
+        dst[j] = complex((scale * (ar[j] + sign * br[j])) * scale2, (scale * (ai[j] + sign * bi[j])) * scale2)
 
 
 @numba.njit(cache=True)
@@ -831,10 +773,13 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     iir = np.empty((2, n_pan))
     iii = np.empty((2, n_pan))
     buf = np.zeros((8, n_pan))
-    ASr = np.zeros((n_pan, n_pan + 3))
-    ASi = np.zeros((n_pan, n_pan + 3))
-    AAr = np.zeros((n_pan, n_pan + 3))
-    AAi = np.zeros((n_pan, n_pan + 3))
+    AS = np.zeros((n_pan, n_pan), dtype=np.complex128)      # system matrices, row by row
+    AA = np.zeros((n_pan, n_pan), dtype=np.complex128)
+    BS = np.zeros((3, n_pan), dtype=np.complex128)          # right-hand sides / solutions, one per row
+    BA = np.zeros((3, n_pan), dtype=np.complex128)
+    ipiv = np.zeros(n_pan, dtype=np.int32)     # LAPACK work: pivots; n, nrhs, info; "T"
+    ints = np.zeros(4, dtype=np.int32)
+    trans = np.full(1, 84, dtype=np.uint8)
     PSr = np.zeros((n_pan, nb))
     PSi = np.zeros((n_pan, nb))
     PAr = np.zeros((n_pan, nb))
@@ -887,78 +832,54 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             d1i = buf[7]
             if body:
                 if do_s:
-                    msr = ASr[i]
-                    msi = ASi[i]
-                    for j0 in range(n_pan):
-                        j = numba.uint64(j0)
-                        msr[j] = (d0r[j] + d1r[j]) * inv2pi
-                        msi[j] = (d0i[j] + d1i[j]) * inv2pi
-                    for j in range(n_pan):
-                        PSr[j, i] = (p0r[j] + p1r[j]) * inv2pi
-                        PSi[j, i] = (p0i[j] + p1i[j]) * inv2pi
+                    _combine_c(AS[i], d0r, d0i, d1r, d1i, 1.0, 1.0, inv2pi, n_pan)
+                    _combine(PSr[:, i], p0r, p1r, 1.0, 1.0, inv2pi, n_pan)
+                    _combine(PSi[:, i], p0i, p1i, 1.0, 1.0, inv2pi, n_pan)
                 if do_a:
-                    mar = AAr[i]
-                    mai = AAi[i]
-                    for j0 in range(n_pan):
-                        j = numba.uint64(j0)
-                        mar[j] = (d0r[j] - d1r[j]) * inv2pi
-                        mai[j] = (d0i[j] - d1i[j]) * inv2pi
-                    for j in range(n_pan):
-                        PAr[j, i] = (p0r[j] - p1r[j]) * inv2pi
-                        PAi[j, i] = (p0i[j] - p1i[j]) * inv2pi
+                    _combine_c(AA[i], d0r, d0i, d1r, d1i, -1.0, 1.0, inv2pi, n_pan)
+                    _combine(PAr[:, i], p0r, p1r, -1.0, 1.0, inv2pi, n_pan)
+                    _combine(PAi[:, i], p0i, p1i, -1.0, 1.0, inv2pi, n_pan)
             else:
                 # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
                 if do_s:
-                    msr = ASr[i]
-                    msi = ASi[i]
-                    for j0 in range(n_pan):
-                        j = numba.uint64(j0)
-                        msr[j] = -K * (p0r[j] + p1r[j]) * inv2pi
-                        msi[j] = -K * (p0i[j] + p1i[j]) * inv2pi
-                    msr[i] += 1.0
+                    _combine_c(AS[i], p0r, p0i, p1r, p1i, 1.0, -K, inv2pi, n_pan)
+                    AS[i, i] += 1.0
                 if do_a:
-                    mar = AAr[i]
-                    mai = AAi[i]
-                    for j0 in range(n_pan):
-                        j = numba.uint64(j0)
-                        mar[j] = -K * (p0r[j] - p1r[j]) * inv2pi
-                        mai[j] = -K * (p0i[j] - p1i[j]) * inv2pi
-                    mar[i] += 1.0
+                    _combine_c(AA[i], p0r, p0i, p1r, p1i, -1.0, -K, inv2pi, n_pan)
+                    AA[i, i] += 1.0
         # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti] (lid rows 0);
         # Ei = e^{Kz}(cos Ky - i sin Ky), dS = K e^{Kz}(n3 c - n2 s), dA = -i K e^{Kz}(n2 c + n3 s)
-        for i in range(n_pan):
-            for c in range(n_pan, n_pan + 3):
-                ASr[i, c] = 0.0
-                ASi[i, c] = 0.0
-                AAr[i, c] = 0.0
-                AAi[i, c] = 0.0
+        for c in range(3):
+            for i in range(n_pan):
+                BS[c, i] = 0.0
+                BA[c, i] = 0.0
         for i in range(nb):
             ezc = Ei[i].real
             ezs = -Ei[i].imag
-            ASr[i, n_pan] = n3[i]
-            AAr[i, n_pan] = n2[i]
-            AAr[i, n_pan + 1] = n4[i]
+            BS[0, i] = n3[i]
+            BA[0, i] = n2[i]
+            BA[1, i] = n4[i]
             if do_d:
-                ASr[i, n_pan + 1] = -(K * ezc * n3[i] - K * ezs * n2[i])
-                AAi[i, n_pan + 2] = K * ezc * n2[i] + K * ezs * n3[i]
+                BS[1, i] = -(K * ezc * n3[i] - K * ezs * n2[i])
+                BA[2, i] = complex(0.0, K * ezc * n2[i] + K * ezs * n3[i])
         if want_sv:
             for i in range(n_pan):
                 for j in range(n_pan):
-                    Ms[q, 0, i, j] = complex(ASr[i, j], ASi[i, j]) if do_s else 0.0
-                    Ms[q, 1, i, j] = complex(AAr[i, j], AAi[i, j]) if do_a else 0.0
+                    Ms[q, 0, i, j] = AS[i, j] if do_s else 0.0
+                    Ms[q, 1, i, j] = AA[i, j] if do_a else 0.0
         if do_s:
-            if not _lu_solve(ASr, ASi, n_pan, ns):
+            if _lu_solve(AS, BS, ns, ipiv, ints, trans) != 0:
                 status[q] = 1
         else:
             for i in range(n_pan):
-                ASr[i, n_pan] = 0.0
+                BS[0, i] = 0.0
         if do_a:
-            if not _lu_solve(AAr, AAi, n_pan, na):
+            if _lu_solve(AA, BA, na, ipiv, ints, trans) != 0:
                 status[q] = 2
         else:
             for i in range(n_pan):
-                AAr[i, n_pan] = 0.0
-                AAr[i, n_pan + 1] = 0.0
+                BA[0, i] = 0.0
+                BA[1, i] = 0.0
         # potentials on the body, sum_j P_ij gamma_j (axpy over the body rows: the transposed P vectorises)
         for c in range(5):
             for i in range(nb):
@@ -968,14 +889,14 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             if (c < 2 and (not do_s or c >= ns)) or (c >= 2 and (not do_a or c - 2 >= na)):
                 continue
             if c < 2:
-                Pr, Pi, Ar_, Ai_, col = PSr, PSi, ASr, ASi, n_pan + c
+                Pr, Pi, G = PSr, PSi, BS[c]
             else:
-                Pr, Pi, Ar_, Ai_, col = PAr, PAi, AAr, AAi, n_pan + c - 2
+                Pr, Pi, G = PAr, PAi, BA[c - 2]
             hr = phr[c]
             hi = phi_[c]
             for j in range(n_pan):
-                xr = Ar_[j, col]
-                xi = Ai_[j, col]
+                xr = G[j].real
+                xi = G[j].imag
                 pr_ = Pr[j]
                 pi_ = Pi[j]
                 for i0 in range(nb):
@@ -1006,9 +927,9 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) * complex(iir[0, j], iii[0, j])
             sym = 2.0 * I.real
             anti = 2j * I.imag
-            farfield[1] += complex(ASr[j, n_pan], ASi[j, n_pan]) * sym
-            farfield[0] += complex(AAr[j, n_pan], AAi[j, n_pan]) * anti
-            farfield[2] += complex(AAr[j, n_pan + 1], AAi[j, n_pan + 1]) * anti
+            farfield[1] += BS[0, j] * sym
+            farfield[0] += BA[0, j] * anti
+            farfield[2] += BA[1, j] * anti
         # excitation per unit rho g zeta_a
         fk = fks[q]
         fd = fds[q]
@@ -1050,28 +971,29 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
         n2[i] = normals[i].real
         n3[i] = normals[i].imag
         n4[i] = pf[i].real * n3[i] - pf[i].imag * n2[i]
-    # augmented [M | rhs] for the split-complex LU (imaginary parts zero)
-    MS = np.zeros((nb, nb + 1))
-    MA = np.zeros((nb, nb + 2))
-    zs = np.zeros((nb, nb + 1))
-    za = np.zeros((nb, nb + 2))
+    MS = np.empty((nb, nb), dtype=np.complex128)
+    MA = np.empty((nb, nb), dtype=np.complex128)
+    BS = np.zeros((1, nb), dtype=np.complex128)
+    BA = np.zeros((2, nb), dtype=np.complex128)
     for i in range(nb):
         for j in range(nb):
             MS[i, j] = (RD[i, 0, j] + RD[i, 1, j]) * inv2pi
             MA[i, j] = (RD[i, 0, j] - RD[i, 1, j]) * inv2pi
-        MS[i, nb] = n3[i]
-        MA[i, nb] = n2[i]
-        MA[i, nb + 1] = n4[i]
-    # right-hand-side counts as variables, not literals (a literal argument is a separate specialisation)
-    ok = _lu_solve(MS, zs, nb, MS.shape[1] - nb)
-    ok = _lu_solve(MA, za, nb, MA.shape[1] - nb) and ok
+        BS[0, i] = n3[i]
+        BA[0, i] = n2[i]
+        BA[1, i] = n4[i]
+    ipiv = np.zeros(nb, dtype=np.int32)
+    ints = np.zeros(4, dtype=np.int32)
+    trans = np.full(1, 84, dtype=np.uint8)
+    ok = _lu_solve(MS, BS, 1, ipiv, ints, trans) == 0
+    ok = _lu_solve(MA, BA, 2, ipiv, ints, trans) == 0 and ok
     phi = np.zeros((3, nb))
     for i in range(nb):
         for j in range(nb):
-            phi[1, i] += (RP[i, 0, j] + RP[i, 1, j]) * inv2pi * MS[j, nb]
+            phi[1, i] += (RP[i, 0, j] + RP[i, 1, j]) * inv2pi * BS[0, j].real
             pa = (RP[i, 0, j] - RP[i, 1, j]) * inv2pi
-            phi[0, i] += pa * MA[j, nb]
-            phi[2, i] += pa * MA[j, nb + 1]
+            phi[0, i] += pa * BA[0, j].real
+            phi[2, i] += pa * BA[1, j].real
     Z = np.zeros((3, 3))
     for i in range(nb):
         L = lengths[i]
@@ -1713,7 +1635,7 @@ def radiation_potentials(section, omega, *, g=9.81, panels=None, **options):
 # Benchmark
 # =============================================================================================
 def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, section=None,
-              default_route=True, route_dofs=None):
+              default_route=True, route_dofs=None, heave_only=True):
     """Time the per-frequency work of the Frank solver (for ``python -m sections.bench``).
 
     One panelling per case (frequency-independent parts excluded from the
@@ -1740,12 +1662,18 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
     route_dofs : sequence of str, optional
         ``dofs`` of the timed default-route call (default all; ``("Heave",)``
         times the strip-theory case).
+    heave_only : bool
+        Also time every (panels, lid) case for heave radiation alone (the
+        symmetric class without diffraction: what strip theory of vertical
+        motions solves), rows with ``dofs`` = "heave".
 
     Returns
     -------
     list of dict
-        Keys ``panels``, ``lid``, ``lid_panels``, ``us_per_frequency``
-        (median), ``us_per_frequency_min``, ``setup_ms`` (panelling and
+        Keys ``panels``, ``lid``, ``lid_panels``, ``dofs`` ("all": heave,
+        sway, roll and diffraction; "heave"; the default-route row: the
+        ``route_dofs``), ``us_per_frequency`` (median),
+        ``us_per_frequency_min``, ``setup_ms`` (panelling and
         frequency-independent parts), ``frequencies_per_second``.
     """
     sec = section if section is not None else Section.rectangle(20.0, 8.0, n=81, bilge_radius=2.0)
@@ -1757,16 +1685,18 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
             pm = panelling(sec, n, lid=with_lid)
             setup = time.perf_counter() - t0
             args = _kernel_args(pm)
-            _solve_all(K[:2], *args, False, False)        # compile / load cache
-            times = []
-            for _ in range(int(repeat)):
-                t0 = time.perf_counter()
-                _solve_all(K, *args, False, False)
-                times.append((time.perf_counter() - t0) / K.size)
-            med = float(np.median(times)) * 1e6
-            rows.append({"panels": int(pm.n_body), "lid": bool(with_lid), "lid_panels": int(pm.n_lid),
-                         "us_per_frequency": med, "us_per_frequency_min": float(np.min(times)) * 1e6,
-                         "setup_ms": setup * 1e3, "frequencies_per_second": 1e6 / med})
+            for dofs, classes in (("all", CLASS_ALL), ("heave", CLASS_SYMMETRIC))[:2 if heave_only else 1]:
+                _solve_all(K[:2], *args, False, False, classes)        # compile / load cache
+                times = []
+                for _ in range(int(repeat)):
+                    t0 = time.perf_counter()
+                    _solve_all(K, *args, False, False, classes)
+                    times.append((time.perf_counter() - t0) / K.size)
+                med = float(np.median(times)) * 1e6
+                rows.append({"panels": int(pm.n_body), "lid": bool(with_lid), "lid_panels": int(pm.n_lid),
+                             "dofs": dofs, "us_per_frequency": med,
+                             "us_per_frequency_min": float(np.min(times)) * 1e6,
+                             "setup_ms": setup * 1e3, "frequencies_per_second": 1e6 / med})
     if default_route:
         g = 9.81
         omega = np.sqrt(g * K)
@@ -1778,6 +1708,7 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
             times.append((time.perf_counter() - t0) / K.size)
         med = float(np.median(times)) * 1e6
         rows.append({"panels": int(ds.attrs["panels"]), "lid": "auto", "lid_panels": int(ds.attrs["lid_panels"]),
+                     "dofs": "all" if route_dofs is None else ",".join(d.lower() for d in route_dofs),
                      "us_per_frequency": med, "us_per_frequency_min": float(np.min(times)) * 1e6,
                      "setup_ms": float("nan"), "frequencies_per_second": 1e6 / med})
     return rows
@@ -1787,9 +1718,11 @@ def print_benchmark(rows=None):
     """Print :func:`benchmark` rows as a table."""
     rows = benchmark() if rows is None else rows
     print("Frank close-fit (sections.frank): time per section-frequency, one core")
-    print(f"{'panels/half':>11} {'lid':>5} {'lid panels':>10} {'median us':>10} {'min us':>8} {'setup ms':>9} {'freq/s':>9}")
+    print(f"{'panels/half':>11} {'lid':>5} {'lid panels':>10} {'dofs':>6} {'median us':>10} {'min us':>8} "
+          f"{'setup ms':>9} {'freq/s':>9}")
     for r in rows:
-        print(f"{r['panels']:>11d} {str(r['lid']):>5} {r['lid_panels']:>10d} {r['us_per_frequency']:>10.1f} "
+        print(f"{r['panels']:>11d} {str(r['lid']):>5} {r['lid_panels']:>10d} {r.get('dofs', 'all'):>6} "
+              f"{r['us_per_frequency']:>10.1f} "
               f"{r['us_per_frequency_min']:>8.1f} {r['setup_ms']:>9.2f} {r['frequencies_per_second']:>9.0f}")
 
 
