@@ -541,11 +541,21 @@ def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef
 
 
 @numba.njit(cache=True)
-def _assemble_row(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
+def _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf):
+    """P (and, for body rows i < nb, D) over every panel j (m = 0) and its mirror (m = 1) at every field
+    point i, into ``buf[i]`` rows [P0r, P0i, P1r, P1i, D0r, D0i, D1r, D1i]; without the 1/(2 pi).
+    The entries of panels split at the field point's abscissa (side 0) are garbage here (see
+    _split_entry). All rows in one call: a call per row with these many array arguments costs more
+    than the row itself."""
+    for i in range(normals.size):
+        _assemble_one(i, K, normals[i], i < nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii,
+                      sgn, ca, cb, RP, RD, buf[i])
+
+
+@numba.njit(cache=True)
+def _assemble_one(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
                   RP, RD, buf):
-    """P (and, for a body row, D) over every panel j (m = 0) and its mirror (m = 1) at field point i,
-    into ``buf`` rows [P0r, P0i, P1r, P1i, D0r, D0i, D1r, D1i]; without the 1/(2 pi). The entries of
-    panels split at the field point's abscissa (side 0) are garbage here (see _split_entry)."""
+    # one row of _assemble (LLVM inlines it there)
     two_pi_k = TWO_PI / K
     ncr = nc.real
     nci = nc.imag
@@ -620,6 +630,19 @@ def _combine_c(dst, ar, ai, br, bi, sign, scale, scale2, n):
         dst[j] = complex((scale * (ar[j] + sign * br[j])) * scale2, (scale * (ai[j] + sign * bi[j])) * scale2)
 
 
+@numba.njit(cache=True, fastmath={"reassoc"})
+def _cdot(ar, ai, br, bi, n):
+    """Complex dot product sum_j a_j b_j of split arrays (j < n). Reassociation is allowed here (only
+    the order of the summation changes) so that LLVM vectorises the reductions."""
+    sr = 0.0
+    si = 0.0
+    for j0 in range(n):
+        j = numba.uint64(j0)
+        sr += ar[j] * br[j] - ai[j] * bi[j]
+        si += ar[j] * bi[j] + ai[j] * br[j]
+    return sr, si
+
+
 @numba.njit(cache=True)
 def _split_entry(K, lnK, i, k_a, k_b, first, ws, lws, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
                  gr, gi, gpr, gpi, er, ei, centres, coef, series, asym):
@@ -678,7 +701,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
 
     The frequency-independent set-up and the work arrays once, then per wave number: node values
-    (:func:`_node_values`), the rows of the symmetric / antisymmetric systems (:func:`_assemble_row`,
+    (:func:`_node_values`), the rows of the symmetric / antisymmetric systems (:func:`_assemble`,
     :func:`_split_entry`), the LU solves (:func:`_lu_solve`), potentials, Z, far field and excitation.
     One function rather than a per-frequency kernel called from a loop: every numba function
     re-optimises the code of all its callees, so a shallower call tree compiles faster.
@@ -690,7 +713,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     status (n,) 0, or 1 / 2 if the symmetric / antisymmetric system is singular or not finite).
     Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects the
     symmetric / antisymmetric systems and the diffraction columns; the entries of a class not solved
-    are zero. Work arrays: PS, PA the potential matrices (transposed), phr, phi_ the potentials
+    are zero. Work arrays: PS, PA the potential matrices, phr, phi_ the potentials
     (symmetric columns 0-1, antisymmetric 2-4)."""
     n = Ks.size
     n_f = pf.size
@@ -772,7 +795,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     di = np.empty(n_nodes)
     iir = np.empty((2, n_pan))
     iii = np.empty((2, n_pan))
-    buf = np.zeros((8, n_pan))
+    buf = np.zeros((n_f, 8, n_pan))
     AS = np.zeros((n_pan, n_pan), dtype=np.complex128)      # system matrices, row by row
     AA = np.zeros((n_pan, n_pan), dtype=np.complex128)
     BS = np.zeros((3, n_pan), dtype=np.complex128)          # right-hand sides / solutions, one per row
@@ -780,10 +803,12 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     ipiv = np.zeros(n_pan, dtype=np.int32)     # LAPACK work: pivots; n, nrhs, info; "T"
     ints = np.zeros(4, dtype=np.int32)
     trans = np.full(1, 84, dtype=np.uint8)
-    PSr = np.zeros((n_pan, nb))
-    PSi = np.zeros((n_pan, nb))
-    PAr = np.zeros((n_pan, nb))
-    PAi = np.zeros((n_pan, nb))
+    PSr = np.zeros((nb, n_pan))
+    PSi = np.zeros((nb, n_pan))
+    PAr = np.zeros((nb, n_pan))
+    PAi = np.zeros((nb, n_pan))
+    Gr = np.zeros(n_pan)
+    Gi = np.zeros(n_pan)
     phr = np.zeros((5, nb))
     phi_ = np.zeros((5, nb))
     phi1 = np.zeros((3, nb), dtype=np.complex128)
@@ -803,11 +828,11 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 v = 1.0 / (1j * K * dirs[m, j].conjugate())
                 iir[m, j] = v.real
                 iii[m, j] = v.imag
+        _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf)
         for i in range(n_f):
             body = i < nb
             nc = normals[i]
-            _assemble_row(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
-                          RP, RD, buf)
+            bi = buf[i]
             for s in range(s_start[i], s_start[i + 1]):
                 m = s_m[s]
                 j = s_j[s]
@@ -817,28 +842,28 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                                         complex(ivr[m, j], ivi[m, j]), complex(iir[m, j], iii[m, j]), body,
                                         on_cut[i, a], on_cut[i, b], gr, gi, gpr, gpi, er, ei,
                                         centres, coef, series, asym)
-                buf[2 * m, j] = pot.real
-                buf[2 * m + 1, j] = pot.imag
+                bi[2 * m, j] = pot.real
+                bi[2 * m + 1, j] = pot.imag
                 if body:
-                    buf[4 + 2 * m, j] = der.real
-                    buf[5 + 2 * m, j] = der.imag
-            p0r = buf[0]
-            p0i = buf[1]
-            p1r = buf[2]
-            p1i = buf[3]
-            d0r = buf[4]
-            d0i = buf[5]
-            d1r = buf[6]
-            d1i = buf[7]
+                    bi[4 + 2 * m, j] = der.real
+                    bi[5 + 2 * m, j] = der.imag
+            p0r = bi[0]
+            p0i = bi[1]
+            p1r = bi[2]
+            p1i = bi[3]
+            d0r = bi[4]
+            d0i = bi[5]
+            d1r = bi[6]
+            d1i = bi[7]
             if body:
                 if do_s:
                     _combine_c(AS[i], d0r, d0i, d1r, d1i, 1.0, 1.0, inv2pi, n_pan)
-                    _combine(PSr[:, i], p0r, p1r, 1.0, 1.0, inv2pi, n_pan)
-                    _combine(PSi[:, i], p0i, p1i, 1.0, 1.0, inv2pi, n_pan)
+                    _combine(PSr[i], p0r, p1r, 1.0, 1.0, inv2pi, n_pan)
+                    _combine(PSi[i], p0i, p1i, 1.0, 1.0, inv2pi, n_pan)
                 if do_a:
                     _combine_c(AA[i], d0r, d0i, d1r, d1i, -1.0, 1.0, inv2pi, n_pan)
-                    _combine(PAr[:, i], p0r, p1r, -1.0, 1.0, inv2pi, n_pan)
-                    _combine(PAi[:, i], p0i, p1i, -1.0, 1.0, inv2pi, n_pan)
+                    _combine(PAr[i], p0r, p1r, -1.0, 1.0, inv2pi, n_pan)
+                    _combine(PAi[i], p0i, p1i, -1.0, 1.0, inv2pi, n_pan)
             else:
                 # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
                 if do_s:
@@ -880,29 +905,22 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             for i in range(n_pan):
                 BA[0, i] = 0.0
                 BA[1, i] = 0.0
-        # potentials on the body, sum_j P_ij gamma_j (axpy over the body rows: the transposed P vectorises)
-        for c in range(5):
-            for i in range(nb):
-                phr[c, i] = 0.0
-                phi_[c, i] = 0.0
+        # potentials on the body, sum_j P_ij gamma_j
         for c in range(5):
             if (c < 2 and (not do_s or c >= ns)) or (c >= 2 and (not do_a or c - 2 >= na)):
+                for i in range(nb):
+                    phr[c, i] = 0.0
+                    phi_[c, i] = 0.0
                 continue
             if c < 2:
                 Pr, Pi, G = PSr, PSi, BS[c]
             else:
                 Pr, Pi, G = PAr, PAi, BA[c - 2]
-            hr = phr[c]
-            hi = phi_[c]
             for j in range(n_pan):
-                xr = G[j].real
-                xi = G[j].imag
-                pr_ = Pr[j]
-                pi_ = Pi[j]
-                for i0 in range(nb):
-                    i = numba.uint64(i0)
-                    hr[i] += pr_[i] * xr - pi_[i] * xi
-                    hi[i] += pr_[i] * xi + pi_[i] * xr
+                Gr[j] = G[j].real
+                Gi[j] = G[j].imag
+            for i in range(nb):
+                phr[c, i], phi_[c, i] = _cdot(Pr[i], Pi[i], Gr, Gi, n_pan)
         phi = phis[q] if want_phi else phi1
         for i in range(nb):
             phi[0, i] = complex(phr[2, i], phi_[2, i])
