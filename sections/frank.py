@@ -88,22 +88,30 @@ Lewis forms against :mod:`sections.multipole`: within 0.27 % on every entry
 **Speed.** Everything that does not depend on frequency (geometry, the
 Rankine logarithms, the logarithms of the Green-function arguments, the
 branch sides and panel splits and the logarithms at the split points) is
-computed once per panelling; the work arrays once per batch of
-frequencies. Per frequency the work is one tabulated :math:`g(u)` per
-(field point, node) pair (:func:`sections.green.g_table4`, four interleaved
-evaluations, ~13.5 ns a value), the node and field-point exponentials
-(separable :math:`e^{u}=e^{-iKp}e^{iK\\bar q}`, also reused for the far
-field), the assembly, and one complex LU solve per symmetry class requested
-(LAPACK through numba), all in numba (:func:`benchmark`). Measured
-(one core, medians, :func:`benchmark`'s rectangle; full = heave, sway, roll
-and diffraction): 24 panels + 6 lid panels about 84 µs (was 89–92): Green
-function 31 µs, assembly 17 µs, two LAPACK solves ~20 µs, the rest ~16 µs;
-heave only 67 µs; 48 + 10 lid about 300 µs (was 313–323), heave only 235 µs;
-without the lid 24: ~59 µs, 48: ~210 µs. The issue's goals (50 and 150 µs)
-are *not* met: the Horner chain of the table (10 complex terms, accuracy
-1e-13) and the LAPACK call for these small matrices set the floor; a
-hand-written split real/imaginary LU in numba measured 9 µs against LAPACK's
-11 µs at n = 30 and was slower above n = 60, so it was not adopted.
+computed once per panelling; the split real/imaginary copies, side and cut
+signs and the work arrays once per batch of frequencies (:func:`_solve_all`).
+Per frequency the work is one tabulated :math:`g(u)` per (field point, node)
+pair (:func:`sections.green.g_table_row`, the Horner loop vectorised with
+gather loads, ~7-8 ns a value), the node and field-point exponentials
+(separable :math:`e^{u}=e^{-iKp}e^{iK\bar q}`, the mirror nodes by
+conjugation, also reused for the far field and the incident wave), the
+vectorised assembly of panel and mirror-panel integrals straight into the
+symmetric / antisymmetric systems, and one LAPACK LU solve (zgetrf/zgetrs
+called by symbol, :mod:`sections._lapack`) per symmetry class requested;
+heave only assembles and solves the symmetric class alone. Measured (one
+core, OPENBLAS_NUM_THREADS=1, medians of a quiet run, :func:`benchmark`'s
+rectangle; full = heave, sway, roll and diffraction; the machine is shared,
+so figures vary by 10-30 %): 24 panels + 6 lid panels about 65 µs (was
+85-89): Green values ~18 µs, assembly ~24 µs (row integrals ~9, split
+panels ~6), two LU solves ~22 µs; heave only ~52 µs (was 67-69); 48 + 10
+lid ~210 µs (was 290-305), heave only ~160 µs (was 230-240); without the lid
+24: ~44 µs (was 57-60), heave 35 (46); 48: ~140 µs (was 205-212), heave
+108 (162); the default route on the rectangle 2.8 ms (was 3.7) per
+frequency, heave only 1.85 ms (was 2.6). The issue's goals (50 and 150 µs
+with the lid) are met by heave only at 24 panels and not otherwise: the
+table's gather loads (22 per value) and LAPACK at these small sizes set the
+floor. A hand-written split real/imaginary LU vectorised by LLVM equals
+LAPACK at n = 30 but is 30 % slower at n = 58 and 2x at n ~ 160.
 
 References: Frank, W. (1967) Oscillation of cylinders in or below the free
 surface of deep fluids, NSRDC Rep. 2375. Journée & Massie, *Offshore

@@ -29,7 +29,9 @@ Two evaluations of :math:`g` are provided: the reference
 log-polar grid whose coefficients are generated *from* ``exp_e1`` by the exact
 recursion :math:`g^{(n)}=g^{(n-1)}+(-1)^n(n-1)!/u^n` (from
 :math:`g'=g-1/u`), used by the Frank solver's per-frequency assembly
-(~10 ns a call, agreement with ``exp_e1`` better than 1e-13 relative; a test).
+(~10 ns a call, agreement with ``exp_e1`` better than 1e-13 relative; a test);
+:func:`g_table_row` evaluates a whole row of arguments with the same
+operations, vectorised (~7-8 ns a value).
 This is THEORY §4.2's "Newman-style alternative" in its simplest form.
 """
 from __future__ import annotations

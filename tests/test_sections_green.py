@@ -231,3 +231,25 @@ def test_g_table4_equals_g_table():
         for m in range(4):
             ref = G.g_table(u[k + m], logs[k + m], centres, coef)
             assert got[2 * m] == ref[0] and got[2 * m + 1] == ref[1], u[k + m]
+
+
+def test_g_table_row_equals_g_table():
+    """g_table_row (vectorised row evaluation, split real/imaginary) returns exactly g_table's values
+    (same operations in the same order), both sides of the cut included; source of truth: g_table."""
+    rng = np.random.default_rng(5)
+    n = 1001
+    r = 10 ** rng.uniform(-7.9, 1.69, n)
+    th = rng.uniform(np.pi / 2, 3 * np.pi / 2, n)
+    K = 0.7
+    w = r * np.exp(1j * th) / K
+    w[:40] = -r[:40] / K + 0j
+    logs = np.log(w)
+    logs[:20] = np.log(r[:20] / K) + 1j * np.pi
+    logs[20:40] = np.log(r[20:40] / K) - 1j * np.pi
+    out = [np.empty(n) for _ in range(4)]
+    G.g_table_row(K, np.log(K), w.real.copy(), w.imag.copy(), logs.real.copy(), logs.imag.copy(), n,
+                  np.empty(n, dtype=np.uint64), np.empty(n), np.empty(n), *out)
+    centres, coef = G.fast_table()[:2]
+    for k in range(n):
+        ref = G.g_table(K * w[k], np.log(K) + logs[k], centres, coef)
+        assert complex(out[0][k], out[1][k]) == ref[0] and complex(out[2][k], out[3][k]) == ref[1], w[k]
