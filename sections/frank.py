@@ -88,22 +88,30 @@ Lewis forms against :mod:`sections.multipole`: within 0.27 % on every entry
 **Speed.** Everything that does not depend on frequency (geometry, the
 Rankine logarithms, the logarithms of the Green-function arguments, the
 branch sides and panel splits and the logarithms at the split points) is
-computed once per panelling; the work arrays once per batch of
-frequencies. Per frequency the work is one tabulated :math:`g(u)` per
-(field point, node) pair (:func:`sections.green.g_table4`, four interleaved
-evaluations, ~13.5 ns a value), the node and field-point exponentials
-(separable :math:`e^{u}=e^{-iKp}e^{iK\\bar q}`, also reused for the far
-field), the assembly, and one complex LU solve per symmetry class requested
-(LAPACK through numba), all in numba (:func:`benchmark`). Measured
-(one core, medians, :func:`benchmark`'s rectangle; full = heave, sway, roll
-and diffraction): 24 panels + 6 lid panels about 84 µs (was 89–92): Green
-function 31 µs, assembly 17 µs, two LAPACK solves ~20 µs, the rest ~16 µs;
-heave only 67 µs; 48 + 10 lid about 300 µs (was 313–323), heave only 235 µs;
-without the lid 24: ~59 µs, 48: ~210 µs. The issue's goals (50 and 150 µs)
-are *not* met: the Horner chain of the table (10 complex terms, accuracy
-1e-13) and the LAPACK call for these small matrices set the floor; a
-hand-written split real/imaginary LU in numba measured 9 µs against LAPACK's
-11 µs at n = 30 and was slower above n = 60, so it was not adopted.
+computed once per panelling; the split real/imaginary copies, side and cut
+signs and the work arrays once per batch of frequencies (:func:`_solve_all`).
+Per frequency the work is one tabulated :math:`g(u)` per (field point, node)
+pair (:func:`sections.green.g_table_row`, the Horner loop vectorised with
+gather loads, ~7-8 ns a value), the node and field-point exponentials
+(separable :math:`e^{u}=e^{-iKp}e^{iK\bar q}`, the mirror nodes by
+conjugation, also reused for the far field and the incident wave), the
+vectorised assembly of panel and mirror-panel integrals straight into the
+symmetric / antisymmetric systems, and one LAPACK LU solve (zgetrf/zgetrs
+called by symbol, :mod:`sections._lapack`) per symmetry class requested;
+heave only assembles and solves the symmetric class alone. Measured (one
+core, OPENBLAS_NUM_THREADS=1, medians of a quiet run, :func:`benchmark`'s
+rectangle; full = heave, sway, roll and diffraction; the machine is shared,
+so figures vary by 10-30 %): 24 panels + 6 lid panels about 65 µs (was
+85-89): Green values ~18 µs, assembly ~24 µs (row integrals ~9, split
+panels ~6), two LU solves ~22 µs; heave only ~52 µs (was 67-69); 48 + 10
+lid ~210 µs (was 290-305), heave only ~160 µs (was 230-240); without the lid
+24: ~44 µs (was 57-60), heave 35 (46); 48: ~140 µs (was 205-212), heave
+108 (162); the default route on the rectangle 2.8 ms (was 3.7) per
+frequency, heave only 1.85 ms (was 2.6). The issue's goals (50 and 150 µs
+with the lid) are met by heave only at 24 panels and not otherwise: the
+table's gather loads (22 per value) and LAPACK at these small sizes set the
+floor. A hand-written split real/imaginary LU vectorised by LLVM equals
+LAPACK at n = 30 but is 30 % slower at n = 58 and 2x at n ~ 160.
 
 References: Frank, W. (1967) Oscillation of cylinders in or below the free
 surface of deep fluids, NSRDC Rep. 2375. Journée & Massie, *Offshore
@@ -112,7 +120,6 @@ Capytaine/WAMIT.
 """
 from __future__ import annotations
 
-import collections
 import math
 import time
 
@@ -122,7 +129,8 @@ import numpy as np
 from .dataset import DOFS, radiation_dataset, select_dofs
 from .errors import InvalidSectionError
 from .geometry import Section
-from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table, g_table4, rankine_panel_integrals
+from ._lapack import lu_solve as _lu_solve
+from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row, rankine_panel_integrals
 from .radiation import register, validate_omega
 
 #: Default relative tolerance of the coefficients (normalised, see :func:`choose_panel_count`).
@@ -560,167 +568,6 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
 # =============================================================================================
 # Per-frequency kernel
 # =============================================================================================
-@numba.njit(cache=True)
-def _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym, gk, gpk, ek, Fq):
-    """g, g + ln u and e^u for every (field point, node) pair at wave number K (into gk, gpk, ek)."""
-    n_f = pf.size
-    n_nodes = all_nodes.size
-    lnK = math.log(K)
-    for k in range(n_nodes):
-        Fq[k] = np.exp(1j * K * all_nodes[k].conjugate())
-    lo, hi = TABLE_LOG_RANGE
-    for i in range(n_f):
-        Ei = np.exp(-1j * K * pf[i])
-        # whole row inside the table's range: the branch-free evaluation
-        lw_min = np.inf
-        lw_max = -np.inf
-        for k in range(n_nodes):
-            v = LW[i, k].real
-            if v < lw_min:
-                lw_min = v
-            if v > lw_max:
-                lw_max = v
-        if lnK + lw_min >= lo and lnK + lw_max < hi:
-            k = 0
-            while k + 4 <= n_nodes:
-                r = g_table4(K * W[i, k], lnK + LW[i, k], K * W[i, k + 1], lnK + LW[i, k + 1],
-                             K * W[i, k + 2], lnK + LW[i, k + 2], K * W[i, k + 3], lnK + LW[i, k + 3],
-                             centres, coef)
-                gk[i, k] = r[0]
-                gpk[i, k] = r[1]
-                gk[i, k + 1] = r[2]
-                gpk[i, k + 1] = r[3]
-                gk[i, k + 2] = r[4]
-                gpk[i, k + 2] = r[5]
-                gk[i, k + 3] = r[6]
-                gpk[i, k + 3] = r[7]
-                k += 4
-            while k < n_nodes:
-                g, gp = g_table(K * W[i, k], lnK + LW[i, k], centres, coef)
-                gk[i, k] = g
-                gpk[i, k] = gp
-                k += 1
-            for k in range(n_nodes):
-                ek[i, k] = Ei * Fq[k]
-        else:
-            for k in range(n_nodes):
-                ek[i, k] = Ei * Fq[k]
-            for k in range(n_nodes):
-                g, gp = g_fast(K * W[i, k], lnK + LW[i, k], ek[i, k], centres, coef, series, asym)
-                gk[i, k] = g
-                gpk[i, k] = gp
-
-@numba.njit(cache=True)
-def _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym, wk):
-    """P[i, m, j] = int G over panel j (m=0) or its mirror (m=1) at field point i; D its
-    normal derivative (body field points only). Without the 1/(2 pi). Into the work arrays
-    ``wk`` (:class:`_Work`); every entry of P and of D is written."""
-    n_f = pf.size
-    n_pan = pa_idx.shape[1]
-    P = wk.P
-    D = wk.D
-    gk = wk.gk
-    gpk = wk.gpk
-    ek = wk.ek
-    lnK = math.log(K)
-    _node_values(K, pf, all_nodes, W, LW, centres, coef, series, asym, gk, gpk, ek, wk.Fq)
-    inv_eb = wk.inv_eb
-    inv_ieb = wk.inv_ieb
-    for m in range(2):
-        for j in range(n_pan):
-            eb = dirs[m, j].conjugate()
-            inv_ieb[m, j] = 1.0 / (1j * K * eb)
-    two_pi_k = TWO_PI / K
-    for i in range(n_f):
-        nc = normals[i]
-        body = i < nb
-        for m in range(2):
-            for j in range(n_pan):
-                sd = side[i, m, j]
-                if sd == 0:
-                    P[i, m, j] = RP[i, m, j]
-                    continue
-                a = pa_idx[m, j]
-                b = pb_idx[m, j]
-                ga = gk[i, a]
-                gb = gk[i, b]
-                la = gpk[i, a]
-                lb = gpk[i, b]
-                if sd > 0 and (on_cut[i, a] or on_cut[i, b]):
-                    if on_cut[i, a]:
-                        ga = ga.conjugate()
-                        la = la.conjugate()
-                    if on_cut[i, b]:
-                        gb = gb.conjugate()
-                        lb = lb.conjugate()
-                fs = float(sd)
-                Z = (ek[i, b] - ek[i, a]) * inv_eb[m, j]
-                # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
-                Zs = fs * complex(Z.real, fs * Z.imag)
-                P[i, m, j] = RP[i, m, j] - 2.0 * ((lb - la) * inv_ieb[m, j]).real + two_pi_k * Zs
-                if body:
-                    W1 = nc * Z
-                    D[i, m, j] = (RD[i, m, j] + 2.0 * (nc * (gb - ga) * inv_eb[m, j]).real
-                                  - TWO_PI * 1j * complex(W1.real, fs * W1.imag))
-        # panels split at the field point's abscissa
-        for s in range(s_start[i], s_start[i + 1]):
-            m = s_m[s]
-            j = s_j[s]
-            a = pa_idx[m, j]
-            b = pb_idx[m, j]
-            ws = s_w[s]
-            us = K * ws
-            if ws == 0.0:
-                gs_up = complex(0.0, 0.0)
-                gps_up = complex(-0.5772156649015329, 0.0)
-                es = complex(1.0, 0.0)
-            else:
-                es = complex(math.exp(us), 0.0)
-                gs_up, gps_up = g_fast(complex(us, 0.0), complex(lnK + s_lw[s], math.pi), es,
-                                       centres, coef, series, asym)
-            pot = complex(RP[i, m, j], 0.0)
-            der = complex(RD[i, m, j], 0.0) if body else complex(0.0, 0.0)
-            for part in range(2):
-                # part 0: node a -> split point; part 1: split point -> node b
-                k0 = a if part == 0 else b
-                sd = s_first[s] if part == 0 else -s_first[s]
-                gn = gk[i, k0]
-                ln_ = gpk[i, k0]
-                en = ek[i, k0]
-                g1 = gs_up
-                l1 = gps_up
-                if sd > 0:
-                    g1 = g1.conjugate()
-                    l1 = l1.conjugate()
-                    if on_cut[i, k0]:
-                        gn = gn.conjugate()
-                        ln_ = ln_.conjugate()
-                if part == 0:
-                    gA, lA, eA, gB, lB, eB = gn, ln_, en, g1, l1, es
-                else:
-                    gA, lA, eA, gB, lB, eB = g1, l1, es, gn, ln_, en
-                pot += -2.0 * ((lB - lA) * inv_ieb[m, j]).real
-                Z = (eB - eA) * inv_eb[m, j]
-                if sd > 0:
-                    pot += TWO_PI / K * Z
-                else:
-                    pot -= TWO_PI / K * Z.conjugate()
-                if body:
-                    der += 2.0 * (nc * (gB - gA) * inv_eb[m, j]).real
-                    if sd > 0:
-                        der += -TWO_PI * 1j * nc * Z
-                    else:
-                        der += -TWO_PI * 1j * (nc * Z).conjugate()
-            P[i, m, j] = pot
-            if body:
-                D[i, m, j] = der
-
-
-#: Work arrays of the per-frequency kernel, allocated once per batch (:func:`_solve_all`).
-_Work = collections.namedtuple("_Work", ["P", "D", "gk", "gpk", "ek", "Fq", "inv_eb", "inv_ieb",
-                                         "MS", "MA", "RS", "RA"])
-
 #: Bits of the ``classes`` argument of the kernel: symmetric class (heave), antisymmetric class
 #: (sway, roll), beam-sea diffraction (the diffraction columns of the classes solved).
 CLASS_SYMMETRIC = 1
@@ -728,202 +575,301 @@ CLASS_ANTISYMMETRIC = 2
 CLASS_DIFFRACTION = 4
 CLASS_ALL = 7
 
+# Layout of the per-frequency kernel, and why:
+# * complex quantities of the hot loops are held as separate float64 real / imaginary arrays and the
+#   inner loops run over unsigned indices: then LLVM vectorises them (complex structs, and numba's
+#   negative-index wraparound on signed indices, keep such loops scalar);
+# * the panel integrals over panel j and over its mirror are computed row by row into a small buffer
+#   and combined at once into the symmetric / antisymmetric system matrices, which are the augmented
+#   matrices [M | right-hand sides] of an in-place LU (no P, D arrays, no copies for LAPACK);
+# * everything that does not depend on the frequency (split arrays, side and cut signs, row ranges
+#   of ln w, n_2 n_3 n_4) is set up once per batch in _solve_all; nothing is allocated per frequency;
+# * no numpy.linalg in the kernels: its numba wrappers cost seconds of compilation per
+#   specialisation, and at these sizes the LU below is about as fast as LAPACK through the wrapper.
+
 
 @numba.njit(cache=True)
-def _work_arrays(n_f, n_pan, n_nodes, nb, classes):
-    diff = 1 if classes & CLASS_DIFFRACTION else 0
-    c = np.complex128
-    return _Work(np.empty((n_f, 2, n_pan), dtype=c), np.empty((nb, 2, n_pan), dtype=c),
-                 np.empty((n_f, n_nodes), dtype=c), np.empty((n_f, n_nodes), dtype=c),
-                 np.empty((n_f, n_nodes), dtype=c), np.empty(n_nodes, dtype=c),
-                 np.empty((2, n_pan), dtype=c), np.empty((2, n_pan), dtype=c),
-                 np.empty((n_pan, n_pan), dtype=c), np.empty((n_pan, n_pan), dtype=c),
-                 np.zeros((n_pan, 1 + diff), dtype=c), np.zeros((n_pan, 2 + diff), dtype=c))
+def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
+                 gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di):
+    """g, g + ln u and e^u for every (field point, node) pair at wave number K, split real / imaginary
+    (into gr, gi, gpr, gpi, er, ei); e^{iK conj q} at the nodes into Fq, e^{-iK p} at the field points
+    into Ei. ``lw_lo``, ``lw_hi``: row minima / maxima of Re ln w (frequency-independent)."""
+    n_f = pf.size
+    n_nodes = all_nodes.size
+    nh = n_nodes // 2
+    lnK = math.log(K)
+    # e^{iK conj q} = e^{Kz}(cos Ky + i sin Ky); the mirror node -conj(q) gives the conjugate
+    for k in range(nh):
+        q = all_nodes[k]
+        ez = math.exp(K * q.imag)
+        c = math.cos(K * q.real)
+        s = math.sin(K * q.real)
+        Fq[k] = complex(ez * c, ez * s)
+        Fq[k + nh] = complex(ez * c, -(ez * s))
+    lo, hi = TABLE_LOG_RANGE
+    for i in range(n_f):
+        p = pf[i]
+        ez = math.exp(K * p.imag)
+        c = math.cos(K * p.real)
+        s = math.sin(K * p.real)
+        ea = ez * c
+        eb = -(ez * s)
+        Ei[i] = complex(ea, eb)
+        eri = er[i]
+        eii = ei[i]
+        for k0 in range(n_nodes):
+            k = numba.uint64(k0)
+            fr = Fq[k].real
+            fi = Fq[k].imag
+            eri[k] = ea * fr - eb * fi
+            eii[k] = ea * fi + eb * fr
+        if lnK + lw_lo[i] >= lo and lnK + lw_hi[i] < hi:
+            # whole row inside the table's range: the branch-free, vectorised evaluation
+            g_table_row(K, lnK, Wr[i], Wi[i], LWr[i], LWi[i], n_nodes, cell, dr, di, gr[i], gi[i], gpr[i], gpi[i])
+        else:
+            for k in range(n_nodes):
+                g, gp = g_fast(complex(K * Wr[i, k], K * Wi[i, k]), complex(lnK + LWr[i, k], LWi[i, k]),
+                               complex(er[i, k], ei[i, k]), centres, coef, series, asym)
+                gr[i, k] = g.real
+                gi[i, k] = g.imag
+                gpr[i, k] = gp.real
+                gpi[i, k] = gp.imag
 
 
 @numba.njit(cache=True)
-def _solve_frequency(K, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-                     s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
-                     centres, coef, series, asym, want_sv, classes, wk):
-    """One frequency: radiation (heave; sway, roll) and diffraction of the beam-sea wave.
+def _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf):
+    """P (and, for body rows i < nb, D) over every panel j (m = 0) and its mirror (m = 1) at every field
+    point i, into ``buf[i]`` rows [P0r, P0i, P1r, P1i, D0r, D0i, D1r, D1i]; without the 1/(2 pi).
+    The entries of panels split at the field point's abscissa (side 0) are garbage here (see
+    _split_entry). All rows in one call: a call per row with these many array arguments costs more
+    than the row itself."""
+    for i in range(normals.size):
+        _assemble_one(i, K, normals[i], i < nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii,
+                      sgn, ca, cb, RP, RD, buf[i])
 
-    Returns (Z[3,3] = -2 sum phi_k n_j L, i.e. (a - i b/omega)/rho; farfield[3] = sum gamma L e^{iK conj p}
-    over the whole contour; phi[3, nb] per unit velocity; fk[3], fd[3], fh[3] per unit
-    rho g zeta; sv[2] minimum singular values (sym, anti) or nan).
-    Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects
-    the symmetric / antisymmetric systems and the diffraction columns; the entries of a class
-    not solved are zero (sv nan)."""
-    n_pan = nb + nl
-    do_s = (classes & CLASS_SYMMETRIC) != 0
-    do_a = (classes & CLASS_ANTISYMMETRIC) != 0
-    do_d = (classes & CLASS_DIFFRACTION) != 0
-    _influence(K, pf, normals, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, centres, coef, series, asym, wk)
-    P = wk.P
-    D = wk.D
-    inv2pi = 1.0 / TWO_PI
-    MS = wk.MS
-    MA = wk.MA
-    if do_s:
-        for i in range(nb):
-            for j in range(n_pan):
-                MS[i, j] = (D[i, 0, j] + D[i, 1, j]) * inv2pi
-        for i in range(nb, n_pan):
-            for j in range(n_pan):
-                MS[i, j] = -K * (P[i, 0, j] + P[i, 1, j]) * inv2pi
-            MS[i, i] += 1.0
-    if do_a:
-        for i in range(nb):
-            for j in range(n_pan):
-                MA[i, j] = (D[i, 0, j] - D[i, 1, j]) * inv2pi
-        for i in range(nb, n_pan):
-            for j in range(n_pan):
-                MA[i, j] = -K * (P[i, 0, j] - P[i, 1, j]) * inv2pi
-            MA[i, i] += 1.0
-    # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti] (rows >= nb stay 0)
-    RS = wk.RS
-    RA = wk.RA
-    dS = np.empty(nb, dtype=np.complex128)
-    dA = np.empty(nb, dtype=np.complex128)
-    n2 = np.empty(nb)
-    n3 = np.empty(nb)
-    n4 = np.empty(nb)
-    ezc = np.empty(nb)
-    ezs = np.empty(nb)
-    for i in range(nb):
-        y = pf[i].real
-        z = pf[i].imag
-        n2[i] = normals[i].real
-        n3[i] = normals[i].imag
-        n4[i] = y * n3[i] - z * n2[i]
-        ez = math.exp(K * z)
-        c = math.cos(K * y)
-        s = math.sin(K * y)
-        ezc[i] = ez * c
-        ezs[i] = ez * s
-        dS[i] = K * ez * (n3[i] * c - n2[i] * s)
-        dA[i] = -1j * K * ez * (n2[i] * c + n3[i] * s)
-        RS[i, 0] = n3[i]
-        RA[i, 0] = n2[i]
-        RA[i, 1] = n4[i]
-        if do_d:
-            RS[i, 1] = -dS[i]
-            RA[i, 2] = -dA[i]
-    sv = np.full(2, np.nan)
-    if want_sv:
-        if do_s:
-            sv[0] = np.linalg.svd(MS)[1].min()
-        if do_a:
-            sv[1] = np.linalg.svd(MA)[1].min()
-    # potentials on the body (diffraction: column 1 of phiS, 2 of phiA)
-    phiS = np.zeros((nb, 2), dtype=np.complex128)
-    phiA = np.zeros((nb, 3), dtype=np.complex128)
-    ns = RS.shape[1]
-    na = RA.shape[1]
-    if do_s:
-        GS = np.linalg.solve(MS, RS)
-        for i in range(nb):
-            for j in range(n_pan):
-                ps = (P[i, 0, j] + P[i, 1, j]) * inv2pi
-                for c in range(ns):
-                    phiS[i, c] += ps * GS[j, c]
+
+@numba.njit(cache=True)
+def _assemble_one(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
+                  RP, RD, buf):
+    # one row of _assemble (LLVM inlines it there)
+    two_pi_k = TWO_PI / K
+    ncr = nc.real
+    nci = nc.imag
+    eri = er[i]
+    eii = ei[i]
+    gpri = gpr[i]
+    gpii = gpi[i]
+    gri = gr[i]
+    gii = gi[i]
+    one = numba.uint64(1)
+    for m in range(2):
+        base = numba.uint64(m * nh)        # panel j of half m runs from node base + j to base + j + 1
+        pr_ = buf[2 * m]
+        pi_ = buf[2 * m + 1]
+        dr_ = buf[4 + 2 * m]
+        di_ = buf[5 + 2 * m]
+        rp = RP[i, m]
+        rd = RD[i, m]
+        sg = sgn[i, m]
+        fa_ = ca[i, m]
+        fb_ = cb[i, m]
+        vr_ = ivr[m]
+        vi_ = ivi[m]
+        wr_ = iir[m]
+        wi_ = iii[m]
+        for j0 in range(n_pan):
+            j = numba.uint64(j0)
+            a = base + j
+            b = a + one
+            dEr = eri[b] - eri[a]
+            dEi = eii[b] - eii[a]
+            vr = vr_[j]
+            vi = vi_[j]
+            Zr = dEr * vr - dEi * vi
+            Zi = dEr * vi + dEi * vr
+            fs = sg[j]
+            # on the cut (X = 0) a panel on the side X > 0 takes the lower-side (conjugate) node values
+            fa = fa_[j]
+            fb = fb_[j]
+            dLr = gpri[b] - gpri[a]
+            dLi = fb * gpii[b] - fa * gpii[a]
+            # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
+            pr_[j] = (rp[j] - 2.0 * (dLr * wr_[j] - dLi * wi_[j])) + two_pi_k * (fs * Zr)
+            pi_[j] = two_pi_k * Zi
+            if body:
+                dGr = gri[b] - gri[a]
+                dGi = fb * gii[b] - fa * gii[a]
+                tr = ncr * dGr - nci * dGi
+                ti = ncr * dGi + nci * dGr
+                w1r = ncr * Zr - nci * Zi
+                w1i = ncr * Zi + nci * Zr
+                dr_[j] = (rd[j] + 2.0 * (tr * vr - ti * vi)) + TWO_PI * (fs * w1i)
+                di_[j] = -TWO_PI * w1r
+
+
+@numba.njit(cache=True)
+def _combine(dst, a, b, sign, scale, scale2, n):
+    """dst[j] = (scale * (a[j] + sign * b[j])) * scale2 for j < n: the symmetric (sign 1) or
+    antisymmetric (-1) combination of a panel and its mirror (one small function for all eight uses:
+    less code to compile)."""
+    for j0 in range(n):
+        j = numba.uint64(j0)
+        dst[j] = (scale * (a[j] + sign * b[j])) * scale2
+
+
+@numba.njit(cache=True)
+def _combine_c(dst, ar, ai, br, bi, sign, scale, scale2, n):
+    """Complex dst[j] = (scale * (a[j] + sign * b[j])) * scale2 from split a, b (j < n): a row of the
+    symmetric (sign 1) or antisymmetric (-1) system from a panel and its mirror."""
+    for j0 in range(n):
+        j = numba.uint64(j0)
+        dst[j] = complex((scale * (ar[j] + sign * br[j])) * scale2, (scale * (ai[j] + sign * bi[j])) * scale2)
+
+
+@numba.njit(cache=True, fastmath={"reassoc"})
+def _cdot(ar, ai, br, bi, n):
+    """Complex dot product sum_j a_j b_j of split arrays (j < n). Reassociation is allowed here (only
+    the order of the summation changes) so that LLVM vectorises the reductions."""
+    sr = 0.0
+    si = 0.0
+    for j0 in range(n):
+        j = numba.uint64(j0)
+        sr += ar[j] * br[j] - ai[j] * bi[j]
+        si += ar[j] * bi[j] + ai[j] * br[j]
+    return sr, si
+
+
+@numba.njit(cache=True)
+def _split_entry(K, lnK, i, k_a, k_b, first, ws, lws, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
+                 gr, gi, gpr, gpi, er, ei, centres, coef, series, asym):
+    """P and D (complex, without 1/(2 pi)) over a panel split at the field point's abscissa: node a ->
+    split point on side ``first``, split point -> node b on the other side. ``ws`` = Y of the split
+    point (<= 0), ``lws`` = ln(-ws), ``rp``, ``rd`` the Rankine parts."""
+    us = K * ws
+    if ws == 0.0:
+        gs_up = complex(0.0, 0.0)
+        gps_up = complex(-0.5772156649015329, 0.0)
+        es = complex(1.0, 0.0)
     else:
-        GS = np.zeros((n_pan, ns), dtype=np.complex128)
-    if do_a:
-        GA = np.linalg.solve(MA, RA)
-        for i in range(nb):
-            for j in range(n_pan):
-                pa = (P[i, 0, j] - P[i, 1, j]) * inv2pi
-                for c in range(na):
-                    phiA[i, c] += pa * GA[j, c]
-    else:
-        GA = np.zeros((n_pan, na), dtype=np.complex128)
-    phi = np.empty((3, nb), dtype=np.complex128)
-    for i in range(nb):
-        phi[0, i] = phiA[i, 0]
-        phi[1, i] = phiS[i, 0]
-        phi[2, i] = phiA[i, 1]
-    Z = np.zeros((3, 3), dtype=np.complex128)
-    nj = (n2, n3, n4)
-    for i in range(nb):
-        L = lengths[i]
-        # heave
-        Z[1, 1] += -2.0 * phi[1, i] * n3[i] * L
-        for jj in (0, 2):
-            for kk in (0, 2):
-                Z[jj, kk] += -2.0 * phi[kk, i] * nj[jj][i] * L
-    # far field: sum over the whole contour (body + lid, both halves) of gamma int e^{iK conj p'}
-    farfield = np.zeros(3, dtype=np.complex128)
-    Fq = wk.Fq                         # e^{iK conj q} at the nodes, from _node_values
-    for j in range(n_pan):
-        eb = dirs[0, j].conjugate()
-        I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) / (1j * K * eb)
-        sym = 2.0 * I.real
-        anti = 2j * I.imag
-        farfield[1] += GS[j, 0] * sym
-        farfield[0] += GA[j, 0] * anti
-        farfield[2] += GA[j, 1] * anti
-    # excitation per unit rho g zeta_a
-    fk = np.zeros(3, dtype=np.complex128)
-    fd = np.zeros(3, dtype=np.complex128)
-    fh = np.zeros(3, dtype=np.complex128)
-    for i in range(nb):
-        L = lengths[i]
-        symI = ezc[i]
-        antiI = -1j * ezs[i]
-        fk[1] += -2.0 * symI * n3[i] * L
-        fk[0] += -2.0 * antiI * n2[i] * L
-        fk[2] += -2.0 * antiI * n4[i] * L
-        if do_d:
-            fd[1] += -2.0 * phiS[i, 1] * n3[i] * L
-            fd[0] += -2.0 * phiA[i, 2] * n2[i] * L
-            fd[2] += -2.0 * phiA[i, 2] * n4[i] * L
-        fh[1] += 2.0 * phi[1, i] * dS[i] * L
-        fh[0] += 2.0 * phi[0, i] * dA[i] * L
-        fh[2] += 2.0 * phi[2, i] * dA[i] * L
-    return Z, farfield, phi, fk, fd, fh, sv
+        es = complex(math.exp(us), 0.0)
+        gs_up, gps_up = g_fast(complex(us, 0.0), complex(lnK + lws, math.pi), es, centres, coef, series, asym)
+    pot = complex(rp, 0.0)
+    der = complex(rd, 0.0) if body else complex(0.0, 0.0)
+    for part in range(2):
+        # part 0: node a -> split point; part 1: split point -> node b
+        k0 = k_a if part == 0 else k_b
+        sd = first if part == 0 else -first
+        on_cut = cut_a if part == 0 else cut_b
+        gn = complex(gr[i, k0], gi[i, k0])
+        ln_ = complex(gpr[i, k0], gpi[i, k0])
+        en = complex(er[i, k0], ei[i, k0])
+        g1 = gs_up
+        l1 = gps_up
+        if sd > 0:
+            g1 = g1.conjugate()
+            l1 = l1.conjugate()
+            if on_cut:
+                gn = gn.conjugate()
+                ln_ = ln_.conjugate()
+        if part == 0:
+            gA, lA, eA, gB, lB, eB = gn, ln_, en, g1, l1, es
+        else:
+            gA, lA, eA, gB, lB, eB = g1, l1, es, gn, ln_, en
+        pot += -2.0 * ((lB - lA) * inv_ieb).real
+        Z = (eB - eA) * inv_eb
+        if sd > 0:
+            pot += TWO_PI / K * Z
+        else:
+            pot -= TWO_PI / K * Z.conjugate()
+        if body:
+            der += 2.0 * (nc * (gB - gA) * inv_eb).real
+            if sd > 0:
+                der += -TWO_PI * 1j * nc * Z
+            else:
+                der += -TWO_PI * 1j * (nc * Z).conjugate()
+    return pot, der
 
 
 @numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
                centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL):
+    """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
+
+    The frequency-independent set-up and the work arrays once, then per wave number: node values
+    (:func:`_node_values`), the rows of the symmetric / antisymmetric systems (:func:`_assemble`,
+    :func:`_split_entry`), the LU solves (:func:`_lu_solve`), potentials, Z, far field and excitation.
+    One function rather than a per-frequency kernel called from a loop: every numba function
+    re-optimises the code of all its callees, so a shallower call tree compiles faster.
+
+    Returns (Z (n, 3, 3) = -2 sum phi_k n_j L, i.e. (a - i b/omega)/rho; farfield (n, 3) = sum gamma
+    int e^{iK conj p} over the whole contour; fk, fd, fh (n, 3) per unit rho g zeta; M (n, 2, n_pan,
+    n_pan) the symmetric / antisymmetric system matrices if ``want_sv`` (else shape (0, 2, 0, 0));
+    phi (n, 3, nb) the radiation potentials per unit velocity if ``want_phi`` (else (0, 3, nb));
+    status (n,) 0, or 1 / 2 if the symmetric / antisymmetric system is singular or not finite).
+    Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects the
+    symmetric / antisymmetric systems and the diffraction columns; the entries of a class not solved
+    are zero. Work arrays: PS, PA the potential matrices, phr, phi_ the potentials
+    (symmetric columns 0-1, antisymmetric 2-4)."""
     n = Ks.size
+    n_f = pf.size
+    n_pan = nb + nl
+    n_nodes = all_nodes.size
+    nh = n_nodes // 2
+    for m in range(2):
+        for j in range(n_pan):
+            if pa_idx[m, j] != m * nh + j or pb_idx[m, j] != m * nh + j + 1:
+                raise ValueError("frank: unexpected node order of the panelling")
     Zs = np.empty((n, 3, 3), dtype=np.complex128)
     ffs = np.empty((n, 3), dtype=np.complex128)
     fks = np.empty((n, 3), dtype=np.complex128)
     fds = np.empty((n, 3), dtype=np.complex128)
     fhs = np.empty((n, 3), dtype=np.complex128)
-    svs = np.empty((n, 2))
+    status = np.zeros(n, dtype=np.int64)
     phis = np.zeros((n if want_phi else 0, 3, nb), dtype=np.complex128)
-    wk = _work_arrays(pf.size, nb + nl, all_nodes.size, nb, classes)
+    Ms = np.zeros((n if want_sv else 0, 2, n_pan if want_sv else 0, n_pan if want_sv else 0),
+                  dtype=np.complex128)
+    # frequency-independent parts
+    # (explicit loops throughout: numpy array expressions and slice assignments cost much compile time)
+    Wr = np.empty((n_f, n_nodes))
+    Wi = np.empty((n_f, n_nodes))
+    LWr = np.empty((n_f, n_nodes))
+    LWi = np.empty((n_f, n_nodes))
+    lw_lo = np.empty(n_f)
+    lw_hi = np.empty(n_f)
+    for i in range(n_f):
+        lo = np.inf
+        hi = -np.inf
+        for k in range(n_nodes):
+            Wr[i, k] = W[i, k].real
+            Wi[i, k] = W[i, k].imag
+            v = LW[i, k].real
+            LWr[i, k] = v
+            LWi[i, k] = LW[i, k].imag
+            lo = min(lo, v)
+            hi = max(hi, v)
+        lw_lo[i] = lo
+        lw_hi[i] = hi
+    ivr = np.empty((2, n_pan))
+    ivi = np.empty((2, n_pan))
+    sgn = np.empty((n_f, 2, n_pan))
+    ca = np.ones((n_f, 2, n_pan))
+    cb = np.ones((n_f, 2, n_pan))
     for m in range(2):
-        for j in range(nb + nl):
-            wk.inv_eb[m, j] = 1.0 / dirs[m, j].conjugate()
-    for q in range(n):
-        Z, ff, phi, fk, fd, fh, sv = _solve_frequency(
-            Ks[q], pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-            s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, centres, coef, series, asym, want_sv,
-            classes, wk)
-        Zs[q] = Z
-        ffs[q] = ff
-        fks[q] = fk
-        fds[q] = fd
-        fhs[q] = fh
-        svs[q] = sv
-        if want_phi:
-            phis[q] = phi
-    return Zs, ffs, fks, fds, fhs, svs, phis
-@numba.njit(cache=True)
-def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
-    """K -> infinity: G = ln(r/r1) (Phi = 0 on z = 0), body panels only. Returns Z (real) / rho."""
-    MS = np.empty((nb, nb))
-    MA = np.empty((nb, nb))
-    inv2pi = 1.0 / TWO_PI
-    for i in range(nb):
-        for j in range(nb):
-            MS[i, j] = (RD[i, 0, j] + RD[i, 1, j]) * inv2pi
-            MA[i, j] = (RD[i, 0, j] - RD[i, 1, j]) * inv2pi
+        for j in range(n_pan):
+            v = 1.0 / dirs[m, j].conjugate()
+            ivr[m, j] = v.real
+            ivi[m, j] = v.imag
+    for i in range(n_f):
+        for m in range(2):
+            for j in range(n_pan):
+                sd = side[i, m, j]
+                sgn[i, m, j] = float(sd)
+                if sd > 0:
+                    if on_cut[i, pa_idx[m, j]]:
+                        ca[i, m, j] = -1.0
+                    if on_cut[i, pb_idx[m, j]]:
+                        cb[i, m, j] = -1.0
     n2 = np.empty(nb)
     n3 = np.empty(nb)
     n4 = np.empty(nb)
@@ -931,20 +877,237 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
         n2[i] = normals[i].real
         n3[i] = normals[i].imag
         n4[i] = pf[i].real * n3[i] - pf[i].imag * n2[i]
-    RS = np.empty((nb, 1))
-    RA = np.empty((nb, 2))
-    RS[:, 0] = n3
-    RA[:, 0] = n2
-    RA[:, 1] = n4
-    GS = np.linalg.solve(MS, RS)
-    GA = np.linalg.solve(MA, RA)
+    # work arrays
+    gr = np.empty((n_f, n_nodes))
+    gi = np.empty((n_f, n_nodes))
+    gpr = np.empty((n_f, n_nodes))
+    gpi = np.empty((n_f, n_nodes))
+    er = np.empty((n_f, n_nodes))
+    ei = np.empty((n_f, n_nodes))
+    Fq = np.empty(n_nodes, dtype=np.complex128)
+    Ei = np.empty(n_f, dtype=np.complex128)
+    cell = np.empty(n_nodes, dtype=np.uint64)
+    dr = np.empty(n_nodes)
+    di = np.empty(n_nodes)
+    iir = np.empty((2, n_pan))
+    iii = np.empty((2, n_pan))
+    buf = np.zeros((n_f, 8, n_pan))
+    AS = np.zeros((n_pan, n_pan), dtype=np.complex128)      # system matrices, row by row
+    AA = np.zeros((n_pan, n_pan), dtype=np.complex128)
+    BS = np.zeros((3, n_pan), dtype=np.complex128)          # right-hand sides / solutions, one per row
+    BA = np.zeros((3, n_pan), dtype=np.complex128)
+    ipiv = np.zeros(n_pan, dtype=np.int32)     # LAPACK work: pivots; n, nrhs, info; "T"
+    ints = np.zeros(4, dtype=np.int32)
+    trans = np.full(1, 84, dtype=np.uint8)
+    PSr = np.zeros((nb, n_pan))
+    PSi = np.zeros((nb, n_pan))
+    PAr = np.zeros((nb, n_pan))
+    PAi = np.zeros((nb, n_pan))
+    Gr = np.zeros(n_pan)
+    Gi = np.zeros(n_pan)
+    phr = np.zeros((5, nb))
+    phi_ = np.zeros((5, nb))
+    phi1 = np.zeros((3, nb), dtype=np.complex128)
+    inv2pi = 1.0 / TWO_PI
+    do_s = (classes & CLASS_SYMMETRIC) != 0
+    do_a = (classes & CLASS_ANTISYMMETRIC) != 0
+    do_d = (classes & CLASS_DIFFRACTION) != 0
+    ns = 2 if do_d else 1
+    na = 3 if do_d else 2
+    for q in range(n):
+        K = Ks[q]
+        lnK = math.log(K)
+        _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
+                     gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di)
+        for m in range(2):
+            for j in range(n_pan):
+                v = 1.0 / (1j * K * dirs[m, j].conjugate())
+                iir[m, j] = v.real
+                iii[m, j] = v.imag
+        _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf)
+        for i in range(n_f):
+            body = i < nb
+            nc = normals[i]
+            bi = buf[i]
+            for s in range(s_start[i], s_start[i + 1]):
+                m = s_m[s]
+                j = s_j[s]
+                a = pa_idx[m, j]
+                b = pb_idx[m, j]
+                pot, der = _split_entry(K, lnK, i, a, b, s_first[s], s_w[s], s_lw[s], RP[i, m, j], RD[i, m, j], nc,
+                                        complex(ivr[m, j], ivi[m, j]), complex(iir[m, j], iii[m, j]), body,
+                                        on_cut[i, a], on_cut[i, b], gr, gi, gpr, gpi, er, ei,
+                                        centres, coef, series, asym)
+                bi[2 * m, j] = pot.real
+                bi[2 * m + 1, j] = pot.imag
+                if body:
+                    bi[4 + 2 * m, j] = der.real
+                    bi[5 + 2 * m, j] = der.imag
+            p0r = bi[0]
+            p0i = bi[1]
+            p1r = bi[2]
+            p1i = bi[3]
+            d0r = bi[4]
+            d0i = bi[5]
+            d1r = bi[6]
+            d1i = bi[7]
+            if body:
+                if do_s:
+                    _combine_c(AS[i], d0r, d0i, d1r, d1i, 1.0, 1.0, inv2pi, n_pan)
+                    _combine(PSr[i], p0r, p1r, 1.0, 1.0, inv2pi, n_pan)
+                    _combine(PSi[i], p0i, p1i, 1.0, 1.0, inv2pi, n_pan)
+                if do_a:
+                    _combine_c(AA[i], d0r, d0i, d1r, d1i, -1.0, 1.0, inv2pi, n_pan)
+                    _combine(PAr[i], p0r, p1r, -1.0, 1.0, inv2pi, n_pan)
+                    _combine(PAi[i], p0i, p1i, -1.0, 1.0, inv2pi, n_pan)
+            else:
+                # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
+                if do_s:
+                    _combine_c(AS[i], p0r, p0i, p1r, p1i, 1.0, -K, inv2pi, n_pan)
+                    AS[i, i] += 1.0
+                if do_a:
+                    _combine_c(AA[i], p0r, p0i, p1r, p1i, -1.0, -K, inv2pi, n_pan)
+                    AA[i, i] += 1.0
+        # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti] (lid rows 0);
+        # Ei = e^{Kz}(cos Ky - i sin Ky), dS = K e^{Kz}(n3 c - n2 s), dA = -i K e^{Kz}(n2 c + n3 s)
+        for c in range(3):
+            for i in range(n_pan):
+                BS[c, i] = 0.0
+                BA[c, i] = 0.0
+        for i in range(nb):
+            ezc = Ei[i].real
+            ezs = -Ei[i].imag
+            BS[0, i] = n3[i]
+            BA[0, i] = n2[i]
+            BA[1, i] = n4[i]
+            if do_d:
+                BS[1, i] = -(K * ezc * n3[i] - K * ezs * n2[i])
+                BA[2, i] = complex(0.0, K * ezc * n2[i] + K * ezs * n3[i])
+        if want_sv:
+            for i in range(n_pan):
+                for j in range(n_pan):
+                    Ms[q, 0, i, j] = AS[i, j] if do_s else 0.0
+                    Ms[q, 1, i, j] = AA[i, j] if do_a else 0.0
+        if do_s:
+            if _lu_solve(AS, BS, ns, ipiv, ints, trans) != 0:
+                status[q] = 1
+        else:
+            for i in range(n_pan):
+                BS[0, i] = 0.0
+        if do_a:
+            if _lu_solve(AA, BA, na, ipiv, ints, trans) != 0:
+                status[q] = 2
+        else:
+            for i in range(n_pan):
+                BA[0, i] = 0.0
+                BA[1, i] = 0.0
+        # potentials on the body, sum_j P_ij gamma_j
+        for c in range(5):
+            if (c < 2 and (not do_s or c >= ns)) or (c >= 2 and (not do_a or c - 2 >= na)):
+                for i in range(nb):
+                    phr[c, i] = 0.0
+                    phi_[c, i] = 0.0
+                continue
+            if c < 2:
+                Pr, Pi, G = PSr, PSi, BS[c]
+            else:
+                Pr, Pi, G = PAr, PAi, BA[c - 2]
+            for j in range(n_pan):
+                Gr[j] = G[j].real
+                Gi[j] = G[j].imag
+            for i in range(nb):
+                phr[c, i], phi_[c, i] = _cdot(Pr[i], Pi[i], Gr, Gi, n_pan)
+        phi = phis[q] if want_phi else phi1
+        for i in range(nb):
+            phi[0, i] = complex(phr[2, i], phi_[2, i])
+            phi[1, i] = complex(phr[0, i], phi_[0, i])
+            phi[2, i] = complex(phr[3, i], phi_[3, i])
+        Z = Zs[q]
+        for a in range(3):
+            for b in range(3):
+                Z[a, b] = 0.0
+        for i in range(nb):
+            L = lengths[i]
+            Z[1, 1] += -2.0 * phi[1, i] * n3[i] * L
+            Z[0, 0] += -2.0 * phi[0, i] * n2[i] * L
+            Z[0, 2] += -2.0 * phi[2, i] * n2[i] * L
+            Z[2, 0] += -2.0 * phi[0, i] * n4[i] * L
+            Z[2, 2] += -2.0 * phi[2, i] * n4[i] * L
+        # far field: sum over the whole contour (body + lid, both halves) of gamma int e^{iK conj p'}
+        farfield = ffs[q]
+        for a in range(3):
+            farfield[a] = 0.0
+        for j in range(n_pan):
+            I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) * complex(iir[0, j], iii[0, j])
+            sym = 2.0 * I.real
+            anti = 2j * I.imag
+            farfield[1] += BS[0, j] * sym
+            farfield[0] += BA[0, j] * anti
+            farfield[2] += BA[1, j] * anti
+        # excitation per unit rho g zeta_a
+        fk = fks[q]
+        fd = fds[q]
+        fh = fhs[q]
+        for a in range(3):
+            fk[a] = 0.0
+            fd[a] = 0.0
+            fh[a] = 0.0
+        for i in range(nb):
+            L = lengths[i]
+            ezc = Ei[i].real
+            ezs = -Ei[i].imag
+            dS = K * ezc * n3[i] - K * ezs * n2[i]
+            dA = complex(0.0, -(K * ezc * n2[i] + K * ezs * n3[i]))
+            antiI = complex(0.0, -ezs)
+            fk[1] += -2.0 * ezc * n3[i] * L
+            fk[0] += -2.0 * antiI * n2[i] * L
+            fk[2] += -2.0 * antiI * n4[i] * L
+            if do_d:
+                fd[1] += -2.0 * complex(phr[1, i], phi_[1, i]) * n3[i] * L
+                pd = complex(phr[4, i], phi_[4, i])
+                fd[0] += -2.0 * pd * n2[i] * L
+                fd[2] += -2.0 * pd * n4[i] * L
+            fh[1] += 2.0 * phi[1, i] * dS * L
+            fh[0] += 2.0 * phi[0, i] * dA * L
+            fh[2] += 2.0 * phi[2, i] * dA * L
+    return Zs, ffs, fks, fds, fhs, Ms, phis, status
+
+
+@numba.njit(cache=True)
+def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
+    """K -> infinity: G = ln(r/r1) (Phi = 0 on z = 0), body panels only. Returns Z (real) / rho, and
+    False if a system is singular."""
+    inv2pi = 1.0 / TWO_PI
+    n2 = np.empty(nb)
+    n3 = np.empty(nb)
+    n4 = np.empty(nb)
+    for i in range(nb):
+        n2[i] = normals[i].real
+        n3[i] = normals[i].imag
+        n4[i] = pf[i].real * n3[i] - pf[i].imag * n2[i]
+    MS = np.empty((nb, nb), dtype=np.complex128)
+    MA = np.empty((nb, nb), dtype=np.complex128)
+    BS = np.zeros((1, nb), dtype=np.complex128)
+    BA = np.zeros((2, nb), dtype=np.complex128)
+    for i in range(nb):
+        for j in range(nb):
+            MS[i, j] = (RD[i, 0, j] + RD[i, 1, j]) * inv2pi
+            MA[i, j] = (RD[i, 0, j] - RD[i, 1, j]) * inv2pi
+        BS[0, i] = n3[i]
+        BA[0, i] = n2[i]
+        BA[1, i] = n4[i]
+    ipiv = np.zeros(nb, dtype=np.int32)
+    ints = np.zeros(4, dtype=np.int32)
+    trans = np.full(1, 84, dtype=np.uint8)
+    ok = _lu_solve(MS, BS, 1, ipiv, ints, trans) == 0
+    ok = _lu_solve(MA, BA, 2, ipiv, ints, trans) == 0 and ok
     phi = np.zeros((3, nb))
     for i in range(nb):
         for j in range(nb):
-            phi[1, i] += (RP[i, 0, j] + RP[i, 1, j]) * inv2pi * GS[j, 0]
+            phi[1, i] += (RP[i, 0, j] + RP[i, 1, j]) * inv2pi * BS[0, j].real
             pa = (RP[i, 0, j] - RP[i, 1, j]) * inv2pi
-            phi[0, i] += pa * GA[j, 0]
-            phi[2, i] += pa * GA[j, 1]
+            phi[0, i] += pa * BA[0, j].real
+            phi[2, i] += pa * BA[1, j].real
     Z = np.zeros((3, 3))
     for i in range(nb):
         L = lengths[i]
@@ -953,7 +1116,7 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
             nj = n2[i] if jj == 0 else n4[i]
             for kk in (0, 2):
                 Z[jj, kk] += -2.0 * phi[kk, i] * nj * L
-    return Z
+    return Z, ok
 
 
 # =============================================================================================
@@ -1038,13 +1201,29 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
     classes = int(classes)
     if not (classes & (CLASS_SYMMETRIC | CLASS_ANTISYMMETRIC)) or classes & ~CLASS_ALL:
         raise FrankInputError(f"frank: classes must include the symmetric or antisymmetric bit, got {classes!r}")
+    def fail(why):
+        return FrankSolveError(f"frank: panel system of {pm.section!r} ({pm.n_body} body + {pm.n_lid} "
+                               f"lid panels) could not be solved: {why}")
+
     try:
-        out = _solve_all(K, *_kernel_args(pm), bool(singular_values), bool(potentials), classes)
-        Z_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
-    except Exception as exc:            # LinAlgError or a numba-raised error: name the section instead
-        raise FrankSolveError(f"frank: panel system of {pm.section!r} ({pm.n_body} body + {pm.n_lid} "
-                              f"lid panels) could not be solved: {exc}") from exc
-    return FrankSolution(pm, K, *out, Z_inf)
+        Z, ff, fk, fd, fh, M, phi, status = _solve_all(K, *_kernel_args(pm), bool(singular_values),
+                                                       bool(potentials), classes)
+        Z_inf, ok_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
+    except Exception as exc:            # a numba-raised error: name the section instead
+        raise fail(exc) from exc
+    if status.any():
+        q = int(np.argmax(status != 0))
+        cls = "symmetric" if status[q] == 1 else "antisymmetric"
+        raise fail(f"singular or non-finite {cls} matrix at K = {K[q]!r}")
+    if not ok_inf:
+        raise fail("singular infinite-frequency matrix")
+    sv = np.full((K.size, 2), np.nan)
+    if singular_values:
+        # outside the kernel: numpy's SVD, so that the numba kernels need no numpy.linalg
+        for c, bit in enumerate((CLASS_SYMMETRIC, CLASS_ANTISYMMETRIC)):
+            if classes & bit:
+                sv[:, c] = np.linalg.svd(M[:, c], compute_uv=False).min(axis=-1)
+    return FrankSolution(pm, K, Z, ff, fk, fd, fh, sv, phi, Z_inf)
 
 
 # =============================================================================================
@@ -1571,7 +1750,7 @@ def radiation_potentials(section, omega, *, g=9.81, panels=None, **options):
 # Benchmark
 # =============================================================================================
 def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, section=None,
-              default_route=True, route_dofs=None):
+              default_route=True, route_dofs=None, heave_only=True):
     """Time the per-frequency work of the Frank solver (for ``python -m sections.bench``).
 
     One panelling per case (frequency-independent parts excluded from the
@@ -1598,12 +1777,18 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
     route_dofs : sequence of str, optional
         ``dofs`` of the timed default-route call (default all; ``("Heave",)``
         times the strip-theory case).
+    heave_only : bool
+        Also time every (panels, lid) case for heave radiation alone (the
+        symmetric class without diffraction: what strip theory of vertical
+        motions solves), rows with ``dofs`` = "heave".
 
     Returns
     -------
     list of dict
-        Keys ``panels``, ``lid``, ``lid_panels``, ``us_per_frequency``
-        (median), ``us_per_frequency_min``, ``setup_ms`` (panelling and
+        Keys ``panels``, ``lid``, ``lid_panels``, ``dofs`` ("all": heave,
+        sway, roll and diffraction; "heave"; the default-route row: the
+        ``route_dofs``), ``us_per_frequency`` (median),
+        ``us_per_frequency_min``, ``setup_ms`` (panelling and
         frequency-independent parts), ``frequencies_per_second``.
     """
     sec = section if section is not None else Section.rectangle(20.0, 8.0, n=81, bilge_radius=2.0)
@@ -1615,16 +1800,18 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
             pm = panelling(sec, n, lid=with_lid)
             setup = time.perf_counter() - t0
             args = _kernel_args(pm)
-            _solve_all(K[:2], *args, False, False)        # compile / load cache
-            times = []
-            for _ in range(int(repeat)):
-                t0 = time.perf_counter()
-                _solve_all(K, *args, False, False)
-                times.append((time.perf_counter() - t0) / K.size)
-            med = float(np.median(times)) * 1e6
-            rows.append({"panels": int(pm.n_body), "lid": bool(with_lid), "lid_panels": int(pm.n_lid),
-                         "us_per_frequency": med, "us_per_frequency_min": float(np.min(times)) * 1e6,
-                         "setup_ms": setup * 1e3, "frequencies_per_second": 1e6 / med})
+            for dofs, classes in (("all", CLASS_ALL), ("heave", CLASS_SYMMETRIC))[:2 if heave_only else 1]:
+                _solve_all(K[:2], *args, False, False, classes)        # compile / load cache
+                times = []
+                for _ in range(int(repeat)):
+                    t0 = time.perf_counter()
+                    _solve_all(K, *args, False, False, classes)
+                    times.append((time.perf_counter() - t0) / K.size)
+                med = float(np.median(times)) * 1e6
+                rows.append({"panels": int(pm.n_body), "lid": bool(with_lid), "lid_panels": int(pm.n_lid),
+                             "dofs": dofs, "us_per_frequency": med,
+                             "us_per_frequency_min": float(np.min(times)) * 1e6,
+                             "setup_ms": setup * 1e3, "frequencies_per_second": 1e6 / med})
     if default_route:
         g = 9.81
         omega = np.sqrt(g * K)
@@ -1636,6 +1823,7 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
             times.append((time.perf_counter() - t0) / K.size)
         med = float(np.median(times)) * 1e6
         rows.append({"panels": int(ds.attrs["panels"]), "lid": "auto", "lid_panels": int(ds.attrs["lid_panels"]),
+                     "dofs": "all" if route_dofs is None else ",".join(d.lower() for d in route_dofs),
                      "us_per_frequency": med, "us_per_frequency_min": float(np.min(times)) * 1e6,
                      "setup_ms": float("nan"), "frequencies_per_second": 1e6 / med})
     return rows
@@ -1645,9 +1833,11 @@ def print_benchmark(rows=None):
     """Print :func:`benchmark` rows as a table."""
     rows = benchmark() if rows is None else rows
     print("Frank close-fit (sections.frank): time per section-frequency, one core")
-    print(f"{'panels/half':>11} {'lid':>5} {'lid panels':>10} {'median us':>10} {'min us':>8} {'setup ms':>9} {'freq/s':>9}")
+    print(f"{'panels/half':>11} {'lid':>5} {'lid panels':>10} {'dofs':>6} {'median us':>10} {'min us':>8} "
+          f"{'setup ms':>9} {'freq/s':>9}")
     for r in rows:
-        print(f"{r['panels']:>11d} {str(r['lid']):>5} {r['lid_panels']:>10d} {r['us_per_frequency']:>10.1f} "
+        print(f"{r['panels']:>11d} {str(r['lid']):>5} {r['lid_panels']:>10d} {r.get('dofs', 'all'):>6} "
+              f"{r['us_per_frequency']:>10.1f} "
               f"{r['us_per_frequency_min']:>8.1f} {r['setup_ms']:>9.2f} {r['frequencies_per_second']:>9.0f}")
 
 
