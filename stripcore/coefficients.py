@@ -7,7 +7,8 @@ before the speed/heading loop and reused (DESIGN.md):
 
 * ``frequencies="exact"``: at every distinct :math:`|\\omega_e|` of the run;
 * ``frequencies="table"``: on a table geometric in :math:`\\omega`, then a
-  monotone cubic (PCHIP) in :math:`\\ln\\omega` (THEORY §5.10). The
+  cubic spline (default) or a monotone cubic (PCHIP, ``interpolation="pchip"``)
+  in :math:`\\ln\\omega` (THEORY §5.10). The
   interpolation error is **measured** at the midpoints of the table on three
   stations (quarter points and midship) and the table is refined until it is
   below ``table_tolerance`` (default 0.1 %) of each station's largest value;
@@ -65,6 +66,8 @@ class SectionCoefficients:
         best (``strict=False``) result was used (e.g. Lewis forms clipped to a cusp).
     seconds : float
         Wall time spent in the section solver.
+    grid : ndarray
+        The frequencies actually solved: the distinct ones (exact) or the table.
     """
 
     omega: np.ndarray
@@ -77,6 +80,7 @@ class SectionCoefficients:
     clipped: list = field(default_factory=list)
     seconds: float = 0.0
     unconverged: list = field(default_factory=list)
+    grid: np.ndarray = None
 
 
 def _radiation(section, omega, method, rho, g, opts, index, unconverged):
@@ -207,7 +211,7 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
             if progress:
                 progress(n + 1, len(present))
         return SectionCoefficients(om, a, b, name, "exact", 0.0, uniq.size, sorted(set(clipped)),
-                                   time.perf_counter() - t0, sorted(set(unconv)))
+                                   time.perf_counter() - t0, sorted(set(unconv)), uniq)
 
     lo, hi = uniq[0], uniq[-1]
     if hi <= lo * (1 + 1e-12):
@@ -250,7 +254,7 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         if progress:
             progress(k + 1, len(present))
     return SectionCoefficients(om, a, b, name, "table", float(err), n, sorted(set(clipped)),
-                               time.perf_counter() - t0, sorted(set(unconv)))
+                               time.perf_counter() - t0, sorted(set(unconv)), grid)
 
 
 __all__ = ["SectionCoefficients", "section_coefficients", "TABLE_TOLERANCE", "TABLE_POINTS", "OMEGA_FLOOR"]

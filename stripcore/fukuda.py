@@ -147,7 +147,7 @@ def wave_factor(model, k, mu):
     return smith * ce * np.exp(-1j * k * model.x[None, :] * np.cos(mu))
 
 
-def operator(model, a33, b33, omega, k, omega_e, mu, U, *, theory="ordinary", end_terms=True):
+def operator(model, a33, b33, omega, k, omega_e, mu, U, *, theory="ordinary", end_terms=True, wave_loads=None):
     """Station-wise pieces of the load operator (module docstring), for all cases at once.
 
     Parameters
@@ -160,6 +160,15 @@ def operator(model, a33, b33, omega, k, omega_e, mu, U, *, theory="ordinary", en
         [rad/s], wave direction [rad], forward speed [m/s].
     theory : {"ordinary", "modified"}
     end_terms : bool
+    wave_loads : tuple of ndarray, optional
+        ``(F_FK, F_D)``, shape (cases, n): sectional Froude–Krylov and
+        diffraction forces per unit wave amplitude (STF, THEORY §5.8;
+        :func:`stripcore.excitation.stf_excitation`). They replace the
+        relative-motion wave terms: the local wave load becomes
+        :math:`F'_{FK}+F'_D` and the wave part of the flux
+        :math:`-F'_D/(i\\omega_e)`, so that :math:`U\\partial_x` of it is
+        STF's speed term :math:`-\\frac{U}{i\\omega_e}\\partial_xF'_D`
+        (for either ``theory``, which then selects the radiation terms only).
 
     Returns
     -------
@@ -186,6 +195,10 @@ def operator(model, a33, b33, omega, k, omega_e, mu, U, *, theory="ordinary", en
         with np.errstate(divide="ignore", invalid="ignore"):
             Mt = a33 - 1j * b33 / omega_e
     P = np.stack([1j * omega_e * Mt + 0j * xi, Mt * (-1j * omega_e * xi + U), -1j * omega * Mt * zstar])
+    if wave_loads is not None:
+        f_fk, f_d = (np.asarray(v, complex) for v in wave_loads)
+        q[2] = f_fk + f_d
+        P[2] = -f_d / (1j * omega_e)
     P_ends = P[..., [0, -1]].copy()
     if not end_terms:
         P_ends[:] = 0.0
@@ -335,7 +348,7 @@ def impedance(coef, omega_e):
     return np.stack([np.stack([Z11, Z12], -1), np.stack([Z21, Z22], -1)], -2)
 
 
-def run(model, a33, b33, omega, k, omega_e, mu, U, cuts, *, theory="ordinary", end_terms=True):
+def run(model, a33, b33, omega, k, omega_e, mu, U, cuts, *, theory="ordinary", end_terms=True, wave_loads=None):
     """Solve heave and pitch and the loads at ``cuts`` for a batch of cases.
 
     Parameters
@@ -345,7 +358,7 @@ def run(model, a33, b33, omega, k, omega_e, mu, U, cuts, *, theory="ordinary", e
         Section coefficients at :math:`|\\omega_e|`.
     omega, k, omega_e, mu, U : array_like, shape (cases,)
     cuts : array_like, shape (m,)
-    theory, end_terms : see :func:`operator`.
+    theory, end_terms, wave_loads : see :func:`operator`.
 
     Returns
     -------
@@ -355,7 +368,8 @@ def run(model, a33, b33, omega, k, omega_e, mu, U, cuts, *, theory="ordinary", e
         :math:`|Q(x_F)|/\\max|Q|` and :math:`|M(x_F)|/\\max|M|` over the stations.
     """
     (omega, k, omega_e, mu, U), _ = _broadcast_cases(omega, k, omega_e, mu, U)
-    ops = operator(model, a33, b33, omega, k, omega_e, mu, U, theory=theory, end_terms=end_terms)
+    ops = operator(model, a33, b33, omega, k, omega_e, mu, U, theory=theory, end_terms=end_terms,
+                   wave_loads=wave_loads)
     Z, F = system(model, ops, U)
     X = solve2(Z, F)
     Q, M = loads(model, ops, X, U, cuts, end_terms=end_terms)

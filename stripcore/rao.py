@@ -18,6 +18,7 @@ import xarray as xr
 from . import __version__
 from .coefficients import OMEGA_FLOOR, section_coefficients
 from .errors import CaseError
+from .excitation import EXCITATIONS, stf_excitation
 from .fukuda import THEORIES, StripModel, run
 from .waves import froude_number as _froude, omega_from_wavelength, speed_from_froude
 
@@ -57,7 +58,7 @@ def _as_1d(name, v, *, positive=False, nonneg=False):
 
 def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength_over_length=None,
         froude_number=None, x=None, section_method="lewis", theory="ordinary", end_terms=True,
-        frequencies="auto", section_options=None, progress=None) -> xr.Dataset:
+        frequencies="auto", section_options=None, progress=None, excitation="relative_motion") -> xr.Dataset:
     """Heave, pitch, motions and vertical loads of ``hull`` in regular waves (strip theory, THEORY §5).
 
     Parameters
@@ -91,6 +92,14 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         Passed to :func:`sections.radiation`.
     progress : callable, optional
         ``progress(done, total)`` during the section solves.
+    excitation : {"relative_motion", "stf"}
+        ``"relative_motion"`` (default): the wave force of the relative-motion
+        hypothesis with the Smith factor and the breadth factor :math:`C_e`
+        (THEORY §5.2, §5.5). ``"stf"``: Salvesen–Tuck–Faltinsen's sectional
+        Froude–Krylov and diffraction forces integrated over each station's
+        contour with the Frank heave potentials (THEORY §5.8,
+        :mod:`stripcore.excitation`); needs ``section_method="frank"`` and
+        costs about three times the section solves.
 
     Returns
     -------
@@ -131,6 +140,11 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         U = _as_1d("forward_speed", forward_speed, nonneg=True)
     if theory not in THEORIES:
         raise CaseError(f"theory must be one of {THEORIES}, got {theory!r}", "theory")
+    if excitation not in EXCITATIONS:
+        raise CaseError(f"excitation must be one of {EXCITATIONS}, got {excitation!r}", "excitation")
+    if excitation == "stf" and section_method != "frank":
+        raise CaseError(f"excitation='stf' integrates the Frank heave potentials over the contours: it needs "
+                        f"section_method='frank' (got {section_method!r})", "excitation")
     xo = np.asarray(hull.x, float) if x is None else _as_1d("x", x)
 
     k = omega ** 2 / g
@@ -145,9 +159,16 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
     a33 = coef.added_mass.T
     b33 = coef.damping.T
     we_eval = np.where(np.abs(WE) < OMEGA_FLOOR, np.where(WE < 0, -OMEGA_FLOOR, OMEGA_FLOOR), WE).ravel()
+    wave_loads = None
+    exc_attrs = {"excitation": excitation}
+    if excitation == "stf":
+        exc = stf_excitation(hull.sections, model.x, WW.ravel(), KK.ravel(), we_eval, MM.ravel(), grid=coef.grid,
+                             rho=rho, g=g, section_options=section_options)
+        wave_loads = (exc.froude_krylov, exc.diffraction)
+        exc_attrs.update(excitation_table_error=exc.table_error, excitation_seconds=exc.seconds)
     t_num = time.perf_counter()
     res = run(model, a33, b33, WW.ravel(), KK.ravel(), we_eval, MM.ravel(), UU.ravel(), xo,
-              theory=theory, end_terms=end_terms)
+              theory=theory, end_terms=end_terms, wave_loads=wave_loads)
     heave = res["heave"].reshape(shape)
     pitch = res["pitch"].reshape(shape)
     xg = model.x_g
@@ -201,6 +222,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
             "time_convention": "exp(+i omega_e t)",
             "theory": theory,
             "end_terms": int(bool(end_terms)),
+            **exc_attrs,
             "section_method": coef.method,
             "section_frequencies": coef.frequencies,
             "section_table_error": coef.table_error,

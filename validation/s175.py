@@ -68,7 +68,7 @@ def veres_raos():
 
 
 def compare(*, headings=HEADINGS, speeds=SPEEDS, section_method="frank", theory="ordinary",
-            lambda_range=LAMBDA_RANGE, the_hull=None):
+            lambda_range=LAMBDA_RANGE, the_hull=None, excitation="relative_motion"):
     """Heave/ζ and pitch/(kζ) against VERES per heading and speed.
 
     Parameters
@@ -76,7 +76,8 @@ def compare(*, headings=HEADINGS, speeds=SPEEDS, section_method="frank", theory=
     headings : sequence of (label, VERES heading in degrees)
     speeds : sequence of float
         Froude numbers of the VERES run (0, 0.062, 0.124, 0.186, 0.248).
-    section_method, theory : str
+    section_method, theory, excitation : str
+        As in :func:`stripcore.rao`.
     lambda_range : (float, float)
         λ/L window of the compared points.
     the_hull : stripcore.Hull, optional
@@ -102,7 +103,7 @@ def compare(*, headings=HEADINGS, speeds=SPEEDS, section_method="frank", theory=
                 raise ValueError(f"S175: no VERES rows at heading {hv} deg, Fn {fn}")
             w = v["omega_rad_s"][sel]
             ds = stripcore.rao(h, omega=w, wave_direction=mu, froude_number=fn, section_method=section_method,
-                               theory=theory, x=[0.0])
+                               theory=theory, x=[0.0], excitation=excitation)
             nd = stripcore.nondimensional(ds).isel(forward_speed=0, wave_direction=0)
             heave = np.array([float(nd.heave.sel(omega=wi, method="nearest")) for wi in w])
             pitch = np.array([float(nd.pitch.sel(omega=wi, method="nearest")) for wi in w])
@@ -112,7 +113,8 @@ def compare(*, headings=HEADINGS, speeds=SPEEDS, section_method="frank", theory=
             # beam-sea pitch is ~0 in both codes (a few % of head-sea pitch): drawn, not in the deviation figures
             curves.append(Curve(f"pitch {tag}", lam[sel], v["pitch_amp_over_k_zeta"][sel], pitch,
                                 None if label != "beam" else np.zeros(sel.sum(), bool)))
-    fig = curve_figure(curves, title=f"S175 heave/ζ and pitch/(kζ) vs VERES ({section_method}, {theory})",
+    exc = "" if excitation == "relative_motion" else f", {excitation} excitation"
+    fig = curve_figure(curves, title=f"S175 heave/ζ and pitch/(kζ) vs VERES ({section_method}, {theory}{exc})",
                        source=SOURCE, xlabel="λ/L", ylabel="heave/ζ, pitch/(kζ)", panels=panels, ncols=2,
                        short="VERES")
     for ax, idx in zip(fig.axes, panels):
@@ -120,4 +122,5 @@ def compare(*, headings=HEADINGS, speeds=SPEEDS, section_method="frank", theory=
     return Comparison("s175", "S175 heave and pitch vs VERES (code to code)", SOURCE, curves, threshold=None,
                       domain=f"{lambda_range[0]:g} <= λ/L <= {lambda_range[1]:g} (beam-sea pitch drawn, not compared)",
                       notes=(f"VERES heading 0 = head seas converted to mu = 180 deg - heading; KG {KG} m, "
-                             f"k_yy {KYY} m, section method {section_method}, theory {theory}"), figure=fig)
+                             f"k_yy {KYY} m, section method {section_method}, theory {theory}, "
+                             f"excitation {excitation}"), figure=fig)
