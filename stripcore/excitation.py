@@ -20,9 +20,10 @@ engine integrates to boundary values (:func:`stripcore.fukuda.operator`); it
 yields STF's :math:`\\frac{U}{i\\omega_e}F'_D(x_A)` transom term with
 ``end_terms=True``.
 
-Accuracy: the contour integrals are sums over the Frank panels of two
-panellings, :math:`N` and :math:`2N` (the route's automatic count), combined
-by Richardson extrapolation like the route's added mass and damping. The
+Accuracy: the contour integrals are exact integrals over the straight Frank
+panels (potential constant per panel) of two panellings, :math:`N` and
+:math:`2N` (the route's automatic count), combined by Richardson
+extrapolation like the route's added mass and damping. The
 potentials are computed on the |omega_e| table of the section coefficients
 and interpolated per panel (cubic spline in :math:`\\ln\\omega`); the
 interpolation error of the diffraction force is measured at the table
@@ -67,11 +68,31 @@ class SectionalExcitation:
     seconds: float
 
 
-def _contour_sums(pot, k, s_mu, c_mu, x, heave_phi):
-    """Per case: (sum e^{kz} e^{-iky s} n_z L, sum phi (n_z - i n_y s) e^{kz} e^{-iky s} L) at station x."""
+def _panel_weights(pot, k, s_mu):
+    """:math:`\\int_{S_p}e^{kz-iky\\sin\\mu}dl` over every straight panel p, shape (cases, panels).
+
+    Exact on the panel: the exponent is linear along it, so the integral is
+    :math:`L_pe^{E_m}\\,\\sinh(\\Delta E/2)/(\\Delta E/2)` with :math:`E_m` at the
+    midpoint and :math:`\\Delta E=kL_p(n_y+in_z\\sin\\mu)` (panel direction
+    :math:`i(n_y+in_z)`, fluid on its right). Polygonal sections (chines,
+    boxes) are integrated exactly; the potentials are constant per panel, as
+    in the panel method.
+    """
     z, y = pot.z.values, pot.y.values
     nz, ny, L = pot.normal_z.values, pot.normal_y.values, pot.length.values
-    w = np.exp(k[:, None] * z[None, :] - 1j * (k * s_mu)[:, None] * y[None, :]) * L[None, :]
+    em = np.exp(k[:, None] * z[None, :] - 1j * (k * s_mu)[:, None] * y[None, :])
+    h = 0.5 * k[:, None] * L[None, :] * (ny[None, :] + 1j * nz[None, :] * s_mu[:, None])
+    small = np.abs(h) < 1e-4
+    with np.errstate(invalid="ignore", divide="ignore"):
+        shc = np.where(small, 1.0 + h * h / 6.0, np.sinh(h) / np.where(small, 1.0, h))
+    return em * shc * L[None, :]
+
+
+def _contour_sums(pot, k, s_mu, c_mu, x, heave_phi):
+    """Per case: (int e^{kz} e^{-iky s} n_z dl, int phi (n_z - i n_y s) e^{kz} e^{-iky s} dl) at station x,
+    with the wave phase e^{-ikx cos mu}."""
+    nz, ny = pot.normal_z.values, pot.normal_y.values
+    w = _panel_weights(pot, k, s_mu)
     fk = (w * nz[None, :]).sum(1)
     fd = (heave_phi * (nz[None, :] - 1j * s_mu[:, None] * ny[None, :]) * w).sum(1)
     phase = np.exp(-1j * k * x * c_mu)
@@ -165,10 +186,9 @@ def _table_error(section, grid, pot, phi, k, s_mu, c_mu, g, n_panels, opts):
     ku = np.unique(k)
     su = np.unique(np.round(s_mu, 12))
     err, ref = 0.0, 0.0
-    z, y = pot.z.values, pot.y.values
-    nz, ny, L = pot.normal_z.values, pot.normal_y.values, pot.length.values
+    nz, ny = pot.normal_z.values, pot.normal_y.values
     for s in su:
-        w = np.exp(ku[:, None] * z[None, :] - 1j * (ku * s)[:, None] * y[None, :]) * L * (nz - 1j * s * ny)
+        w = _panel_weights(pot, ku, np.full(ku.size, s)) * (nz - 1j * s * ny)
         exact_ = phi_m @ w.T            # (mid, k)
         interp = phi_i @ w.T
         err = max(err, float(np.abs(interp - exact_).max()))

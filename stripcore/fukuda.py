@@ -167,8 +167,9 @@ def operator(model, a33, b33, omega, k, omega_e, mu, U, *, theory="ordinary", en
         relative-motion wave terms: the local wave load becomes
         :math:`F'_{FK}+F'_D` and the wave part of the flux
         :math:`-F'_D/(i\\omega_e)`, so that :math:`U\\partial_x` of it is
-        STF's speed term :math:`-\\frac{U}{i\\omega_e}\\partial_xF'_D`
-        (for either ``theory``, which then selects the radiation terms only).
+        STF's speed term :math:`-\\frac{U}{i\\omega_e}\\partial_xF'_D`. It
+        matches the modified radiation terms (STF's); with the ordinary ones
+        the long-wave limit is lost (:func:`stripcore.rao` refuses the mix).
 
     Returns
     -------

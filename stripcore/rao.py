@@ -99,6 +99,8 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         Froude–Krylov and diffraction forces integrated over each station's
         contour with the Frank heave potentials (THEORY §5.8,
         :mod:`stripcore.excitation`); needs ``section_method="frank"`` and
+        ``theory="modified"`` (STF's coefficients: the ordinary form's speed
+        terms do not match STF's speed term of the diffraction force) and
         costs about three times the section solves.
 
     Returns
@@ -145,6 +147,12 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
     if excitation == "stf" and section_method != "frank":
         raise CaseError(f"excitation='stf' integrates the Frank heave potentials over the contours: it needs "
                         f"section_method='frank' (got {section_method!r})", "excitation")
+    if excitation == "stf" and theory != "modified":
+        # STF's speed term of the diffraction force, -(U/i omega_e) dF_D/dx, carries the damping part that the
+        # ordinary form leaves out of its radiation terms: mixed, the long-wave limit is lost (pitch/(k zeta)
+        # 0.8 instead of 0 in beam seas at Fn 0.2)
+        raise CaseError("excitation='stf' is Salvesen–Tuck–Faltinsen's and pairs with their coefficients, "
+                        "theory='modified' (THEORY §5.8)", "excitation")
     xo = np.asarray(hull.x, float) if x is None else _as_1d("x", x)
 
     k = omega ** 2 / g

@@ -95,3 +95,16 @@ def test_s175_at_speed_modified_theory_vs_veres():
     assert len(c.curves) == 4
     for cu in c.curves:
         assert cu.max_deviation <= 0.07, f"{cu.label}: {cu.max_deviation:.1%}"
+
+
+def test_s175_beam_seas_stf_excitation_vs_veres():
+    """ShipX/VERES 4.02.3 S175 run, beam seas, Fn 0 and 0.248: with the STF excitation (exact
+    Froude–Krylov + diffraction from the Frank potentials, THEORY §5.8, as VERES computes it) heave/zeta
+    is within 6 % of the VERES peak for 0.4 <= lambda/L <= 3 (measured 3.6 %, 3.0 %); the relative-motion
+    excitation with the Smith factor is 22-23 % low at the beam-sea heave peak."""
+    c = s175.compare(headings=(("beam", 90.0),), speeds=(0.0, 0.248), section_method="frank", theory="modified",
+                     excitation="stf")
+    heave = [cu for cu in c.curves if cu.label.startswith("heave")]
+    assert len(heave) == 2
+    for cu in heave:
+        assert cu.max_deviation <= 0.06, f"{cu.label}: {cu.max_deviation:.1%}"

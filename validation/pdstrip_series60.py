@@ -43,11 +43,11 @@ def hull(*, smooth=False):
     return stripcore.hulls.series60(0.70, length=LENGTH, smooth=smooth, kg=KG, pitch_gyradius=0.25 * LENGTH)
 
 
-def _rao(h, fn, lam, x, section_method, theory):
+def _rao(h, fn, lam, x, section_method, theory, excitation="relative_motion"):
     import stripcore
 
     ds = stripcore.rao(h, wavelength_over_length=lam, wave_direction=np.pi, froude_number=fn, x=x,
-                       section_method=section_method, theory=theory)
+                       section_method=section_method, theory=theory, excitation=excitation)
     return stripcore.nondimensional(ds).isel(forward_speed=0, wave_direction=0)
 
 
@@ -56,7 +56,8 @@ def _at(nd, var, lam, L):
     return np.array([nd[var].values[np.argmin(np.abs(ll - v))] for v in lam])
 
 
-def compare_motions(*, speeds=SPEEDS, section_method="frank", theory="ordinary", the_hull=None):
+def compare_motions(*, speeds=SPEEDS, section_method="frank", theory="ordinary", the_hull=None,
+                    excitation="relative_motion"):
     """Heave/ζ and pitch/(kζ) in head seas against PDStrip, per speed.
 
     Returns
@@ -70,7 +71,7 @@ def compare_motions(*, speeds=SPEEDS, section_method="frank", theory="ordinary",
     for fn in speeds:
         sel = np.isclose(ref["Fn"], fn)
         lam = ref["lambda_over_L"][sel]
-        nd = _rao(h, fn, lam, [0.0], section_method, theory)
+        nd = _rao(h, fn, lam, [0.0], section_method, theory, excitation)
         mask = lam >= LAMBDA_MIN
         panels.append([len(curves), len(curves) + 1])
         curves.append(Curve(f"heave Fn {fn:g}", lam, ref["heave_over_zeta"][sel], _at(nd, "heave", lam, h.length),
@@ -87,7 +88,8 @@ def compare_motions(*, speeds=SPEEDS, section_method="frank", theory="ordinary",
                       figure=fig)
 
 
-def compare_midship_loads(*, speeds=SPEEDS, section_method="frank", theory="ordinary", the_hull=None):
+def compare_midship_loads(*, speeds=SPEEDS, section_method="frank", theory="ordinary", the_hull=None,
+                          excitation="relative_motion"):
     """Midship vertical bending moment (about the WL) and shear against PDStrip, head seas, per speed.
 
     Ours is the mean of the complex values at the station 9.5 and 10.5 cuts, as the reference.
@@ -108,7 +110,8 @@ def compare_midship_loads(*, speeds=SPEEDS, section_method="frank", theory="ordi
         sel = np.isclose(ref["Fn"], fn)
         lam = ref["lambda_over_L"][sel]
         ds = stripcore.rao(h, wavelength_over_length=lam, wave_direction=np.pi, froude_number=fn, x=xc,
-                           section_method=section_method, theory=theory).isel(forward_speed=0, wave_direction=0)
+                           section_method=section_method, theory=theory,
+                           excitation=excitation).isel(forward_speed=0, wave_direction=0)
         rho, g, B = float(ds.attrs["rho"]), float(ds.attrs["g"]), float(ds.attrs["beam"])
         ll = (ds.wavelength / L).values
         idx = [int(np.argmin(np.abs(ll - v))) for v in lam]
@@ -133,6 +136,7 @@ def compare_midship_loads(*, speeds=SPEEDS, section_method="frank", theory="ordi
 
 
 def compare_cut_loads(*, speeds=SPEEDS, wavelengths=(0.7, 1.0, 1.3), section_method="frank", theory="ordinary",
+                      excitation="relative_motion",
                       the_hull=None):
     """Shear-force and bending-moment (WL axis) distributions at PDStrip's 20 cuts, head seas.
 
@@ -156,7 +160,8 @@ def compare_cut_loads(*, speeds=SPEEDS, wavelengths=(0.7, 1.0, 1.3), section_met
         pick = np.unique([lams[np.argmin(np.abs(lams - w))] for w in wavelengths])
         xcl = np.unique(ref["x_cut_from_midship_over_L"][selF])
         ds = stripcore.rao(h, wavelength_over_length=pick, wave_direction=np.pi, froude_number=fn, x=xcl * L,
-                           section_method=section_method, theory=theory).isel(forward_speed=0, wave_direction=0)
+                           section_method=section_method, theory=theory,
+                           excitation=excitation).isel(forward_speed=0, wave_direction=0)
         rho, g, B = float(ds.attrs["rho"]), float(ds.attrs["g"]), float(ds.attrs["beam"])
         ll = (ds.wavelength / L).values
         for lam in pick:

@@ -50,6 +50,7 @@ def registry(*, fast=False):
             # the like-for-like comparison is the modified one; the ordinary form is shown beside it
             ("s175", lambda: s175.compare(theory="modified")),
             ("s175_ordinary", lambda: _renamed(s175.compare(theory="ordinary"), "s175_ordinary")),
+            ("s175_stf", lambda: _renamed(s175.compare(theory="modified", excitation="stf"), "s175_stf")),
         ]
         try:
             from . import capytaine_3d
