@@ -28,6 +28,7 @@ Example (every key optional except a hull)::
     section_method = "lewis"       # lewis | conformal | frank | auto
     theory = "ordinary"            # ordinary | modified
     end_terms = true
+    excitation = "relative_motion" # relative_motion | stf (needs section_method = "frank", theory = "modified")
 
     [output]
     netcdf = "rao.nc"
@@ -52,7 +53,7 @@ _KEYS = {
     "mass": {"pitch_gyradius", "pitch_gyradius_over_length", "kg", "lcg", "weight_file", "mass_per_length",
              "mass_x", "mass_rtol", "lcg_tolerance"},
     "run": {"froude_number", "forward_speed", "wave_direction_deg", "wave_direction", "wavelength_over_length",
-            "omega", "cuts_over_length", "cuts", "section_method", "theory", "end_terms", "frequencies"},
+            "omega", "cuts_over_length", "cuts", "section_method", "theory", "end_terms", "frequencies", "excitation"},
     "output": {"netcdf", "plot"},
 }
 
@@ -183,7 +184,7 @@ def read_case(path) -> Case:
         run["x"] = _grid("cuts", r["cuts"], file)
     elif "cuts_over_length" in r:
         run["x"] = _grid("cuts_over_length", r["cuts_over_length"], file) * hull.length
-    for k in ("section_method", "theory", "frequencies"):
+    for k in ("section_method", "theory", "frequencies", "excitation"):
         if k in r:
             run[k] = str(r[k])
     if "end_terms" in r:

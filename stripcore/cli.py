@@ -71,6 +71,8 @@ def cmd_rao(args):
         case.run["section_method"] = args.section_method
     if args.theory:
         case.run["theory"] = args.theory
+    if args.excitation:
+        case.run["excitation"] = args.excitation
     show = args.progress or (args.progress is None and sys.stderr.isatty())
     if not args.quiet:
         print(f"stripcore rao: {case.title or case.hull.name}")
@@ -160,6 +162,9 @@ def build_parser():
     r.add_argument("--section-method", choices=["lewis", "conformal", "frank", "auto"],
                    help="override the section method")
     r.add_argument("--theory", choices=["ordinary", "modified"], help="override the strip theory")
+    r.add_argument("--excitation", choices=["relative_motion", "stf"],
+                   help="wave excitation: relative motion with the Smith factor (default) or STF's Froude-Krylov + "
+                        "diffraction from the Frank potentials (with --section-method frank --theory modified)")
     r.add_argument("--progress", action="store_true", default=None, help="show a progress bar (default on a terminal)")
     r.add_argument("-q", "--quiet", action="store_true", help="print nothing on success")
     r.set_defaults(func=cmd_rao)

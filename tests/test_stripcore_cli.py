@@ -60,6 +60,14 @@ def test_rao_case_file_and_hull_info(tmp_path):
     assert not (tmp_path / "rao.png").exists()
     r = run(["hull", "info", "case.toml"], tmp_path)
     assert r.returncode == 0 and "Wigley III" in r.stdout and "GM_L" in r.stdout
+    # the STF excitation from the case file, and its rule (modified theory) from the command line
+    text = case.read_text().replace('section_method = "lewis"', 'section_method = "frank"\nexcitation = "stf"')
+    case.write_text(text)
+    r = run(["rao", "case.toml", "-q"], tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert io.read(tmp_path / "w3.nc").attrs["excitation"] == "stf"
+    r = run(["rao", "case.toml", "--theory", "ordinary"], tmp_path)
+    assert r.returncode == 2 and "theory='modified'" in r.stderr and "Traceback" not in r.stderr
     r = run(["hull", "info"], tmp_path)
     assert r.returncode == 0 and "Cb" in r.stdout and "0.696" in r.stdout
 
@@ -67,7 +75,7 @@ def test_rao_case_file_and_hull_info(tmp_path):
 def test_help_is_complete(tmp_path):
     """`--help` of every command exits 0 and lists its options."""
     for args, words in ((["--help"], ["rao", "hull", "bench"]), (["rao", "--help"], ["case", "--output", "--plot",
-                        "--section-method", "--theory", "Series 60"]),
+                        "--section-method", "--theory", "--excitation", "Series 60"]),
                         (["hull", "info", "--help"], ["--length", "--n-stations", "wigley"]),
                         (["bench", "--help"], ["--repeat", "--no-cold"])):
         r = run(args, tmp_path)
