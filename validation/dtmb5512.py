@@ -102,7 +102,8 @@ def measurements():
     return read_csv(data_path(DATASET, "dtmb5512_irvine2008_heave_pitch_digitised.csv"))
 
 
-def compare(*, speeds=SPEEDS, section_method="frank", theory="ordinary", lambda_min=LAMBDA_MIN, the_hull=None):
+def compare(*, speeds=SPEEDS, section_method="frank", theory="ordinary", lambda_min=LAMBDA_MIN, the_hull=None,
+            excitation="relative_motion"):
     """Heave/ζ and pitch/(kζ) at the measured points, per speed.
 
     Deviation figures over λ/L >= ``lambda_min``; the threshold is the issue's
@@ -113,7 +114,7 @@ def compare(*, speeds=SPEEDS, section_method="frank", theory="ordinary", lambda_
     ----------
     speeds : sequence of float
         Froude numbers (of the measured set).
-    section_method, theory : str
+    section_method, theory, excitation : str
         Passed to :func:`stripcore.rao`.
     lambda_min : float
     the_hull : stripcore.Hull, optional
@@ -135,7 +136,7 @@ def compare(*, speeds=SPEEDS, section_method="frank", theory="ordinary", lambda_
         w = m["omega_wave_rad_s"][sel]
         lam = m["lambda_over_L"][sel]
         ds = stripcore.rao(h, omega=w, wave_direction=np.pi, froude_number=fn, section_method=section_method,
-                           theory=theory, x=[0.0])
+                           theory=theory, x=[0.0], excitation=excitation)
         nd = stripcore.nondimensional(ds).isel(forward_speed=0, wave_direction=0)
         # rao sorts/keeps omega as given; select each measured omega
         heave = np.array([float(nd.heave.sel(omega=wi, method="nearest")) for wi in w])

@@ -44,6 +44,7 @@ def registry(*, fast=False):
     if not fast:
         reg += [
             ("dtmb5512_modified", lambda: _renamed(dtmb5512.compare(theory="modified"), "dtmb5512_modified")),
+            ("dtmb5512_stf", lambda: _renamed(dtmb5512.compare(theory="modified", excitation="stf"), "dtmb5512_stf")),
             ("pdstrip_series60_motions_ordinary",
              lambda: _renamed(pdstrip_series60.compare_motions(theory="ordinary"), "pdstrip_series60_motions_ordinary")),
             # VERES is an STF code, and STF's coefficients are the modified form (THEORY §5.8):
