@@ -129,7 +129,9 @@ import numpy as np
 from .dataset import DOFS, radiation_dataset, select_dofs
 from .errors import InvalidSectionError
 from .geometry import Section
+from ._lapack import lu_factor_real as _lu_factor_real
 from ._lapack import lu_solve as _lu_solve
+from ._lapack import lu_solve_real as _lu_solve_real
 from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row, rankine_panel_integrals
 from .radiation import register, validate_omega
 
@@ -638,11 +640,12 @@ def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef
 
 @numba.njit(cache=True)
 def _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf):
-    """P (and, for body rows i < nb, D) over every panel j (m = 0) and its mirror (m = 1) at every field
-    point i, into ``buf[i]`` rows [P0r, P0i, P1r, P1i, D0r, D0i, D1r, D1i]; without the 1/(2 pi).
-    The entries of panels split at the field point's abscissa (side 0) are garbage here (see
-    _split_entry). All rows in one call: a call per row with these many array arguments costs more
-    than the row itself."""
+    """Real parts of P (and, for body rows i < nb, D) over every panel j (m = 0) and its mirror (m = 1)
+    at every field point i, into ``buf[i]`` rows [P0r, P1r, D0r, D1r]; without the 1/(2 pi).
+    The imaginary parts are not formed: they are the rank-one wave term (THEORY §4.1, see
+    _rank_one_vectors). The entries of panels split at the field point's abscissa (side 0) are
+    garbage here (see _split_entry). All rows in one call: a call per row with these many array
+    arguments costs more than the row itself."""
     for i in range(normals.size):
         _assemble_one(i, K, normals[i], i < nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii,
                       sgn, ca, cb, RP, RD, buf[i])
@@ -664,10 +667,8 @@ def _assemble_one(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi,
     one = numba.uint64(1)
     for m in range(2):
         base = numba.uint64(m * nh)        # panel j of half m runs from node base + j to base + j + 1
-        pr_ = buf[2 * m]
-        pi_ = buf[2 * m + 1]
-        dr_ = buf[4 + 2 * m]
-        di_ = buf[5 + 2 * m]
+        pr_ = buf[m]
+        dr_ = buf[2 + m]
         rp = RP[i, m]
         rd = RD[i, m]
         sg = sgn[i, m]
@@ -695,16 +696,13 @@ def _assemble_one(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi,
             dLi = fb * gpii[b] - fa * gpii[a]
             # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
             pr_[j] = (rp[j] - 2.0 * (dLr * wr_[j] - dLi * wi_[j])) + two_pi_k * (fs * Zr)
-            pi_[j] = two_pi_k * Zi
             if body:
                 dGr = gri[b] - gri[a]
                 dGi = fb * gii[b] - fa * gii[a]
                 tr = ncr * dGr - nci * dGi
                 ti = ncr * dGi + nci * dGr
-                w1r = ncr * Zr - nci * Zi
                 w1i = ncr * Zi + nci * Zr
                 dr_[j] = (rd[j] + 2.0 * (tr * vr - ti * vi)) + TWO_PI * (fs * w1i)
-                di_[j] = -TWO_PI * w1r
 
 
 @numba.njit(cache=True)
@@ -717,13 +715,140 @@ def _combine(dst, a, b, sign, scale, scale2, n):
         dst[j] = (scale * (a[j] + sign * b[j])) * scale2
 
 
-@numba.njit(cache=True)
-def _combine_c(dst, ar, ai, br, bi, sign, scale, scale2, n):
-    """Complex dst[j] = (scale * (a[j] + sign * b[j])) * scale2 from split a, b (j < n): a row of the
-    symmetric (sign 1) or antisymmetric (-1) system from a panel and its mirror."""
+@numba.njit(cache=True, fastmath={"reassoc"})
+def _rdot(a, b, n):
+    """Real dot product sum_j a_j b_j (j < n), vectorised (reassociation allowed, as in _cdot)."""
+    s = 0.0
     for j0 in range(n):
         j = numba.uint64(j0)
-        dst[j] = complex((scale * (ar[j] + sign * br[j])) * scale2, (scale * (ai[j] + sign * bi[j])) * scale2)
+        s += a[j] * b[j]
+    return s
+
+
+@numba.njit(cache=True, fastmath={"reassoc"})
+def _rdot2(a, br, bi, n):
+    """(sum_j a_j br_j, sum_j a_j bi_j) (j < n): a real row times a split complex vector."""
+    sr = 0.0
+    si = 0.0
+    for j0 in range(n):
+        j = numba.uint64(j0)
+        sr += a[j] * br[j]
+        si += a[j] * bi[j]
+    return sr, si
+
+
+@numba.njit(cache=True)
+def _rank_one_vectors(K, normals, nb, n_pan, Fq, Ei, ivr, ivi, uS, vS, uA, vA, uPS, uPA):
+    """The imaginary parts of the system and potential matrices as outer products (THEORY §4.1).
+
+    Im G = 2 pi e^{K(z + zeta)} cos K(y - eta) is separable, so the wave term of panel j at field point
+    i is Z_ij = Ei_i H_j with Ei_i = e^{-iK p_i} and H_j = (Fq[b_j] - Fq[a_j]) / conj(e_j); the mirror
+    panel has H_j' = -conj(H_j), so the symmetric class sees H + H' = 2i Im H and the antisymmetric
+    one H - H' = 2 Re H. With Im P = (2 pi / K) Im Z and Im D = -2 pi Re(nc Z) (the split panels
+    have the same imaginary parts: the split point's term is real) this gives, after the 1/(2 pi):
+    Im AS = uS vS^T, Im AA = uA vA^T (body rows from D, lid rows from -K P) and, on the body rows,
+    Im PS = uPS vS^T, Im PA = uPA vA^T."""
+    for j in range(n_pan):
+        H = (Fq[j + 1] - Fq[j]) * complex(ivr[0, j], ivi[0, j])
+        vS[j] = H.imag
+        vA[j] = H.real
+    two_k = 2.0 / K
+    for i in range(n_pan):
+        e = Ei[i]
+        if i < nb:
+            w = normals[i] * e
+            uS[i] = 2.0 * w.imag
+            uA[i] = -2.0 * w.real
+            uPS[i] = two_k * e.real
+            uPA[i] = two_k * e.imag
+        else:
+            uS[i] = -2.0 * e.real
+            uA[i] = -2.0 * e.imag
+
+
+#: Relative residual (to max |r|, per right-hand side) above which the real-LU solution of a class is
+#: rejected and the next path of _rank_one_solve is tried.
+_RESIDUAL_TOLERANCE = 1e-12
+
+
+@numba.njit(cache=True)
+def _rank_one_solve(A, u, v, R, nr, LU, Y, AY, Xr, Xi, Mc, Bc, ipiv, ints, trans, first, tol):
+    """Solve (A + i u v^T) X = R for nr real right-hand sides (rows of R), A real, into Xr + i Xi.
+
+    The system matrices of the panel method are real up to a rank-one imaginary part
+    (_rank_one_vectors), so one real LU (dgetrf, about a quarter of the flops of zgetrf) and real
+    solves with the columns [R, u] give, by Sherman-Morrison with M = A' + alpha u v^T,
+    x = y - alpha (v.y) / (1 + alpha v.w) w, y = A'^{-1} r, w = A'^{-1} u.
+    Path 0: A' = A, alpha = i. A is singular at isolated frequencies (the standing-wave problem of
+    the real part) and ill-conditioned near them, where y and w are large and cancel; the residual
+    |r - A x - i u (v.x)| (max norm, from A y and A w: (nr + 1) real products) is then checked
+    against ``tol`` max|r|. Path 1: A' = A + u v^T, alpha = i - 1 (another real LU, singular at other
+    frequencies). Path 2: complex LU of the assembled complex matrix (zgetrf / zgetrs).
+    ``first`` is the first path tried (tests force the fallbacks). A is not modified; LU, Y, AY, Mc,
+    Bc are work arrays. Returns the path that succeeded, or -1 (singular or not finite)."""
+    n = A.shape[0]
+    w = Y[nr]
+    for path in range(first, 3):
+        if path == 2:
+            for i in range(n):
+                for j in range(n):
+                    Mc[i, j] = complex(A[i, j], u[i] * v[j])
+            for c in range(nr):
+                for i in range(n):
+                    Bc[c, i] = R[c, i]
+            if _lu_solve(Mc, Bc, nr, ipiv, ints, trans) != 0:
+                return -1
+            for c in range(nr):
+                for i in range(n):
+                    Xr[c, i] = Bc[c, i].real
+                    Xi[c, i] = Bc[c, i].imag
+            return 2
+        shift = float(path)
+        for i in range(n):
+            su = shift * u[i]
+            for j0 in range(n):
+                j = numba.uint64(j0)
+                LU[i, j] = A[i, j] + su * v[j]
+        for c in range(nr):
+            for i in range(n):
+                Y[c, i] = R[c, i]
+        for i in range(n):
+            w[i] = u[i]
+        if _lu_factor_real(LU, ipiv, ints) != 0:
+            continue
+        if _lu_solve_real(LU, Y, nr + 1, ipiv, ints, trans) != 0:
+            continue
+        for i in range(n):
+            for c in range(nr + 1):
+                AY[c, i] = _rdot(A[i], Y[c], n)
+        alpha = complex(-shift, 1.0)
+        t = _rdot(v, w, n)
+        den = 1.0 + alpha * t          # |den| >= |t| and >= 1 - shift t: never 0 for shift 0 or 1
+        ok = True
+        for c in range(nr):
+            s = _rdot(v, Y[c], n)
+            coef = alpha * s / den
+            vx = s - coef * t          # v.x
+            cr = coef.real
+            ci = coef.imag
+            rmax = 0.0
+            emax = 0.0
+            for i in range(n):
+                yi = Y[c, i]
+                wi = w[i]
+                Xr[c, i] = yi - cr * wi
+                Xi[c, i] = -(ci * wi)
+                # residual of M x = r with M = A + i u v^T
+                er = R[c, i] - (AY[c, i] - cr * AY[nr, i]) + u[i] * vx.imag
+                ei = ci * AY[nr, i] - u[i] * vx.real
+                emax = max(emax, abs(er), abs(ei))
+                rmax = max(rmax, abs(R[c, i]))
+            if not emax <= tol * rmax:      # also false for nan
+                ok = False
+                break
+        if ok:
+            return path
+    return -1
 
 
 @numba.njit(cache=True, fastmath={"reassoc"})
@@ -793,12 +918,15 @@ def _split_entry(K, lnK, i, k_a, k_b, first, ws, lws, rp, rd, nc, inv_eb, inv_ie
 @numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
-               centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL):
+               centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL, first_path=0,
+               tol=_RESIDUAL_TOLERANCE):
     """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
 
     The frequency-independent set-up and the work arrays once, then per wave number: node values
     (:func:`_node_values`), the rows of the symmetric / antisymmetric systems (:func:`_assemble`,
-    :func:`_split_entry`), the LU solves (:func:`_lu_solve`), potentials, Z, far field and excitation.
+    :func:`_split_entry`; real parts only, the imaginary parts are rank one, :func:`_rank_one_vectors`),
+    the solves (:func:`_rank_one_solve`: real LU and Sherman-Morrison, guarded, complex LU as the last
+    resort), potentials, Z, far field and excitation.
     One function rather than a per-frequency kernel called from a loop: every numba function
     re-optimises the code of all its callees, so a shallower call tree compiles faster.
 
@@ -806,7 +934,9 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     int e^{iK conj p} over the whole contour; fk, fd, fh (n, 3) per unit rho g zeta; M (n, 2, n_pan,
     n_pan) the symmetric / antisymmetric system matrices if ``want_sv`` (else shape (0, 2, 0, 0));
     phi (n, 3, nb) the radiation potentials per unit velocity if ``want_phi`` (else (0, 3, nb));
-    status (n,) 0, or 1 / 2 if the symmetric / antisymmetric system is singular or not finite).
+    status (n,) 0, or 1 / 2 if the symmetric / antisymmetric system is singular or not finite;
+    path (n, 2) the path of _rank_one_solve taken by the symmetric / antisymmetric class, -1 if not
+    solved). ``first_path`` and ``tol``: see _rank_one_solve (tests force the fallbacks with them).
     Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects the
     symmetric / antisymmetric systems and the diffraction columns; the entries of a class not solved
     are zero. Work arrays: PS, PA the potential matrices, phr, phi_ the potentials
@@ -826,6 +956,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     fds = np.empty((n, 3), dtype=np.complex128)
     fhs = np.empty((n, 3), dtype=np.complex128)
     status = np.zeros(n, dtype=np.int64)
+    paths = np.full((n, 2), -1, dtype=np.int64)
     phis = np.zeros((n if want_phi else 0, 3, nb), dtype=np.complex128)
     Ms = np.zeros((n if want_sv else 0, 2, n_pan if want_sv else 0, n_pan if want_sv else 0),
                   dtype=np.complex128)
@@ -891,20 +1022,31 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     di = np.empty(n_nodes)
     iir = np.empty((2, n_pan))
     iii = np.empty((2, n_pan))
-    buf = np.zeros((n_f, 8, n_pan))
-    AS = np.zeros((n_pan, n_pan), dtype=np.complex128)      # system matrices, row by row
-    AA = np.zeros((n_pan, n_pan), dtype=np.complex128)
-    BS = np.zeros((3, n_pan), dtype=np.complex128)          # right-hand sides / solutions, one per row
-    BA = np.zeros((3, n_pan), dtype=np.complex128)
+    buf = np.zeros((n_f, 4, n_pan))
+    AS = np.zeros((n_pan, n_pan))          # real parts of the system matrices, row by row
+    AA = np.zeros((n_pan, n_pan))
+    uS = np.zeros(n_pan)                   # their imaginary parts: uS vS^T, uA vA^T
+    vS = np.zeros(n_pan)
+    uA = np.zeros(n_pan)
+    vA = np.zeros(n_pan)
+    uPS = np.zeros(nb)                     # imaginary parts of the potential matrices: uPS vS^T, uPA vA^T
+    uPA = np.zeros(nb)
+    RS = np.zeros((2, n_pan))              # real right-hand sides, one per row (lid rows 0)
+    RA = np.zeros((3, n_pan))
+    XSr = np.zeros((2, n_pan))             # source strengths, split real / imaginary
+    XSi = np.zeros((2, n_pan))
+    XAr = np.zeros((3, n_pan))
+    XAi = np.zeros((3, n_pan))
+    LU = np.zeros((n_pan, n_pan))          # solver work
+    Y = np.zeros((4, n_pan))
+    AY = np.zeros((4, n_pan))
+    Mc = np.zeros((n_pan, n_pan), dtype=np.complex128)
+    Bc = np.zeros((3, n_pan), dtype=np.complex128)
     ipiv = np.zeros(n_pan, dtype=np.int32)     # LAPACK work: pivots; n, nrhs, info; "T"
     ints = np.zeros(4, dtype=np.int32)
     trans = np.full(1, 84, dtype=np.uint8)
     PSr = np.zeros((nb, n_pan))
-    PSi = np.zeros((nb, n_pan))
     PAr = np.zeros((nb, n_pan))
-    PAi = np.zeros((nb, n_pan))
-    Gr = np.zeros(n_pan)
-    Gi = np.zeros(n_pan)
     phr = np.zeros((5, nb))
     phi_ = np.zeros((5, nb))
     phi1 = np.zeros((3, nb), dtype=np.complex128)
@@ -925,6 +1067,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 iir[m, j] = v.real
                 iii[m, j] = v.imag
         _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf)
+        _rank_one_vectors(K, normals, nb, n_pan, Fq, Ei, ivr, ivi, uS, vS, uA, vA, uPS, uPA)
         for i in range(n_f):
             body = i < nb
             nc = normals[i]
@@ -938,70 +1081,71 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                                         complex(ivr[m, j], ivi[m, j]), complex(iir[m, j], iii[m, j]), body,
                                         on_cut[i, a], on_cut[i, b], gr, gi, gpr, gpi, er, ei,
                                         centres, coef, series, asym)
-                bi[2 * m, j] = pot.real
-                bi[2 * m + 1, j] = pot.imag
+                bi[m, j] = pot.real
                 if body:
-                    bi[4 + 2 * m, j] = der.real
-                    bi[5 + 2 * m, j] = der.imag
+                    bi[2 + m, j] = der.real
             p0r = bi[0]
-            p0i = bi[1]
-            p1r = bi[2]
-            p1i = bi[3]
-            d0r = bi[4]
-            d0i = bi[5]
-            d1r = bi[6]
-            d1i = bi[7]
+            p1r = bi[1]
+            d0r = bi[2]
+            d1r = bi[3]
             if body:
                 if do_s:
-                    _combine_c(AS[i], d0r, d0i, d1r, d1i, 1.0, 1.0, inv2pi, n_pan)
+                    _combine(AS[i], d0r, d1r, 1.0, 1.0, inv2pi, n_pan)
                     _combine(PSr[i], p0r, p1r, 1.0, 1.0, inv2pi, n_pan)
-                    _combine(PSi[i], p0i, p1i, 1.0, 1.0, inv2pi, n_pan)
                 if do_a:
-                    _combine_c(AA[i], d0r, d0i, d1r, d1i, -1.0, 1.0, inv2pi, n_pan)
+                    _combine(AA[i], d0r, d1r, -1.0, 1.0, inv2pi, n_pan)
                     _combine(PAr[i], p0r, p1r, -1.0, 1.0, inv2pi, n_pan)
-                    _combine(PAi[i], p0i, p1i, -1.0, 1.0, inv2pi, n_pan)
             else:
                 # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
                 if do_s:
-                    _combine_c(AS[i], p0r, p0i, p1r, p1i, 1.0, -K, inv2pi, n_pan)
+                    _combine(AS[i], p0r, p1r, 1.0, -K, inv2pi, n_pan)
                     AS[i, i] += 1.0
                 if do_a:
-                    _combine_c(AA[i], p0r, p0i, p1r, p1i, -1.0, -K, inv2pi, n_pan)
+                    _combine(AA[i], p0r, p1r, -1.0, -K, inv2pi, n_pan)
                     AA[i, i] += 1.0
-        # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti] (lid rows 0);
+        # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti / i] (lid rows 0; all
+        # real: the antisymmetric diffraction column i K e^{Kz}(n2 c + n3 s) is solved without its i);
         # Ei = e^{Kz}(cos Ky - i sin Ky), dS = K e^{Kz}(n3 c - n2 s), dA = -i K e^{Kz}(n2 c + n3 s)
-        for c in range(3):
-            for i in range(n_pan):
-                BS[c, i] = 0.0
-                BA[c, i] = 0.0
         for i in range(nb):
             ezc = Ei[i].real
             ezs = -Ei[i].imag
-            BS[0, i] = n3[i]
-            BA[0, i] = n2[i]
-            BA[1, i] = n4[i]
+            RS[0, i] = n3[i]
+            RA[0, i] = n2[i]
+            RA[1, i] = n4[i]
             if do_d:
-                BS[1, i] = -(K * ezc * n3[i] - K * ezs * n2[i])
-                BA[2, i] = complex(0.0, K * ezc * n2[i] + K * ezs * n3[i])
+                RS[1, i] = -(K * ezc * n3[i] - K * ezs * n2[i])
+                RA[2, i] = K * ezc * n2[i] + K * ezs * n3[i]
         if want_sv:
             for i in range(n_pan):
                 for j in range(n_pan):
-                    Ms[q, 0, i, j] = AS[i, j] if do_s else 0.0
-                    Ms[q, 1, i, j] = AA[i, j] if do_a else 0.0
+                    Ms[q, 0, i, j] = complex(AS[i, j], uS[i] * vS[j]) if do_s else 0.0
+                    Ms[q, 1, i, j] = complex(AA[i, j], uA[i] * vA[j]) if do_a else 0.0
         if do_s:
-            if _lu_solve(AS, BS, ns, ipiv, ints, trans) != 0:
+            paths[q, 0] = _rank_one_solve(AS, uS, vS, RS, ns, LU, Y, AY, XSr, XSi, Mc, Bc, ipiv, ints, trans,
+                                          first_path, tol)
+            if paths[q, 0] < 0:
                 status[q] = 1
         else:
             for i in range(n_pan):
-                BS[0, i] = 0.0
+                XSr[0, i] = 0.0
+                XSi[0, i] = 0.0
         if do_a:
-            if _lu_solve(AA, BA, na, ipiv, ints, trans) != 0:
+            paths[q, 1] = _rank_one_solve(AA, uA, vA, RA, na, LU, Y, AY, XAr, XAi, Mc, Bc, ipiv, ints, trans,
+                                          first_path, tol)
+            if paths[q, 1] < 0:
                 status[q] = 2
+            if do_d:
+                # the antisymmetric diffraction column was solved without its factor i
+                for i in range(n_pan):
+                    t = XAr[2, i]
+                    XAr[2, i] = -XAi[2, i]
+                    XAi[2, i] = t
         else:
             for i in range(n_pan):
-                BA[0, i] = 0.0
-                BA[1, i] = 0.0
-        # potentials on the body, sum_j P_ij gamma_j
+                for c in range(2):
+                    XAr[c, i] = 0.0
+                    XAi[c, i] = 0.0
+        # potentials on the body, sum_j P_ij gamma_j with P = Pr + i uP v^T
         for c in range(5):
             if (c < 2 and (not do_s or c >= ns)) or (c >= 2 and (not do_a or c - 2 >= na)):
                 for i in range(nb):
@@ -1009,14 +1153,15 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                     phi_[c, i] = 0.0
                 continue
             if c < 2:
-                Pr, Pi, G = PSr, PSi, BS[c]
+                Pr, uP, vv, xr, xi = PSr, uPS, vS, XSr[c], XSi[c]
             else:
-                Pr, Pi, G = PAr, PAi, BA[c - 2]
-            for j in range(n_pan):
-                Gr[j] = G[j].real
-                Gi[j] = G[j].imag
+                Pr, uP, vv, xr, xi = PAr, uPA, vA, XAr[c - 2], XAi[c - 2]
+            vxr = _rdot(vv, xr, n_pan)
+            vxi = _rdot(vv, xi, n_pan)
             for i in range(nb):
-                phr[c, i], phi_[c, i] = _cdot(Pr[i], Pi[i], Gr, Gi, n_pan)
+                sr, si = _rdot2(Pr[i], xr, xi, n_pan)
+                phr[c, i] = sr - uP[i] * vxi
+                phi_[c, i] = si + uP[i] * vxr
         phi = phis[q] if want_phi else phi1
         for i in range(nb):
             phi[0, i] = complex(phr[2, i], phi_[2, i])
@@ -1041,9 +1186,9 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) * complex(iir[0, j], iii[0, j])
             sym = 2.0 * I.real
             anti = 2j * I.imag
-            farfield[1] += BS[0, j] * sym
-            farfield[0] += BA[0, j] * anti
-            farfield[2] += BA[1, j] * anti
+            farfield[1] += complex(XSr[0, j], XSi[0, j]) * sym
+            farfield[0] += complex(XAr[0, j], XAi[0, j]) * anti
+            farfield[2] += complex(XAr[1, j], XAi[1, j]) * anti
         # excitation per unit rho g zeta_a
         fk = fks[q]
         fd = fds[q]
@@ -1070,7 +1215,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             fh[1] += 2.0 * phi[1, i] * dS * L
             fh[0] += 2.0 * phi[0, i] * dA * L
             fh[2] += 2.0 * phi[2, i] * dA * L
-    return Zs, ffs, fks, fds, fhs, Ms, phis, status
+    return Zs, ffs, fks, fds, fhs, Ms, phis, status, paths
 
 
 @numba.njit(cache=True)
@@ -1174,7 +1319,7 @@ class FrankSolution:
 
 
 def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False,
-                    classes=CLASS_ALL) -> FrankSolution:
+                    classes=CLASS_ALL, _first_path=0) -> FrankSolution:
     """Solve the radiation and beam-sea diffraction problems on one panelling.
 
     Parameters
@@ -1192,10 +1337,15 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
         columns of the classes solved); default all. The entries of a class
         not solved are zero (singular values nan), those solved are the same
         as in the full solve (to round-off).
+    _first_path : int
+        Private (tests): first solver path tried per class, 0 real LU with Sherman–Morrison
+        (default), 1 the shifted real split, 2 the complex LU.
 
     Returns
     -------
     FrankSolution
+        With the attribute ``solve_path`` (n, 2): the path that solved the symmetric /
+        antisymmetric class at every wave number (-1: class not solved).
     """
     K = np.ascontiguousarray(np.atleast_1d(np.asarray(K, dtype=float)))
     classes = int(classes)
@@ -1206,8 +1356,8 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
                                f"lid panels) could not be solved: {why}")
 
     try:
-        Z, ff, fk, fd, fh, M, phi, status = _solve_all(K, *_kernel_args(pm), bool(singular_values),
-                                                       bool(potentials), classes)
+        Z, ff, fk, fd, fh, M, phi, status, paths = _solve_all(K, *_kernel_args(pm), bool(singular_values),
+                                                              bool(potentials), classes, int(_first_path))
         Z_inf, ok_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
     except Exception as exc:            # a numba-raised error: name the section instead
         raise fail(exc) from exc
@@ -1223,7 +1373,9 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
         for c, bit in enumerate((CLASS_SYMMETRIC, CLASS_ANTISYMMETRIC)):
             if classes & bit:
                 sv[:, c] = np.linalg.svd(M[:, c], compute_uv=False).min(axis=-1)
-    return FrankSolution(pm, K, Z, ff, fk, fd, fh, sv, phi, Z_inf)
+    sol = FrankSolution(pm, K, Z, ff, fk, fd, fh, sv, phi, Z_inf)
+    sol.solve_path = paths
+    return sol
 
 
 # =============================================================================================
