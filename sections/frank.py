@@ -865,29 +865,23 @@ def _cdot(ar, ai, br, bi, n):
 
 
 @numba.njit(cache=True)
-def _split_entry(K, lnK, i, k_a, k_b, first, ws, lws, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
-                 gr, gi, gpr, gpi, er, ei, centres, coef, series, asym):
-    """P and D (complex, without 1/(2 pi)) over a panel split at the field point's abscissa: node a ->
-    split point on side ``first``, split point -> node b on the other side. ``ws`` = Y of the split
-    point (<= 0), ``lws`` = ln(-ws), ``rp``, ``rd`` the Rankine parts."""
-    us = K * ws
-    if ws == 0.0:
-        gs_up = complex(0.0, 0.0)
-        gps_up = complex(-0.5772156649015329, 0.0)
-        es = complex(1.0, 0.0)
-    else:
-        es = complex(math.exp(us), 0.0)
-        gs_up, gps_up = g_fast(complex(us, 0.0), complex(lnK + lws, math.pi), es, centres, coef, series, asym)
+def _split_entry(K, first, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
+                 g_a, l_a, e_a, g_b, l_b, e_b, gs_up, gps_up, es):
+    """Real parts of P and D (without 1/(2 pi)) over a panel split at the field point's abscissa:
+    node a -> split point on side ``first``, split point -> node b on the other side. ``g_*``, ``l_*``,
+    ``e_*``: g, g + ln u and e^u at the nodes (upper side of the cut); ``gs_up``, ``gps_up``, ``es``
+    the same at the split point (upper side, _split_values); ``rp``, ``rd`` the Rankine parts. Scalars
+    only: a call with the node arrays and tables as arguments cost more than the entry itself. (The
+    imaginary parts are the rank-one wave term, see _rank_one_vectors.)"""
     pot = complex(rp, 0.0)
     der = complex(rd, 0.0) if body else complex(0.0, 0.0)
     for part in range(2):
         # part 0: node a -> split point; part 1: split point -> node b
-        k0 = k_a if part == 0 else k_b
         sd = first if part == 0 else -first
         on_cut = cut_a if part == 0 else cut_b
-        gn = complex(gr[i, k0], gi[i, k0])
-        ln_ = complex(gpr[i, k0], gpi[i, k0])
-        en = complex(er[i, k0], ei[i, k0])
+        gn = g_a if part == 0 else g_b
+        ln_ = l_a if part == 0 else l_b
+        en = e_a if part == 0 else e_b
         g1 = gs_up
         l1 = gps_up
         if sd > 0:
@@ -912,14 +906,48 @@ def _split_entry(K, lnK, i, k_a, k_b, first, ws, lws, rp, rd, nc, inv_eb, inv_ie
                 der += -TWO_PI * 1j * nc * Z
             else:
                 der += -TWO_PI * 1j * (nc * Z).conjugate()
-    return pot, der
+    return pot.real, der.real
+
+
+@numba.njit(cache=True)
+def _split_values(K, lnK, s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, cell, dr, di, zero, pis,
+                  centres, coef, series, asym):
+    """g, g + ln u (upper side of the cut) and e^u at every split point, u = K w_s real <= 0, into
+    sgr, sgi, sgpr, sgpi, ses: one vectorised table row (g_table_row with ln u = ln K + ln(-w_s) + i pi)
+    when all the split points with w_s < 0 (ln(-w_s) in [s_lo, s_hi]) are inside the table's range,
+    else g_fast point by point; u = 0 (w_s = 0) takes the limits g = 0, g + ln u = -gamma. ``zero``:
+    zeros (Im w_s), ``pis``: pi (Im ln w_s, upper side), ``cell``, ``dr``, ``di``: scratch of length >= the number of splits."""
+    n_s = s_w.size
+    lo, hi = TABLE_LOG_RANGE
+    if n_s == 0:
+        return
+    for s in range(n_s):
+        ses[s] = math.exp(K * s_w[s])
+    if lnK + s_lo >= lo and lnK + s_hi < hi:
+        g_table_row(K, lnK, s_w, zero, s_lw, pis, n_s, cell, dr, di, sgr, sgi, sgpr, sgpi)
+    else:
+        for s in range(n_s):
+            if s_w[s] < 0.0:
+                g, gp = g_fast(complex(K * s_w[s], 0.0), complex(lnK + s_lw[s], math.pi), complex(ses[s], 0.0),
+                               centres, coef, series, asym)
+                sgr[s] = g.real
+                sgi[s] = g.imag
+                sgpr[s] = gp.real
+                sgpi[s] = gp.imag
+    for s in range(n_s):
+        if s_w[s] == 0.0:
+            sgr[s] = 0.0
+            sgi[s] = 0.0
+            sgpr[s] = -0.5772156649015329
+            sgpi[s] = 0.0
+            ses[s] = 1.0
 
 
 @numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
                centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL, first_path=0,
-               tol=_RESIDUAL_TOLERANCE):
+               tol=_RESIDUAL_TOLERANCE, skip=0):
     """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
 
     The frequency-independent set-up and the work arrays once, then per wave number: node values
@@ -1022,6 +1050,23 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     di = np.empty(n_nodes)
     iir = np.empty((2, n_pan))
     iii = np.empty((2, n_pan))
+    n_s = s_w.size
+    s_lo = np.inf          # range of ln(-w) over the split points with w < 0
+    s_hi = -np.inf
+    for s in range(n_s):
+        if s_w[s] < 0.0:
+            s_lo = min(s_lo, s_lw[s])
+            s_hi = max(s_hi, s_lw[s])
+    sgr = np.zeros(n_s)    # split-point values per frequency (_split_values) and their scratch
+    sgi = np.zeros(n_s)
+    sgpr = np.zeros(n_s)
+    sgpi = np.zeros(n_s)
+    ses = np.zeros(n_s)
+    s_cell = np.zeros(n_s, dtype=np.uint64)
+    s_dr = np.zeros(n_s)
+    s_di = np.zeros(n_s)
+    s_zero = np.zeros(n_s)
+    s_pi = np.full(n_s, math.pi)
     buf = np.zeros((n_f, 4, n_pan))
     AS = np.zeros((n_pan, n_pan))          # real parts of the system matrices, row by row
     AA = np.zeros((n_pan, n_pan))
@@ -1059,35 +1104,45 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     for q in range(n):
         K = Ks[q]
         lnK = math.log(K)
-        _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
+        sk = skip if q > 0 else 0
+        if not (sk & 1):
+            _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
                      gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di)
         for m in range(2):
             for j in range(n_pan):
                 v = 1.0 / (1j * K * dirs[m, j].conjugate())
                 iir[m, j] = v.real
                 iii[m, j] = v.imag
-        _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf)
+        if not (sk & 2):
+            _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf)
         _rank_one_vectors(K, normals, nb, n_pan, Fq, Ei, ivr, ivi, uS, vS, uA, vA, uPS, uPA)
+        _split_values(K, lnK, s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, s_cell, s_dr, s_di, s_zero, s_pi,
+                      centres, coef, series, asym)
         for i in range(n_f):
             body = i < nb
             nc = normals[i]
             bi = buf[i]
-            for s in range(s_start[i], s_start[i + 1]):
+            for s in range(s_start[i], s_start[i + 1] if not (sk & 4) else s_start[i]):
                 m = s_m[s]
                 j = s_j[s]
                 a = pa_idx[m, j]
                 b = pb_idx[m, j]
-                pot, der = _split_entry(K, lnK, i, a, b, s_first[s], s_w[s], s_lw[s], RP[i, m, j], RD[i, m, j], nc,
+                pot, der = _split_entry(K, s_first[s], RP[i, m, j], RD[i, m, j], nc,
                                         complex(ivr[m, j], ivi[m, j]), complex(iir[m, j], iii[m, j]), body,
-                                        on_cut[i, a], on_cut[i, b], gr, gi, gpr, gpi, er, ei,
-                                        centres, coef, series, asym)
-                bi[m, j] = pot.real
+                                        on_cut[i, a], on_cut[i, b],
+                                        complex(gr[i, a], gi[i, a]), complex(gpr[i, a], gpi[i, a]),
+                                        complex(er[i, a], ei[i, a]), complex(gr[i, b], gi[i, b]),
+                                        complex(gpr[i, b], gpi[i, b]), complex(er[i, b], ei[i, b]),
+                                        complex(sgr[s], sgi[s]), complex(sgpr[s], sgpi[s]), complex(ses[s], 0.0))
+                bi[m, j] = pot
                 if body:
-                    bi[2 + m, j] = der.real
+                    bi[2 + m, j] = der
             p0r = bi[0]
             p1r = bi[1]
             d0r = bi[2]
             d1r = bi[3]
+            if sk & 8:
+                continue
             if body:
                 if do_s:
                     _combine(AS[i], d0r, d1r, 1.0, 1.0, inv2pi, n_pan)
@@ -1120,7 +1175,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 for j in range(n_pan):
                     Ms[q, 0, i, j] = complex(AS[i, j], uS[i] * vS[j]) if do_s else 0.0
                     Ms[q, 1, i, j] = complex(AA[i, j], uA[i] * vA[j]) if do_a else 0.0
-        if do_s:
+        if do_s and not (sk & 16):
             paths[q, 0] = _rank_one_solve(AS, uS, vS, RS, ns, LU, Y, AY, XSr, XSi, Mc, Bc, ipiv, ints, trans,
                                           first_path, tol)
             if paths[q, 0] < 0:
@@ -1129,7 +1184,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             for i in range(n_pan):
                 XSr[0, i] = 0.0
                 XSi[0, i] = 0.0
-        if do_a:
+        if do_a and not (sk & 16):
             paths[q, 1] = _rank_one_solve(AA, uA, vA, RA, na, LU, Y, AY, XAr, XAi, Mc, Bc, ipiv, ints, trans,
                                           first_path, tol)
             if paths[q, 1] < 0:
