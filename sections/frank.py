@@ -131,7 +131,7 @@ from .errors import InvalidSectionError
 from .geometry import Section
 from ._lapack import lu_factor_real as _lu_factor_real
 from ._lapack import lu_solve as _lu_solve
-from ._lapack import lu_solve_real as _lu_solve_real
+from ._lapack import lu_solve_real4 as _lu_solve_real4
 from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row, rankine_panel_integrals
 from .radiation import register, validate_omega
 
@@ -737,6 +737,27 @@ def _rdot2(a, br, bi, n):
     return sr, si
 
 
+@numba.njit(cache=True, fastmath={"reassoc"})
+def _rdot4(a, Y, n):
+    """sum_j a_j Y[c, j] for the four rows c of Y (j < n), in one vectorised pass over a."""
+    s0 = 0.0
+    s1 = 0.0
+    s2 = 0.0
+    s3 = 0.0
+    y0 = Y[0]
+    y1 = Y[1]
+    y2 = Y[2]
+    y3 = Y[3]
+    for j0 in range(n):
+        j = numba.uint64(j0)
+        x = a[j]
+        s0 += x * y0[j]
+        s1 += x * y1[j]
+        s2 += x * y2[j]
+        s3 += x * y3[j]
+    return s0, s1, s2, s3
+
+
 @numba.njit(cache=True)
 def _rank_one_vectors(K, normals, nb, n_pan, Fq, Ei, ivr, ivi, uS, vS, uA, vA, uPS, uPA):
     """The imaginary parts of the system and potential matrices as outer products (THEORY §4.1).
@@ -777,15 +798,15 @@ def _rank_one_solve(A, u, v, R, nr, LU, Y, AY, Xr, Xi, Mc, Bc, ipiv, ints, trans
 
     The system matrices of the panel method are real up to a rank-one imaginary part
     (_rank_one_vectors), so one real LU (dgetrf, about a quarter of the flops of zgetrf) and real
-    solves with the columns [R, u] give, by Sherman-Morrison with M = A' + alpha u v^T,
+    solves with the columns [R, u] (lu_solve_real4: rows past nr + 1 of Y are solved too, unused) give, by Sherman-Morrison with M = A' + alpha u v^T,
     x = y - alpha (v.y) / (1 + alpha v.w) w, y = A'^{-1} r, w = A'^{-1} u.
     Path 0: A' = A, alpha = i. A is singular at isolated frequencies (the standing-wave problem of
     the real part) and ill-conditioned near them, where y and w are large and cancel; the residual
     |r - A x - i u (v.x)| (max norm, from A y and A w: (nr + 1) real products) is then checked
     against ``tol`` max|r|. Path 1: A' = A + u v^T, alpha = i - 1 (another real LU, singular at other
     frequencies). Path 2: complex LU of the assembled complex matrix (zgetrf / zgetrs).
-    ``first`` is the first path tried (tests force the fallbacks). A is not modified; LU, Y, AY, Mc,
-    Bc are work arrays. Returns the path that succeeded, or -1 (singular or not finite)."""
+    ``first`` is the first path tried (tests force the fallbacks). A is not modified; LU, Y (4 rows:
+    all four are multiplied by A, rows past nr are ignored), AY, Mc, Bc are work arrays. Returns the path that succeeded, or -1 (singular or not finite)."""
     n = A.shape[0]
     w = Y[nr]
     for path in range(first, 3):
@@ -816,11 +837,10 @@ def _rank_one_solve(A, u, v, R, nr, LU, Y, AY, Xr, Xi, Mc, Bc, ipiv, ints, trans
             w[i] = u[i]
         if _lu_factor_real(LU, ipiv, ints) != 0:
             continue
-        if _lu_solve_real(LU, Y, nr + 1, ipiv, ints, trans) != 0:
+        if _lu_solve_real4(LU, ipiv, Y, nr + 1) != 0:
             continue
         for i in range(n):
-            for c in range(nr + 1):
-                AY[c, i] = _rdot(A[i], Y[c], n)
+            AY[0, i], AY[1, i], AY[2, i], AY[3, i] = _rdot4(A[i], Y, n)
         alpha = complex(-shift, 1.0)
         t = _rdot(v, w, n)
         den = 1.0 + alpha * t          # |den| >= |t| and >= 1 - shift t: never 0 for shift 0 or 1
@@ -1108,11 +1128,12 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
         if not (sk & 1):
             _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
                      gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di)
+        # 1 / (iK conj e) = (1 / conj e) (-i / K): products, no complex divisions per frequency
+        inv_k = 1.0 / K
         for m in range(2):
             for j in range(n_pan):
-                v = 1.0 / (1j * K * dirs[m, j].conjugate())
-                iir[m, j] = v.real
-                iii[m, j] = v.imag
+                iir[m, j] = ivi[m, j] * inv_k
+                iii[m, j] = -(ivr[m, j] * inv_k)
         if not (sk & 2):
             _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf)
         _rank_one_vectors(K, normals, nb, n_pan, Fq, Ei, ivr, ivi, uS, vS, uA, vA, uPS, uPA)
