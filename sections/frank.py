@@ -581,13 +581,18 @@ CLASS_ALL = 7
 # * complex quantities of the hot loops are held as separate float64 real / imaginary arrays and the
 #   inner loops run over unsigned indices: then LLVM vectorises them (complex structs, and numba's
 #   negative-index wraparound on signed indices, keep such loops scalar);
+# * only the real parts of the panel integrals are assembled: the imaginary parts of the system and
+#   potential matrices are exactly rank one (the wave term of G is separable, THEORY §4.1), so each
+#   class is solved by one real LU and Sherman-Morrison (_rank_one_vectors, _rank_one_solve), with a
+#   residual guard and fallbacks; the complex matrices are formed only for the singular values or
+#   the last-resort complex LU;
 # * the panel integrals over panel j and over its mirror are computed row by row into a small buffer
-#   and combined at once into the symmetric / antisymmetric system matrices, which are the augmented
-#   matrices [M | right-hand sides] of an in-place LU (no P, D arrays, no copies for LAPACK);
+#   and combined into the real symmetric / antisymmetric system matrices and the potential matrices
+#   (the split panels of the row overwrite their entries in the buffer first);
 # * everything that does not depend on the frequency (split arrays, side and cut signs, row ranges
 #   of ln w, n_2 n_3 n_4) is set up once per batch in _solve_all; nothing is allocated per frequency;
 # * no numpy.linalg in the kernels: its numba wrappers cost seconds of compilation per
-#   specialisation, and at these sizes the LU below is about as fast as LAPACK through the wrapper.
+#   specialisation and copy their arguments; LAPACK is called by symbol (sections._lapack).
 
 
 @numba.njit(cache=True)
@@ -717,7 +722,8 @@ def _combine(dst, a, b, sign, scale, scale2, n):
 
 @numba.njit(cache=True, fastmath={"reassoc"})
 def _rdot(a, b, n):
-    """Real dot product sum_j a_j b_j (j < n), vectorised (reassociation allowed, as in _cdot)."""
+    """Real dot product sum_j a_j b_j (j < n), vectorised: reassociation is allowed here (only
+    the order of the summation changes) so that LLVM vectorises the reduction."""
     s = 0.0
     for j0 in range(n):
         j = numba.uint64(j0)
@@ -871,17 +877,14 @@ def _rank_one_solve(A, u, v, R, nr, LU, Y, AY, Xr, Xi, Mc, Bc, ipiv, ints, trans
     return -1
 
 
-@numba.njit(cache=True, fastmath={"reassoc"})
-def _cdot(ar, ai, br, bi, n):
-    """Complex dot product sum_j a_j b_j of split arrays (j < n). Reassociation is allowed here (only
-    the order of the summation changes) so that LLVM vectorises the reductions."""
-    sr = 0.0
-    si = 0.0
+@numba.njit(cache=True)
+def _combine2(dst, dst2, a, b, a2, b2, sign, scale2, n):
+    """_combine (scale 1) of two pairs in one pass: a body row of the system matrix (from D) and of
+    the potential matrix (from P) of one symmetry class."""
     for j0 in range(n):
         j = numba.uint64(j0)
-        sr += ar[j] * br[j] - ai[j] * bi[j]
-        si += ar[j] * bi[j] + ai[j] * br[j]
-    return sr, si
+        dst[j] = (a[j] + sign * b[j]) * scale2
+        dst2[j] = (a2[j] + sign * b2[j]) * scale2
 
 
 @numba.njit(cache=True)
@@ -967,7 +970,7 @@ def _split_values(K, lnK, s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, cell
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
                centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL, first_path=0,
-               tol=_RESIDUAL_TOLERANCE, skip=0):
+               tol=_RESIDUAL_TOLERANCE):
     """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
 
     The frequency-independent set-up and the work arrays once, then per wave number: node values
@@ -1124,9 +1127,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     for q in range(n):
         K = Ks[q]
         lnK = math.log(K)
-        sk = skip if q > 0 else 0
-        if not (sk & 1):
-            _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
+        _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
                      gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di)
         # 1 / (iK conj e) = (1 / conj e) (-i / K): products, no complex divisions per frequency
         inv_k = 1.0 / K
@@ -1134,8 +1135,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             for j in range(n_pan):
                 iir[m, j] = ivi[m, j] * inv_k
                 iii[m, j] = -(ivr[m, j] * inv_k)
-        if not (sk & 2):
-            _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf)
+        _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf)
         _rank_one_vectors(K, normals, nb, n_pan, Fq, Ei, ivr, ivi, uS, vS, uA, vA, uPS, uPA)
         _split_values(K, lnK, s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, s_cell, s_dr, s_di, s_zero, s_pi,
                       centres, coef, series, asym)
@@ -1143,7 +1143,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             body = i < nb
             nc = normals[i]
             bi = buf[i]
-            for s in range(s_start[i], s_start[i + 1] if not (sk & 4) else s_start[i]):
+            for s in range(s_start[i], s_start[i + 1]):
                 m = s_m[s]
                 j = s_j[s]
                 a = pa_idx[m, j]
@@ -1162,15 +1162,11 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             p1r = bi[1]
             d0r = bi[2]
             d1r = bi[3]
-            if sk & 8:
-                continue
             if body:
                 if do_s:
-                    _combine(AS[i], d0r, d1r, 1.0, 1.0, inv2pi, n_pan)
-                    _combine(PSr[i], p0r, p1r, 1.0, 1.0, inv2pi, n_pan)
+                    _combine2(AS[i], PSr[i], d0r, d1r, p0r, p1r, 1.0, inv2pi, n_pan)
                 if do_a:
-                    _combine(AA[i], d0r, d1r, -1.0, 1.0, inv2pi, n_pan)
-                    _combine(PAr[i], p0r, p1r, -1.0, 1.0, inv2pi, n_pan)
+                    _combine2(AA[i], PAr[i], d0r, d1r, p0r, p1r, -1.0, inv2pi, n_pan)
             else:
                 # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
                 if do_s:
@@ -1196,7 +1192,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 for j in range(n_pan):
                     Ms[q, 0, i, j] = complex(AS[i, j], uS[i] * vS[j]) if do_s else 0.0
                     Ms[q, 1, i, j] = complex(AA[i, j], uA[i] * vA[j]) if do_a else 0.0
-        if do_s and not (sk & 16):
+        if do_s:
             paths[q, 0] = _rank_one_solve(AS, uS, vS, RS, ns, LU, Y, AY, XSr, XSi, Mc, Bc, ipiv, ints, trans,
                                           first_path, tol)
             if paths[q, 0] < 0:
@@ -1205,7 +1201,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             for i in range(n_pan):
                 XSr[0, i] = 0.0
                 XSi[0, i] = 0.0
-        if do_a and not (sk & 16):
+        if do_a:
             paths[q, 1] = _rank_one_solve(AA, uA, vA, RA, na, LU, Y, AY, XAr, XAi, Mc, Bc, ipiv, ints, trans,
                                           first_path, tol)
             if paths[q, 1] < 0:
