@@ -554,3 +554,121 @@ def test_round_off_on_a_wall_does_not_change_the_solution():
             for name in ("Z", "fd", "fh", "farfield"):
                 a, b = getattr(exact, name), getattr(noisy, name)
                 np.testing.assert_allclose(b, a, rtol=0, atol=1e-9 * np.abs(a).max(), err_msg=name)
+
+
+# ------------------------------------------------------------------------------------------------
+# Real LU + Sherman-Morrison solve of the kernel (rank-one imaginary part)
+# ------------------------------------------------------------------------------------------------
+def _independent_system_matrices(pm, K):
+    """Symmetric / antisymmetric system matrices assembled entry by entry with the point-wise
+    closed-form panel integrals of sections.green (independent of the kernel's assembly)."""
+    from sections.green import panel_integrals
+
+    n, nb = pm.n_panels, pm.n_body
+    P = np.zeros((2, n, n), complex)
+    D = np.zeros((2, n, n), complex)
+    for i in range(n):
+        p, nc = pm.midpoints[i], pm.normals[i]
+        for m in range(2):
+            for j in range(n):
+                qa, qb = pm.nodes[j], pm.nodes[j + 1]
+                if m:
+                    qa, qb = -np.conj(qa), -np.conj(qb)
+                P[m, i, j], D[m, i, j] = panel_integrals(p, nc, qa, qb, K, m == 0 and i == j)
+    body = (np.arange(n) < nb)[:, None]
+    return [np.where(body, (D[0] + s * D[1]) / (2 * np.pi), np.eye(n) - K * (P[0] + s * P[1]) / (2 * np.pi))
+            for s in (1.0, -1.0)]
+
+
+@pytest.mark.parametrize("lid", [True, False])
+def test_system_matrices_have_rank_one_imaginary_part(lid):
+    # THEORY §4.1: Im G = 2 pi e^{K(z + zeta)} cos K(y - eta) is separable, so the imaginary part of
+    # both system matrices (body and lid rows, split panels included) is an outer product; the kernel
+    # relies on it (real LU + Sherman-Morrison) and must reproduce the complex matrices.
+    sec = Section.rectangle(2.0, 1.0, bilge_radius=0.2)
+    pm = frank.panelling(sec, 10, lid=lid)
+    Ks = np.array([0.05, 1.3, 4.0])
+    M = frank._solve_all(Ks, *frank._kernel_args(pm), True, False, frank.CLASS_ALL)[5]
+    for q, K in enumerate(Ks):
+        for c, A in enumerate(_independent_system_matrices(pm, K)):
+            s = np.linalg.svd(A.imag, compute_uv=False)
+            assert s[1] <= 1e-12 * s[0]
+            assert np.abs(M[q, c] - A).max() <= 1e-12 * np.abs(A).max()
+
+
+def _bisect_singular_real_part(pm, c, a, b):
+    """K in [a, b] where det Re M_c changes sign (M_c the class-c system matrix), to round-off."""
+    args = frank._kernel_args(pm)
+
+    def det(K):
+        return np.linalg.det(frank._solve_all(np.array([K]), *args, True, False, frank.CLASS_ALL)[5][0, c].real)
+
+    fa = det(a)
+    assert np.sign(fa) != np.sign(det(b))
+    for _ in range(60):
+        m = 0.5 * (a + b)
+        fm = det(m)
+        if np.sign(fm) == np.sign(fa):
+            a, fa = m, fm
+        else:
+            b = m
+    return a
+
+
+def _assert_same_solution(s, ref, rtol):
+    for name in ("Z", "farfield", "fk", "fd", "fh", "phi"):
+        x, r = getattr(s, name), getattr(ref, name)
+        assert np.abs(x - r).max() <= rtol * np.abs(r).max(), name
+
+
+def test_forced_fallback_paths_equal_the_complex_lu():
+    sec = Section.rectangle(20.0, 8.0, n=81, bilge_radius=2.0)
+    K = np.concatenate([np.linspace(0.01, 0.6, 7), frank.irregular_wavenumbers(sec, 2) * (1 + 1e-4)])
+    for lid in (True, False):
+        pm = frank.panelling(sec, 24, lid=lid)
+        ref = frank.solve_panelling(pm, K, potentials=True, _first_path=2)     # complex LU throughout
+        assert (ref.solve_path == 2).all()
+        for first in (0, 1):
+            s = frank.solve_panelling(pm, K, potentials=True, _first_path=first)
+            assert (s.solve_path == first).all()
+            _assert_same_solution(s, ref, 1e-11)
+    # a residual tolerance nothing meets: every class falls through to the complex LU
+    out = frank._solve_all(K, *frank._kernel_args(pm), False, False, frank.CLASS_ALL, 0, 0.0)
+    assert (out[8] == 2).all()
+    np.testing.assert_allclose(out[0], ref.Z, rtol=0, atol=1e-12 * np.abs(ref.Z).max())
+
+
+@pytest.mark.parametrize("c, bracket", [(0, (1.5045, 1.53)), (1, (3.0786, 3.1))])
+def test_guard_catches_a_singular_real_part(c, bracket):
+    # Re M is singular at isolated wave numbers (a standing-wave problem of the real part): there the
+    # residual guard must reject the plain real split and the shifted one give the complex-LU answer.
+    sec = Section.rectangle(2.0, 1.0, bilge_radius=0.2)
+    pm = frank.panelling(sec, 12, lid=True)
+    Ks = _bisect_singular_real_part(pm, c, *bracket)
+    K = np.array([Ks, Ks * (1 - 1e-7), Ks * (1 + 0.05)])
+    s = frank.solve_panelling(pm, K, potentials=True)
+    assert s.solve_path[0, c] == 1 and s.solve_path[1, c] == 1
+    assert s.solve_path[2, c] == 0
+    _assert_same_solution(s, frank.solve_panelling(pm, K, potentials=True, _first_path=2), 1e-12)
+
+
+def test_real_lapack_wrappers():
+    from sections._lapack import lu_factor_real, lu_solve_real, lu_solve_real4, work_arrays
+
+    rng = np.random.default_rng(3)
+    n = 9
+    A = rng.standard_normal((n, n))
+    B = rng.standard_normal((4, n))
+    ipiv, ints, trans = work_arrays(n)
+    LU = A.copy()
+    assert lu_factor_real(LU, ipiv, ints) == 0
+    X = B.copy()
+    assert lu_solve_real(LU, X, 4, ipiv, ints, trans) == 0
+    X4 = B.copy()
+    assert lu_solve_real4(LU, ipiv, X4, 4) == 0
+    np.testing.assert_allclose(A @ X.T, B.T, atol=1e-12)
+    np.testing.assert_allclose(X4, X, rtol=0, atol=1e-12 * np.abs(X).max())
+    S = np.zeros((n, n))
+    S[:, 1:] = A[:, 1:]
+    S[:, 0] = S[:, 1]                        # exactly singular
+    assert lu_factor_real(S, ipiv, ints) > 0
