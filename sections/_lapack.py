@@ -14,8 +14,8 @@ Fortran order, so :func:`lu_solve` factors :math:`A^T` and solves with ``trans="
 right-hand sides are the rows of a C-ordered ``(m, n)`` array (Fortran ``(n, m)``). The real
 routines (:func:`lu_factor_real`, :func:`lu_solve_real`) take the same layout; they are split into
 factorisation and solve so that a caller can test the pivots before it solves.
-:func:`lu_solve_real4` is the substitution of dgetrs written out for four right-hand sides (2-3x
-faster than dgetrs at n = 30 - 60).
+(:func:`sections.frank._rank_one_solve` calls dgetrf and writes the substitutions out: dgetrs costs
+2-3x that at n = 30 - 60.)
 """
 from __future__ import annotations
 
@@ -187,88 +187,6 @@ def lu_solve_real(LU, B, m, ipiv, ints, trans):
     for c in range(m):
         for i in range(n):
             if not np.isfinite(B[c, i]):
-                return -1
-    return 0
-
-
-@numba.njit(cache=True, fastmath={"reassoc"})
-def lu_solve_real4(LU, ipiv, Y, m):
-    """Solve :math:`AX=B` for the four rows of ``Y`` in place with the factors of :func:`lu_factor_real`
-    (numba): the substitutions of dgetrs written out.
-
-    Why: at the sizes of the panel method (n = 30 - 60) dgetrs costs 2-3x this loop (call and
-    blocking overhead of the BLAS triangular solves). The factors of :math:`A^T` (Fortran) are
-    :math:`A^T=PLU`, so :math:`A=U^TL^TP^T` and :math:`x=PL^{-T}U^{-T}b`; in the C-ordered array
-    row ``c`` of :math:`U^T` is ``LU[c, :c+1]`` and row ``c`` of :math:`L^T` is ``LU[c, c+1:]``
-    (unit diagonal), contiguous, so every step is a dot product over a contiguous row (vectorised;
-    reassociation allowed: only the summation order differs from dgetrs).
-
-    Parameters
-    ----------
-    LU : ndarray of float, shape (n, n), C order
-        Output of :func:`lu_factor_real` (info 0).
-    ipiv : ndarray of int32, shape (>= n,)
-        Its pivots (1-based, LAPACK).
-    Y : ndarray of float, shape (4, >= n), C order
-        Right-hand sides in, solutions out (all four rows are solved).
-    m : int
-        Rows 0 .. m - 1 are the ones wanted (only they are checked).
-
-    Returns
-    -------
-    int
-        0, or -1 if one of the wanted solutions is not finite.
-    """
-    n = LU.shape[0]
-    y0 = Y[0]
-    y1 = Y[1]
-    y2 = Y[2]
-    y3 = Y[3]
-    for c in range(n):                      # U^T z = b
-        r = LU[c]
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        s3 = 0.0
-        for k0 in range(c):
-            k = numba.uint64(k0)
-            x = r[k]
-            s0 += x * y0[k]
-            s1 += x * y1[k]
-            s2 += x * y2[k]
-            s3 += x * y3[k]
-        d = 1.0 / r[c]
-        y0[c] = (y0[c] - s0) * d
-        y1[c] = (y1[c] - s1) * d
-        y2[c] = (y2[c] - s2) * d
-        y3[c] = (y3[c] - s3) * d
-    for c in range(n - 1, -1, -1):          # L^T y = z
-        r = LU[c]
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        s3 = 0.0
-        for k0 in range(c + 1, n):
-            k = numba.uint64(k0)
-            x = r[k]
-            s0 += x * y0[k]
-            s1 += x * y1[k]
-            s2 += x * y2[k]
-            s3 += x * y3[k]
-        y0[c] -= s0
-        y1[c] -= s1
-        y2[c] -= s2
-        y3[c] -= s3
-    for c in range(n - 1, -1, -1):          # x = P y: the interchanges in reverse order
-        p = ipiv[c] - 1
-        if p != c:
-            for q in range(4):
-                t = Y[q, c]
-                Y[q, c] = Y[q, p]
-                Y[q, p] = t
-    for q in range(m):
-        for i in range(n):
-            if not np.isfinite(Y[q, i]):
                 return -1
     return 0
 

@@ -129,9 +129,8 @@ import numpy as np
 from .dataset import DOFS, radiation_dataset, select_dofs
 from .errors import InvalidSectionError
 from .geometry import Section
-from ._lapack import lu_factor_real as _lu_factor_real
+from ._lapack import _dgetrf
 from ._lapack import lu_solve as _lu_solve
-from ._lapack import lu_solve_real4 as _lu_solve_real4
 from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row, rankine_panel_integrals
 from .radiation import register, validate_omega
 
@@ -583,7 +582,7 @@ CLASS_ALL = 7
 #   negative-index wraparound on signed indices, keep such loops scalar);
 # * only the real parts of the panel integrals are assembled: the imaginary parts of the system and
 #   potential matrices are exactly rank one (the wave term of G is separable, THEORY §4.1), so each
-#   class is solved by one real LU and Sherman-Morrison (_rank_one_vectors, _rank_one_solve), with a
+#   class is solved by one real LU and Sherman-Morrison (_node_values, _rank_one_solve), with a
 #   residual guard and fallbacks; the complex matrices are formed only for the singular values or
 #   the last-resort complex LU;
 # * the panel integrals over panel j and over its mirror are computed row by row into a small buffer
@@ -597,10 +596,29 @@ CLASS_ALL = 7
 
 @numba.njit(cache=True)
 def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
-                 gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di):
+                 gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di,
+                 normals, nb, ivr, ivi, uS, vS, uA, vA, uPS, uPA,
+                 s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, s_cell, s_dr, s_di, s_zero, s_pi):
     """g, g + ln u and e^u for every (field point, node) pair at wave number K, split real / imaginary
     (into gr, gi, gpr, gpi, er, ei); e^{iK conj q} at the nodes into Fq, e^{-iK p} at the field points
-    into Ei. ``lw_lo``, ``lw_hi``: row minima / maxima of Re ln w (frequency-independent)."""
+    into Ei. ``lw_lo``, ``lw_hi``: row minima / maxima of Re ln w (frequency-independent).
+
+    Also (here rather than in helpers of their own: every numba function costs compile time, and
+    these use the same exponentials and table):
+
+    * the rank-one imaginary parts (THEORY §4.1). Im G = 2 pi e^{K(z + zeta)} cos K(y - eta) is
+      separable, so the wave term of panel j at field point i is Z_ij = Ei_i H_j with
+      H_j = (Fq[b_j] - Fq[a_j]) / conj(e_j); the mirror panel has H_j' = -conj(H_j), so the
+      symmetric class sees H + H' = 2i Im H and the antisymmetric one H - H' = 2 Re H. With
+      Im P = (2 pi / K) Im Z and Im D = -2 pi Re(nc Z) (the split panels have the same imaginary
+      parts: the split point's term is real) this gives, after the 1/(2 pi), Im AS = uS vS^T,
+      Im AA = uA vA^T (body rows from D, lid rows from -K P) and, on the body rows,
+      Im PS = uPS vS^T, Im PA = uPA vA^T;
+    * g, g + ln u (upper side of the cut) and e^u at every split point (u = K w_s real <= 0, arrays
+      s*): one vectorised table row (ln u = ln K + ln(-w_s) + i pi) when all the split points with
+      w_s < 0 (ln(-w_s) in [s_lo, s_hi]) are inside the table's range, else g_fast point by point;
+      u = 0 (w_s = 0) takes the limits g = 0, g + ln u = -gamma. ``s_zero``: zeros (Im w_s),
+      ``s_pi``: pi (Im ln w_s), ``s_cell``, ``s_dr``, ``s_di``: scratch."""
     n_f = pf.size
     n_nodes = all_nodes.size
     nh = n_nodes // 2
@@ -641,140 +659,8 @@ def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef
                 gi[i, k] = g.imag
                 gpr[i, k] = gp.real
                 gpi[i, k] = gp.imag
-
-
-@numba.njit(cache=True)
-def _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf):
-    """Real parts of P (and, for body rows i < nb, D) over every panel j (m = 0) and its mirror (m = 1)
-    at every field point i, into ``buf[i]`` rows [P0r, P1r, D0r, D1r]; without the 1/(2 pi).
-    The imaginary parts are not formed: they are the rank-one wave term (THEORY §4.1, see
-    _rank_one_vectors). The entries of panels split at the field point's abscissa (side 0) are
-    garbage here (see _split_entry). All rows in one call: a call per row with these many array
-    arguments costs more than the row itself."""
-    for i in range(normals.size):
-        _assemble_one(i, K, normals[i], i < nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii,
-                      sgn, ca, cb, RP, RD, buf[i])
-
-
-@numba.njit(cache=True)
-def _assemble_one(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
-                  RP, RD, buf):
-    # one row of _assemble (LLVM inlines it there)
-    two_pi_k = TWO_PI / K
-    ncr = nc.real
-    nci = nc.imag
-    eri = er[i]
-    eii = ei[i]
-    gpri = gpr[i]
-    gpii = gpi[i]
-    gri = gr[i]
-    gii = gi[i]
-    one = numba.uint64(1)
-    for m in range(2):
-        base = numba.uint64(m * nh)        # panel j of half m runs from node base + j to base + j + 1
-        pr_ = buf[m]
-        dr_ = buf[2 + m]
-        rp = RP[i, m]
-        rd = RD[i, m]
-        sg = sgn[i, m]
-        fa_ = ca[i, m]
-        fb_ = cb[i, m]
-        vr_ = ivr[m]
-        vi_ = ivi[m]
-        wr_ = iir[m]
-        wi_ = iii[m]
-        for j0 in range(n_pan):
-            j = numba.uint64(j0)
-            a = base + j
-            b = a + one
-            dEr = eri[b] - eri[a]
-            dEi = eii[b] - eii[a]
-            vr = vr_[j]
-            vi = vi_[j]
-            Zr = dEr * vr - dEi * vi
-            Zi = dEr * vi + dEi * vr
-            fs = sg[j]
-            # on the cut (X = 0) a panel on the side X > 0 takes the lower-side (conjugate) node values
-            fa = fa_[j]
-            fb = fb_[j]
-            dLr = gpri[b] - gpri[a]
-            dLi = fb * gpii[b] - fa * gpii[a]
-            # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
-            pr_[j] = (rp[j] - 2.0 * (dLr * wr_[j] - dLi * wi_[j])) + two_pi_k * (fs * Zr)
-            if body:
-                dGr = gri[b] - gri[a]
-                dGi = fb * gii[b] - fa * gii[a]
-                tr = ncr * dGr - nci * dGi
-                ti = ncr * dGi + nci * dGr
-                w1i = ncr * Zi + nci * Zr
-                dr_[j] = (rd[j] + 2.0 * (tr * vr - ti * vi)) + TWO_PI * (fs * w1i)
-
-
-@numba.njit(cache=True)
-def _combine(dst, a, b, sign, scale, scale2, n):
-    """dst[j] = (scale * (a[j] + sign * b[j])) * scale2 for j < n: the symmetric (sign 1) or
-    antisymmetric (-1) combination of a panel and its mirror (one small function for all eight uses:
-    less code to compile)."""
-    for j0 in range(n):
-        j = numba.uint64(j0)
-        dst[j] = (scale * (a[j] + sign * b[j])) * scale2
-
-
-@numba.njit(cache=True, fastmath={"reassoc"})
-def _rdot(a, b, n):
-    """Real dot product sum_j a_j b_j (j < n), vectorised: reassociation is allowed here (only
-    the order of the summation changes) so that LLVM vectorises the reduction."""
-    s = 0.0
-    for j0 in range(n):
-        j = numba.uint64(j0)
-        s += a[j] * b[j]
-    return s
-
-
-@numba.njit(cache=True, fastmath={"reassoc"})
-def _rdot2(a, br, bi, n):
-    """(sum_j a_j br_j, sum_j a_j bi_j) (j < n): a real row times a split complex vector."""
-    sr = 0.0
-    si = 0.0
-    for j0 in range(n):
-        j = numba.uint64(j0)
-        sr += a[j] * br[j]
-        si += a[j] * bi[j]
-    return sr, si
-
-
-@numba.njit(cache=True, fastmath={"reassoc"})
-def _rdot4(a, Y, n):
-    """sum_j a_j Y[c, j] for the four rows c of Y (j < n), in one vectorised pass over a."""
-    s0 = 0.0
-    s1 = 0.0
-    s2 = 0.0
-    s3 = 0.0
-    y0 = Y[0]
-    y1 = Y[1]
-    y2 = Y[2]
-    y3 = Y[3]
-    for j0 in range(n):
-        j = numba.uint64(j0)
-        x = a[j]
-        s0 += x * y0[j]
-        s1 += x * y1[j]
-        s2 += x * y2[j]
-        s3 += x * y3[j]
-    return s0, s1, s2, s3
-
-
-@numba.njit(cache=True)
-def _rank_one_vectors(K, normals, nb, n_pan, Fq, Ei, ivr, ivi, uS, vS, uA, vA, uPS, uPA):
-    """The imaginary parts of the system and potential matrices as outer products (THEORY §4.1).
-
-    Im G = 2 pi e^{K(z + zeta)} cos K(y - eta) is separable, so the wave term of panel j at field point
-    i is Z_ij = Ei_i H_j with Ei_i = e^{-iK p_i} and H_j = (Fq[b_j] - Fq[a_j]) / conj(e_j); the mirror
-    panel has H_j' = -conj(H_j), so the symmetric class sees H + H' = 2i Im H and the antisymmetric
-    one H - H' = 2 Re H. With Im P = (2 pi / K) Im Z and Im D = -2 pi Re(nc Z) (the split panels
-    have the same imaginary parts: the split point's term is real) this gives, after the 1/(2 pi):
-    Im AS = uS vS^T, Im AA = uA vA^T (body rows from D, lid rows from -K P) and, on the body rows,
-    Im PS = uPS vS^T, Im PA = uPA vA^T."""
+    # rank-one imaginary parts
+    n_pan = n_f
     for j in range(n_pan):
         H = (Fq[j + 1] - Fq[j]) * complex(ivr[0, j], ivi[0, j])
         vS[j] = H.imag
@@ -791,6 +677,116 @@ def _rank_one_vectors(K, normals, nb, n_pan, Fq, Ei, ivr, ivi, uS, vS, uA, vA, u
         else:
             uS[i] = -2.0 * e.real
             uA[i] = -2.0 * e.imag
+    # split points
+    n_s = s_w.size
+    if n_s == 0:
+        return
+    for s in range(n_s):
+        ses[s] = math.exp(K * s_w[s])
+    if lnK + s_lo >= lo and lnK + s_hi < hi:
+        g_table_row(K, lnK, s_w, s_zero, s_lw, s_pi, n_s, s_cell, s_dr, s_di, sgr, sgi, sgpr, sgpi)
+    else:
+        for s in range(n_s):
+            if s_w[s] < 0.0:
+                g, gp = g_fast(complex(K * s_w[s], 0.0), complex(lnK + s_lw[s], math.pi), complex(ses[s], 0.0),
+                               centres, coef, series, asym)
+                sgr[s] = g.real
+                sgi[s] = g.imag
+                sgpr[s] = gp.real
+                sgpi[s] = gp.imag
+    for s in range(n_s):
+        if s_w[s] == 0.0:
+            sgr[s] = 0.0
+            sgi[s] = 0.0
+            sgpr[s] = -0.5772156649015329
+            sgpi[s] = 0.0
+            ses[s] = 1.0
+
+
+@numba.njit(cache=True)
+def _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf):
+    """Real parts of P (and, for body rows i < nb, D) over every panel j (m = 0) and its mirror (m = 1)
+    at every field point i, into ``buf[i]`` rows [P0r, P1r, D0r, D1r]; without the 1/(2 pi).
+    The imaginary parts are not formed: they are the rank-one wave term (THEORY §4.1, see
+    _node_values). The entries of panels split at the field point's abscissa (side 0) are
+    garbage here (see _split_entry). All rows in one call: a call per row with these many array
+    arguments costs more than the row itself."""
+    # (the row loop and its body in one function: a helper per row cost compile time, as every numba
+    # function re-optimises the code of its callees)
+    two_pi_k = TWO_PI / K
+    one = numba.uint64(1)
+    for i in range(normals.size):
+        body = i < nb
+        nc = normals[i]
+        bufi = buf[i]
+        ncr = nc.real
+        nci = nc.imag
+        eri = er[i]
+        eii = ei[i]
+        gpri = gpr[i]
+        gpii = gpi[i]
+        gri = gr[i]
+        gii = gi[i]
+        for m in range(2):
+            base = numba.uint64(m * nh)        # panel j of half m runs from node base + j to base + j + 1
+            pr_ = bufi[m]
+            dr_ = bufi[2 + m]
+            rp = RP[i, m]
+            rd = RD[i, m]
+            sg = sgn[i, m]
+            fa_ = ca[i, m]
+            fb_ = cb[i, m]
+            vr_ = ivr[m]
+            vi_ = ivi[m]
+            wr_ = iir[m]
+            wi_ = iii[m]
+            for j0 in range(n_pan):
+                j = numba.uint64(j0)
+                a = base + j
+                b = a + one
+                dEr = eri[b] - eri[a]
+                dEi = eii[b] - eii[a]
+                vr = vr_[j]
+                vi = vi_[j]
+                Zr = dEr * vr - dEi * vi
+                Zi = dEr * vi + dEi * vr
+                fs = sg[j]
+                # on the cut (X = 0) a panel on the side X > 0 takes the lower-side (conjugate) node values
+                fa = fa_[j]
+                fb = fb_[j]
+                dLr = gpri[b] - gpri[a]
+                dLi = fb * gpii[b] - fa * gpii[a]
+                # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
+                pr_[j] = (rp[j] - 2.0 * (dLr * wr_[j] - dLi * wi_[j])) + two_pi_k * (fs * Zr)
+                if body:
+                    dGr = gri[b] - gri[a]
+                    dGi = fb * gii[b] - fa * gii[a]
+                    tr = ncr * dGr - nci * dGi
+                    ti = ncr * dGi + nci * dGr
+                    w1i = ncr * Zi + nci * Zr
+                    dr_[j] = (rd[j] + 2.0 * (tr * vr - ti * vi)) + TWO_PI * (fs * w1i)
+
+
+@numba.njit(cache=True)
+def _combine(dst, a, b, sign, scale, scale2, n):
+    """dst[j] = (scale * (a[j] + sign * b[j])) * scale2 for j < n: the symmetric (sign 1) or
+    antisymmetric (-1) combination of a panel and its mirror (one small function for all eight uses:
+    less code to compile)."""
+    for j0 in range(n):
+        j = numba.uint64(j0)
+        dst[j] = (scale * (a[j] + sign * b[j])) * scale2
+
+
+@numba.njit(cache=True, fastmath={"reassoc"})
+def _rdot2(a, br, bi, n):
+    """(sum_j a_j br_j, sum_j a_j bi_j) (j < n): a real row times a split complex vector."""
+    sr = 0.0
+    si = 0.0
+    for j0 in range(n):
+        j = numba.uint64(j0)
+        sr += a[j] * br[j]
+        si += a[j] * bi[j]
+    return sr, si
 
 
 #: Relative residual (to max |r|, per right-hand side) above which the real-LU solution of a class is
@@ -798,13 +794,14 @@ def _rank_one_vectors(K, normals, nb, n_pan, Fq, Ei, ivr, ivi, uS, vS, uA, vA, u
 _RESIDUAL_TOLERANCE = 1e-12
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, fastmath={"reassoc"})
 def _rank_one_solve(A, u, v, R, nr, LU, Y, AY, Xr, Xi, Mc, Bc, ipiv, ints, trans, first, tol):
     """Solve (A + i u v^T) X = R for nr real right-hand sides (rows of R), A real, into Xr + i Xi.
 
     The system matrices of the panel method are real up to a rank-one imaginary part
-    (_rank_one_vectors), so one real LU (dgetrf, about a quarter of the flops of zgetrf) and real
-    solves with the columns [R, u] (lu_solve_real4: rows past nr + 1 of Y are solved too, unused) give, by Sherman-Morrison with M = A' + alpha u v^T,
+    (_node_values), so one real LU (dgetrf, about a quarter of the flops of zgetrf) and real
+    solves with the columns [R, u] (all four rows of Y are solved, rows past nr + 1 unused) give, by
+    Sherman-Morrison with M = A' + alpha u v^T,
     x = y - alpha (v.y) / (1 + alpha v.w) w, y = A'^{-1} r, w = A'^{-1} u.
     Path 0: A' = A, alpha = i. A is singular at isolated frequencies (the standing-wave problem of
     the real part) and ill-conditioned near them, where y and w are large and cancel; the residual
@@ -841,18 +838,101 @@ def _rank_one_solve(A, u, v, R, nr, LU, Y, AY, Xr, Xi, Mc, Bc, ipiv, ints, trans
                 Y[c, i] = R[c, i]
         for i in range(n):
             w[i] = u[i]
-        if _lu_factor_real(LU, ipiv, ints) != 0:
+        ints[0] = n
+        ints[2] = 0
+        _dgetrf(ints, LU, ipiv)
+        if ints[2] != 0:
             continue
-        if _lu_solve_real4(LU, ipiv, Y, nr + 1) != 0:
+        # the substitutions of dgetrs written out for the four rows of Y (dgetrs costs 2-3x this at
+        # n = 30 - 60: call and blocking overhead of the BLAS triangular solves; and a helper function
+        # of its own would cost compile time). The factors of A'^T (Fortran) are A'^T = P L U, so
+        # A' = U^T L^T P^T and x = P L^-T U^-T b; in the C-ordered array, row c of U^T is LU[c, :c+1]
+        # and row c of L^T is LU[c, c+1:] (unit diagonal): dot products over contiguous rows.
+        y0 = Y[0]
+        y1 = Y[1]
+        y2 = Y[2]
+        y3 = Y[3]
+        for c in range(n):                      # U^T z = b
+            r = LU[c]
+            s0 = 0.0
+            s1 = 0.0
+            s2 = 0.0
+            s3 = 0.0
+            for k0 in range(c):
+                k = numba.uint64(k0)
+                x = r[k]
+                s0 += x * y0[k]
+                s1 += x * y1[k]
+                s2 += x * y2[k]
+                s3 += x * y3[k]
+            d = 1.0 / r[c]
+            y0[c] = (y0[c] - s0) * d
+            y1[c] = (y1[c] - s1) * d
+            y2[c] = (y2[c] - s2) * d
+            y3[c] = (y3[c] - s3) * d
+        for c in range(n - 1, -1, -1):          # L^T y = z
+            r = LU[c]
+            s0 = 0.0
+            s1 = 0.0
+            s2 = 0.0
+            s3 = 0.0
+            for k0 in range(c + 1, n):
+                k = numba.uint64(k0)
+                x = r[k]
+                s0 += x * y0[k]
+                s1 += x * y1[k]
+                s2 += x * y2[k]
+                s3 += x * y3[k]
+            y0[c] -= s0
+            y1[c] -= s1
+            y2[c] -= s2
+            y3[c] -= s3
+        for c in range(n - 1, -1, -1):          # x = P y: the interchanges in reverse order
+            p = ipiv[c] - 1
+            if p != c:
+                for q in range(4):
+                    t = Y[q, c]
+                    Y[q, c] = Y[q, p]
+                    Y[q, p] = t
+        finite = True
+        for q in range(nr + 1):
+            for i in range(n):
+                if not np.isfinite(Y[q, i]):
+                    finite = False
+        if not finite:
             continue
+        # A [y_0 .. y_nr-1, w] (all four rows of Y) for the residual; loops written out here rather than
+        # small helpers (compile time); the reductions vectorise with the reassociation allowed
         for i in range(n):
-            AY[0, i], AY[1, i], AY[2, i], AY[3, i] = _rdot4(A[i], Y, n)
+            a = A[i]
+            s0 = 0.0
+            s1 = 0.0
+            s2 = 0.0
+            s3 = 0.0
+            for j0 in range(n):
+                j = numba.uint64(j0)
+                x = a[j]
+                s0 += x * y0[j]
+                s1 += x * y1[j]
+                s2 += x * y2[j]
+                s3 += x * y3[j]
+            AY[0, i] = s0
+            AY[1, i] = s1
+            AY[2, i] = s2
+            AY[3, i] = s3
         alpha = complex(-shift, 1.0)
-        t = _rdot(v, w, n)
+        t = 0.0
+        for j0 in range(n):
+            j = numba.uint64(j0)
+            t += v[j] * w[j]
         den = 1.0 + alpha * t          # |den| >= |t| and >= 1 - shift t: never 0 for shift 0 or 1
         ok = True
         for c in range(nr):
-            s = _rdot(v, Y[c], n)
+            yc = Y[c]
+            s = 0.0
+            for j0 in range(n):
+                j = numba.uint64(j0)
+                s += v[j] * yc[j]
             coef = alpha * s / den
             vx = s - coef * t          # v.x
             cr = coef.real
@@ -878,24 +958,14 @@ def _rank_one_solve(A, u, v, R, nr, LU, Y, AY, Xr, Xi, Mc, Bc, ipiv, ints, trans
 
 
 @numba.njit(cache=True)
-def _combine2(dst, dst2, a, b, a2, b2, sign, scale2, n):
-    """_combine (scale 1) of two pairs in one pass: a body row of the system matrix (from D) and of
-    the potential matrix (from P) of one symmetry class."""
-    for j0 in range(n):
-        j = numba.uint64(j0)
-        dst[j] = (a[j] + sign * b[j]) * scale2
-        dst2[j] = (a2[j] + sign * b2[j]) * scale2
-
-
-@numba.njit(cache=True)
 def _split_entry(K, first, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
                  g_a, l_a, e_a, g_b, l_b, e_b, gs_up, gps_up, es):
     """Real parts of P and D (without 1/(2 pi)) over a panel split at the field point's abscissa:
     node a -> split point on side ``first``, split point -> node b on the other side. ``g_*``, ``l_*``,
     ``e_*``: g, g + ln u and e^u at the nodes (upper side of the cut); ``gs_up``, ``gps_up``, ``es``
-    the same at the split point (upper side, _split_values); ``rp``, ``rd`` the Rankine parts. Scalars
+    the same at the split point (upper side, _node_values); ``rp``, ``rd`` the Rankine parts. Scalars
     only: a call with the node arrays and tables as arguments cost more than the entry itself. (The
-    imaginary parts are the rank-one wave term, see _rank_one_vectors.)"""
+    imaginary parts are the rank-one wave term, see _node_values.)"""
     pot = complex(rp, 0.0)
     der = complex(rd, 0.0) if body else complex(0.0, 0.0)
     for part in range(2):
@@ -933,40 +1003,6 @@ def _split_entry(K, first, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
 
 
 @numba.njit(cache=True)
-def _split_values(K, lnK, s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, cell, dr, di, zero, pis,
-                  centres, coef, series, asym):
-    """g, g + ln u (upper side of the cut) and e^u at every split point, u = K w_s real <= 0, into
-    sgr, sgi, sgpr, sgpi, ses: one vectorised table row (g_table_row with ln u = ln K + ln(-w_s) + i pi)
-    when all the split points with w_s < 0 (ln(-w_s) in [s_lo, s_hi]) are inside the table's range,
-    else g_fast point by point; u = 0 (w_s = 0) takes the limits g = 0, g + ln u = -gamma. ``zero``:
-    zeros (Im w_s), ``pis``: pi (Im ln w_s, upper side), ``cell``, ``dr``, ``di``: scratch of length >= the number of splits."""
-    n_s = s_w.size
-    lo, hi = TABLE_LOG_RANGE
-    if n_s == 0:
-        return
-    for s in range(n_s):
-        ses[s] = math.exp(K * s_w[s])
-    if lnK + s_lo >= lo and lnK + s_hi < hi:
-        g_table_row(K, lnK, s_w, zero, s_lw, pis, n_s, cell, dr, di, sgr, sgi, sgpr, sgpi)
-    else:
-        for s in range(n_s):
-            if s_w[s] < 0.0:
-                g, gp = g_fast(complex(K * s_w[s], 0.0), complex(lnK + s_lw[s], math.pi), complex(ses[s], 0.0),
-                               centres, coef, series, asym)
-                sgr[s] = g.real
-                sgi[s] = g.imag
-                sgpr[s] = gp.real
-                sgpi[s] = gp.imag
-    for s in range(n_s):
-        if s_w[s] == 0.0:
-            sgr[s] = 0.0
-            sgi[s] = 0.0
-            sgpr[s] = -0.5772156649015329
-            sgpi[s] = 0.0
-            ses[s] = 1.0
-
-
-@numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
                centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL, first_path=0,
@@ -975,7 +1011,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
 
     The frequency-independent set-up and the work arrays once, then per wave number: node values
     (:func:`_node_values`), the rows of the symmetric / antisymmetric systems (:func:`_assemble`,
-    :func:`_split_entry`; real parts only, the imaginary parts are rank one, :func:`_rank_one_vectors`),
+    :func:`_split_entry`; real parts only, the imaginary parts are rank one, see :func:`_node_values`),
     the solves (:func:`_rank_one_solve`: real LU and Sherman-Morrison, guarded, complex LU as the last
     resort), potentials, Z, far field and excitation.
     One function rather than a per-frequency kernel called from a loop: every numba function
@@ -1080,7 +1116,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
         if s_w[s] < 0.0:
             s_lo = min(s_lo, s_lw[s])
             s_hi = max(s_hi, s_lw[s])
-    sgr = np.zeros(n_s)    # split-point values per frequency (_split_values) and their scratch
+    sgr = np.zeros(n_s)    # split-point values per frequency (_node_values) and their scratch
     sgi = np.zeros(n_s)
     sgpr = np.zeros(n_s)
     sgpi = np.zeros(n_s)
@@ -1128,7 +1164,9 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
         K = Ks[q]
         lnK = math.log(K)
         _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
-                     gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di)
+                     gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di,
+                     normals, nb, ivr, ivi, uS, vS, uA, vA, uPS, uPA,
+                     s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, s_cell, s_dr, s_di, s_zero, s_pi)
         # 1 / (iK conj e) = (1 / conj e) (-i / K): products, no complex divisions per frequency
         inv_k = 1.0 / K
         for m in range(2):
@@ -1136,9 +1174,6 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 iir[m, j] = ivi[m, j] * inv_k
                 iii[m, j] = -(ivr[m, j] * inv_k)
         _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf)
-        _rank_one_vectors(K, normals, nb, n_pan, Fq, Ei, ivr, ivi, uS, vS, uA, vA, uPS, uPA)
-        _split_values(K, lnK, s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, s_cell, s_dr, s_di, s_zero, s_pi,
-                      centres, coef, series, asym)
         for i in range(n_f):
             body = i < nb
             nc = normals[i]
@@ -1164,9 +1199,11 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             d1r = bi[3]
             if body:
                 if do_s:
-                    _combine2(AS[i], PSr[i], d0r, d1r, p0r, p1r, 1.0, inv2pi, n_pan)
+                    _combine(AS[i], d0r, d1r, 1.0, 1.0, inv2pi, n_pan)
+                    _combine(PSr[i], p0r, p1r, 1.0, 1.0, inv2pi, n_pan)
                 if do_a:
-                    _combine2(AA[i], PAr[i], d0r, d1r, p0r, p1r, -1.0, inv2pi, n_pan)
+                    _combine(AA[i], d0r, d1r, -1.0, 1.0, inv2pi, n_pan)
+                    _combine(PAr[i], p0r, p1r, -1.0, 1.0, inv2pi, n_pan)
             else:
                 # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
                 if do_s:
@@ -1192,31 +1229,31 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 for j in range(n_pan):
                     Ms[q, 0, i, j] = complex(AS[i, j], uS[i] * vS[j]) if do_s else 0.0
                     Ms[q, 1, i, j] = complex(AA[i, j], uA[i] * vA[j]) if do_a else 0.0
-        if do_s:
-            paths[q, 0] = _rank_one_solve(AS, uS, vS, RS, ns, LU, Y, AY, XSr, XSi, Mc, Bc, ipiv, ints, trans,
-                                          first_path, tol)
-            if paths[q, 0] < 0:
-                status[q] = 1
-        else:
+        # one call site for both classes (a second one would duplicate the inlined solver code)
+        for cls in range(2):
+            if (do_s if cls == 0 else do_a):
+                if cls == 0:
+                    A_, u_, v_, R_, nr_, Xr_, Xi_ = AS, uS, vS, RS, ns, XSr, XSi
+                else:
+                    A_, u_, v_, R_, nr_, Xr_, Xi_ = AA, uA, vA, RA, na, XAr, XAi
+                paths[q, cls] = _rank_one_solve(A_, u_, v_, R_, nr_, LU, Y, AY, Xr_, Xi_, Mc, Bc, ipiv, ints, trans,
+                                                first_path, tol)
+                if paths[q, cls] < 0:
+                    status[q] = cls + 1
+            else:
+                # class not solved: zero source strengths (far field, potentials)
+                Xr_ = XSr if cls == 0 else XAr
+                Xi_ = XSi if cls == 0 else XAi
+                for c in range(Xr_.shape[0]):
+                    for i in range(n_pan):
+                        Xr_[c, i] = 0.0
+                        Xi_[c, i] = 0.0
+        if do_a and do_d:
+            # the antisymmetric diffraction column was solved without its factor i
             for i in range(n_pan):
-                XSr[0, i] = 0.0
-                XSi[0, i] = 0.0
-        if do_a:
-            paths[q, 1] = _rank_one_solve(AA, uA, vA, RA, na, LU, Y, AY, XAr, XAi, Mc, Bc, ipiv, ints, trans,
-                                          first_path, tol)
-            if paths[q, 1] < 0:
-                status[q] = 2
-            if do_d:
-                # the antisymmetric diffraction column was solved without its factor i
-                for i in range(n_pan):
-                    t = XAr[2, i]
-                    XAr[2, i] = -XAi[2, i]
-                    XAi[2, i] = t
-        else:
-            for i in range(n_pan):
-                for c in range(2):
-                    XAr[c, i] = 0.0
-                    XAi[c, i] = 0.0
+                t = XAr[2, i]
+                XAr[2, i] = -XAi[2, i]
+                XAi[2, i] = t
         # potentials on the body, sum_j P_ij gamma_j with P = Pr + i uP v^T
         for c in range(5):
             if (c < 2 and (not do_s or c >= ns)) or (c >= 2 and (not do_a or c - 2 >= na)):
@@ -1228,8 +1265,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 Pr, uP, vv, xr, xi = PSr, uPS, vS, XSr[c], XSi[c]
             else:
                 Pr, uP, vv, xr, xi = PAr, uPA, vA, XAr[c - 2], XAi[c - 2]
-            vxr = _rdot(vv, xr, n_pan)
-            vxi = _rdot(vv, xi, n_pan)
+            vxr, vxi = _rdot2(vv, xr, xi, n_pan)
             for i in range(nb):
                 sr, si = _rdot2(Pr[i], xr, xi, n_pan)
                 phr[c, i] = sr - uP[i] * vxi

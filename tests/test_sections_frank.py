@@ -653,7 +653,7 @@ def test_guard_catches_a_singular_real_part(c, bracket):
 
 
 def test_real_lapack_wrappers():
-    from sections._lapack import lu_factor_real, lu_solve_real, lu_solve_real4, work_arrays
+    from sections._lapack import lu_factor_real, lu_solve_real, work_arrays
 
     rng = np.random.default_rng(3)
     n = 9
@@ -664,10 +664,7 @@ def test_real_lapack_wrappers():
     assert lu_factor_real(LU, ipiv, ints) == 0
     X = B.copy()
     assert lu_solve_real(LU, X, 4, ipiv, ints, trans) == 0
-    X4 = B.copy()
-    assert lu_solve_real4(LU, ipiv, X4, 4) == 0
     np.testing.assert_allclose(A @ X.T, B.T, atol=1e-12)
-    np.testing.assert_allclose(X4, X, rtol=0, atol=1e-12 * np.abs(X).max())
     S = np.zeros((n, n))
     S[:, 1:] = A[:, 1:]
     S[:, 0] = S[:, 1]                        # exactly singular
