@@ -95,23 +95,33 @@ pair (:func:`sections.green.g_table_row`, the Horner loop vectorised with
 gather loads, ~7-8 ns a value), the node and field-point exponentials
 (separable :math:`e^{u}=e^{-iKp}e^{iK\bar q}`, the mirror nodes by
 conjugation, also reused for the far field and the incident wave), the
-vectorised assembly of panel and mirror-panel integrals straight into the
-symmetric / antisymmetric systems, and one LAPACK LU solve (zgetrf/zgetrs
-called by symbol, :mod:`sections._lapack`) per symmetry class requested;
-heave only assembles and solves the symmetric class alone. Measured (one
-core, OPENBLAS_NUM_THREADS=1, medians of a quiet run, :func:`benchmark`'s
-rectangle; full = heave, sway, roll and diffraction; the machine is shared,
-so figures vary by 10-30 %): 24 panels + 6 lid panels about 65 µs (was
-85-89): Green values ~18 µs, assembly ~24 µs (row integrals ~9, split
-panels ~6), two LU solves ~22 µs; heave only ~52 µs (was 67-69); 48 + 10
-lid ~210 µs (was 290-305), heave only ~160 µs (was 230-240); without the lid
-24: ~44 µs (was 57-60), heave 35 (46); 48: ~140 µs (was 205-212), heave
-108 (162); the default route on the rectangle 2.8 ms (was 3.7) per
-frequency, heave only 1.85 ms (was 2.6). The issue's goals (50 and 150 µs
-with the lid) are met by heave only at 24 panels and not otherwise: the
-table's gather loads (22 per value) and LAPACK at these small sizes set the
-floor. A hand-written split real/imaginary LU vectorised by LLVM equals
-LAPACK at n = 30 but is 30 % slower at n = 58 and 2x at n ~ 160.
+vectorised assembly of the *real parts* of the panel and mirror-panel
+integrals into the symmetric / antisymmetric systems (the split panels from
+one vectorised table row of the split-point values), and per symmetry class
+requested one real LU solve: the imaginary parts of the system and potential
+matrices are exactly rank one (the wave term of :math:`G` is separable,
+THEORY §4.1), so :math:`M=A+iuv^T` is solved by LAPACK dgetrf on :math:`A`
+(called by symbol, :mod:`sections._lapack`), written-out substitutions for
+the right-hand sides and :math:`u`, and Sherman–Morrison. :math:`A` is
+singular at isolated wave numbers (and ill-conditioned near them), so the
+residual of :math:`Mx=r` is checked (relative 1e-12); on failure the shifted
+split :math:`(A+uv^T)+(i-1)uv^T` (another real LU) and finally the complex LU
+(zgetrf/zgetrs) are used (``FrankSolution.solve_path``; on the test and
+benchmark frequencies the first path always passes, the guard triggers only
+within about 1e-4 relative of a singular :math:`A`). Heave only assembles and
+solves the symmetric class alone. Measured (one core, OPENBLAS_NUM_THREADS=1,
+medians of ``python -m sections.bench``, :func:`benchmark`'s rectangle; full
+= heave, sway, roll and diffraction; the machine is shared, so figures vary
+by 10-30 %; "was" = the complex-LU kernel): 24 panels + 6 lid panels about
+47 µs (was 66-72): Green values ~17 µs, assembly ~11 µs (row integrals ~9,
+split panels ~1, combination ~2), two solves ~15 µs, the rest ~6; heave only
+~38 µs (was 52); 48 + 10 lid ~135-146 µs (was 201-216): Green ~58, assembly
+~22, solves ~40; heave only ~110-121 µs (was 159-170); without the lid 24:
+~32 µs (was 43), heave 27 (34); 48: ~96-102 µs (was 146-154), heave 79-83
+(108-115); the default route on the rectangle 1.7-2.3 ms per frequency. The
+table's gather loads (22 per value) and dgetrf now set the floor (a
+hand-written real LU is 25 % faster than dgetrf at n = 30 but 10 % slower at
+n = 58; not used).
 
 References: Frank, W. (1967) Oscillation of cylinders in or below the free
 surface of deep fluids, NSRDC Rep. 2375. Journée & Massie, *Offshore
