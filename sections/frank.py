@@ -1411,6 +1411,10 @@ class FrankSolution:
         Radiation potentials per unit velocity on the body panels (if requested).
     Z_inf : ndarray (3, 3)
         Infinite-frequency :math:`a_{jk}/\\rho`.
+    solve_path : ndarray (n, 2) of int
+        Set by :func:`solve_panelling`: how the symmetric / antisymmetric system
+        was solved at every wave number (0 real LU + Sherman–Morrison, 1 the
+        shifted real split, 2 complex LU, -1 class not solved).
     """
 
     def __init__(self, pm, K, Z, farfield, fk, fd, fh, sv, phi, Z_inf):
@@ -1424,6 +1428,7 @@ class FrankSolution:
         self.sv = sv
         self.phi = phi
         self.Z_inf = Z_inf
+        self.solve_path = np.full((np.size(K), 2), -1, dtype=np.int64)
 
     @property
     def wave_amplitude_ratio(self):
