@@ -669,3 +669,17 @@ def test_real_lapack_wrappers():
     S[:, 1:] = A[:, 1:]
     S[:, 0] = S[:, 1]                        # exactly singular
     assert lu_factor_real(S, ipiv, ints) > 0
+
+
+@pytest.mark.parametrize("lid", [True, False])
+def test_wave_numbers_outside_the_table_range(lid):
+    # K |w| beyond the table (|u| >= 50) and below it (|u| < 1e-8), rows and split points alike
+    # (including split points at w = 0, u = 0): g_fast's series / asymptotic branches, finite results
+    sec = Section.semicircle(1.0, n=65)
+    pm = frank.panelling(sec, 24, lid=lid)
+    K = np.array([1e-9, 1e-7, 40.0, 80.0, 200.0])
+    s = frank.solve_panelling(pm, K, potentials=True)
+    for name in ("Z", "farfield", "fk", "fd", "fh", "phi"):
+        assert np.isfinite(getattr(s, name)).all(), name
+    ref = frank.solve_panelling(pm, K, potentials=True, _first_path=2)
+    _assert_same_solution(s, ref, 1e-10)
