@@ -642,60 +642,33 @@ def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef
         Fq[k] = complex(ez * c, ez * s)
         Fq[k + nh] = complex(ez * c, -(ez * s))
     lo, hi = TABLE_LOG_RANGE
-    n_s = s_w.size
-    # rows 0 .. n_f - 1: the (field point, node) pairs; row n_f: the split points (one call site of
-    # g_table_row and g_fast for both: every call site duplicates their inlined code, compile time)
-    for i in range(n_f + 1):
-        if i < n_f:
-            p = pf[i]
-            ez = math.exp(K * p.imag)
-            c = math.cos(K * p.real)
-            s = math.sin(K * p.real)
-            ea = ez * c
-            eb = -(ez * s)
-            Ei[i] = complex(ea, eb)
-            eri = er[i]
-            eii = ei[i]
-            for k0 in range(n_nodes):
-                k = numba.uint64(k0)
-                fr = Fq[k].real
-                fi = Fq[k].imag
-                eri[k] = ea * fr - eb * fi
-                eii[k] = ea * fi + eb * fr
-            wr, wi, lwr, lwi, n_row = Wr[i], Wi[i], LWr[i], LWi[i], n_nodes
-            ogr, ogi, ogpr, ogpi, ocell, odr, odi = gr[i], gi[i], gpr[i], gpi[i], cell, dr, di
-            in_range = lnK + lw_lo[i] >= lo and lnK + lw_hi[i] < hi
-        else:
-            if n_s == 0:
-                break
-            for k in range(n_s):
-                ses[k] = math.exp(K * s_w[k])
-            # u = K w_s on the upper side of the cut: ln u = ln K + ln(-w_s) + i pi
-            wr, wi, lwr, lwi, n_row = s_w, s_zero, s_lw, s_pi, n_s
-            ogr, ogi, ogpr, ogpi, ocell, odr, odi = sgr, sgi, sgpr, sgpi, s_cell, s_dr, s_di
-            in_range = lnK + s_lo >= lo and lnK + s_hi < hi
-        if in_range:
+    for i in range(n_f):
+        p = pf[i]
+        ez = math.exp(K * p.imag)
+        c = math.cos(K * p.real)
+        s = math.sin(K * p.real)
+        ea = ez * c
+        eb = -(ez * s)
+        Ei[i] = complex(ea, eb)
+        eri = er[i]
+        eii = ei[i]
+        for k0 in range(n_nodes):
+            k = numba.uint64(k0)
+            fr = Fq[k].real
+            fi = Fq[k].imag
+            eri[k] = ea * fr - eb * fi
+            eii[k] = ea * fi + eb * fr
+        if lnK + lw_lo[i] >= lo and lnK + lw_hi[i] < hi:
             # whole row inside the table's range: the branch-free, vectorised evaluation
-            g_table_row(K, lnK, wr, wi, lwr, lwi, n_row, ocell, odr, odi, ogr, ogi, ogpr, ogpi)
+            g_table_row(K, lnK, Wr[i], Wi[i], LWr[i], LWi[i], n_nodes, cell, dr, di, gr[i], gi[i], gpr[i], gpi[i])
         else:
-            for k in range(n_row):
-                if i == n_f and s_w[k] == 0.0:
-                    continue        # u = 0: the limits below (g_fast's asymptotic branch would divide by 0)
-                eu = complex(er[i, k], ei[i, k]) if i < n_f else complex(ses[k], 0.0)
-                g, gp = g_fast(complex(K * wr[k], K * wi[k]), complex(lnK + lwr[k], lwi[k]), eu,
-                               centres, coef, series, asym)
-                ogr[k] = g.real
-                ogi[k] = g.imag
-                ogpr[k] = gp.real
-                ogpi[k] = gp.imag
-    # split points at w_s = 0 (u = 0): the limits (g_fast / the table were not valid there)
-    for k in range(n_s):
-        if s_w[k] == 0.0:
-            sgr[k] = 0.0
-            sgi[k] = 0.0
-            sgpr[k] = -0.5772156649015329
-            sgpi[k] = 0.0
-            ses[k] = 1.0
+            for k in range(n_nodes):
+                g, gp = g_fast(complex(K * Wr[i, k], K * Wi[i, k]), complex(lnK + LWr[i, k], LWi[i, k]),
+                               complex(er[i, k], ei[i, k]), centres, coef, series, asym)
+                gr[i, k] = g.real
+                gi[i, k] = g.imag
+                gpr[i, k] = gp.real
+                gpi[i, k] = gp.imag
     # rank-one imaginary parts
     n_pan = n_f
     for j in range(n_pan):
@@ -714,6 +687,30 @@ def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef
         else:
             uS[i] = -2.0 * e.real
             uA[i] = -2.0 * e.imag
+    # split points
+    n_s = s_w.size
+    if n_s == 0:
+        return
+    for s in range(n_s):
+        ses[s] = math.exp(K * s_w[s])
+    if lnK + s_lo >= lo and lnK + s_hi < hi:
+        g_table_row(K, lnK, s_w, s_zero, s_lw, s_pi, n_s, s_cell, s_dr, s_di, sgr, sgi, sgpr, sgpi)
+    else:
+        for s in range(n_s):
+            if s_w[s] < 0.0:
+                g, gp = g_fast(complex(K * s_w[s], 0.0), complex(lnK + s_lw[s], math.pi), complex(ses[s], 0.0),
+                               centres, coef, series, asym)
+                sgr[s] = g.real
+                sgi[s] = g.imag
+                sgpr[s] = gp.real
+                sgpi[s] = gp.imag
+    for s in range(n_s):
+        if s_w[s] == 0.0:
+            sgr[s] = 0.0
+            sgi[s] = 0.0
+            sgpr[s] = -0.5772156649015329
+            sgpi[s] = 0.0
+            ses[s] = 1.0
 
 
 @numba.njit(cache=True)
