@@ -113,10 +113,10 @@ solves the symmetric class alone. Measured (one core, OPENBLAS_NUM_THREADS=1,
 medians of ``python -m sections.bench``, :func:`benchmark`'s rectangle; full
 = heave, sway, roll and diffraction; the machine is shared, so figures vary
 by 10-30 %; "was" = the complex-LU kernel): 24 panels + 6 lid panels about
-47 µs (was 66-72): Green values ~17 µs, assembly ~11 µs (row integrals ~9,
+47-49 µs (was 66-72): Green values ~17 µs, assembly ~11 µs (row integrals ~9,
 split panels ~1, combination ~2), two solves ~15 µs, the rest ~6; heave only
-~38 µs (was 52); 48 + 10 lid ~135-146 µs (was 201-216): Green ~58, assembly
-~22, solves ~40; heave only ~110-121 µs (was 159-170); without the lid 24:
+~38 µs (was 52); 48 + 10 lid ~133-146 µs (was 201-216): Green ~58, assembly
+~22, solves ~40; heave only ~107-121 µs (was 159-170); without the lid 24:
 ~32 µs (was 43), heave 27 (34); 48: ~96-102 µs (was 146-154), heave 79-83
 (108-115); the default route on the rectangle 1.7-2.3 ms per frequency. The
 table's gather loads (22 per value) and dgetrf now set the floor (a
@@ -718,63 +718,67 @@ def _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir
     """Real parts of P (and, for body rows i < nb, D) over every panel j (m = 0) and its mirror (m = 1)
     at every field point i, into ``buf[i]`` rows [P0r, P1r, D0r, D1r]; without the 1/(2 pi).
     The imaginary parts are not formed: they are the rank-one wave term (THEORY §4.1, see
-    _node_values). The entries of panels split at the field point's abscissa (side 0) are
+    _rank_one_vectors). The entries of panels split at the field point's abscissa (side 0) are
     garbage here (see _split_entry). All rows in one call: a call per row with these many array
     arguments costs more than the row itself."""
-    # (the row loop and its body in one function: a helper per row cost compile time, as every numba
-    # function re-optimises the code of its callees)
-    two_pi_k = TWO_PI / K
-    one = numba.uint64(1)
     for i in range(normals.size):
-        body = i < nb
-        nc = normals[i]
-        bufi = buf[i]
-        ncr = nc.real
-        nci = nc.imag
-        eri = er[i]
-        eii = ei[i]
-        gpri = gpr[i]
-        gpii = gpi[i]
-        gri = gr[i]
-        gii = gi[i]
-        for m in range(2):
-            base = numba.uint64(m * nh)        # panel j of half m runs from node base + j to base + j + 1
-            pr_ = bufi[m]
-            dr_ = bufi[2 + m]
-            rp = RP[i, m]
-            rd = RD[i, m]
-            sg = sgn[i, m]
-            fa_ = ca[i, m]
-            fb_ = cb[i, m]
-            vr_ = ivr[m]
-            vi_ = ivi[m]
-            wr_ = iir[m]
-            wi_ = iii[m]
-            for j0 in range(n_pan):
-                j = numba.uint64(j0)
-                a = base + j
-                b = a + one
-                dEr = eri[b] - eri[a]
-                dEi = eii[b] - eii[a]
-                vr = vr_[j]
-                vi = vi_[j]
-                Zr = dEr * vr - dEi * vi
-                Zi = dEr * vi + dEi * vr
-                fs = sg[j]
-                # on the cut (X = 0) a panel on the side X > 0 takes the lower-side (conjugate) node values
-                fa = fa_[j]
-                fb = fb_[j]
-                dLr = gpri[b] - gpri[a]
-                dLi = fb * gpii[b] - fa * gpii[a]
-                # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
-                pr_[j] = (rp[j] - 2.0 * (dLr * wr_[j] - dLi * wi_[j])) + two_pi_k * (fs * Zr)
-                if body:
-                    dGr = gri[b] - gri[a]
-                    dGi = fb * gii[b] - fa * gii[a]
-                    tr = ncr * dGr - nci * dGi
-                    ti = ncr * dGi + nci * dGr
-                    w1i = ncr * Zi + nci * Zr
-                    dr_[j] = (rd[j] + 2.0 * (tr * vr - ti * vi)) + TWO_PI * (fs * w1i)
+        _assemble_one(i, K, normals[i], i < nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii,
+                      sgn, ca, cb, RP, RD, buf[i])
+
+
+@numba.njit(cache=True)
+def _assemble_one(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
+                  RP, RD, buf):
+    # one row of _assemble (LLVM inlines it there; merging the two by hand was 8 µs slower per
+    # frequency at 48 panels, 2 µs faster at 24)
+    two_pi_k = TWO_PI / K
+    ncr = nc.real
+    nci = nc.imag
+    eri = er[i]
+    eii = ei[i]
+    gpri = gpr[i]
+    gpii = gpi[i]
+    gri = gr[i]
+    gii = gi[i]
+    one = numba.uint64(1)
+    for m in range(2):
+        base = numba.uint64(m * nh)        # panel j of half m runs from node base + j to base + j + 1
+        pr_ = buf[m]
+        dr_ = buf[2 + m]
+        rp = RP[i, m]
+        rd = RD[i, m]
+        sg = sgn[i, m]
+        fa_ = ca[i, m]
+        fb_ = cb[i, m]
+        vr_ = ivr[m]
+        vi_ = ivi[m]
+        wr_ = iir[m]
+        wi_ = iii[m]
+        for j0 in range(n_pan):
+            j = numba.uint64(j0)
+            a = base + j
+            b = a + one
+            dEr = eri[b] - eri[a]
+            dEi = eii[b] - eii[a]
+            vr = vr_[j]
+            vi = vi_[j]
+            Zr = dEr * vr - dEi * vi
+            Zi = dEr * vi + dEi * vr
+            fs = sg[j]
+            # on the cut (X = 0) a panel on the side X > 0 takes the lower-side (conjugate) node values
+            fa = fa_[j]
+            fb = fb_[j]
+            dLr = gpri[b] - gpri[a]
+            dLi = fb * gpii[b] - fa * gpii[a]
+            # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
+            pr_[j] = (rp[j] - 2.0 * (dLr * wr_[j] - dLi * wi_[j])) + two_pi_k * (fs * Zr)
+            if body:
+                dGr = gri[b] - gri[a]
+                dGi = fb * gii[b] - fa * gii[a]
+                tr = ncr * dGr - nci * dGi
+                ti = ncr * dGi + nci * dGr
+                w1i = ncr * Zi + nci * Zr
+                dr_[j] = (rd[j] + 2.0 * (tr * vr - ti * vi)) + TWO_PI * (fs * w1i)
 
 
 @numba.njit(cache=True)
