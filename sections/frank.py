@@ -95,23 +95,33 @@ pair (:func:`sections.green.g_table_row`, the Horner loop vectorised with
 gather loads, ~7-8 ns a value), the node and field-point exponentials
 (separable :math:`e^{u}=e^{-iKp}e^{iK\bar q}`, the mirror nodes by
 conjugation, also reused for the far field and the incident wave), the
-vectorised assembly of panel and mirror-panel integrals straight into the
-symmetric / antisymmetric systems, and one LAPACK LU solve (zgetrf/zgetrs
-called by symbol, :mod:`sections._lapack`) per symmetry class requested;
-heave only assembles and solves the symmetric class alone. Measured (one
-core, OPENBLAS_NUM_THREADS=1, medians of a quiet run, :func:`benchmark`'s
-rectangle; full = heave, sway, roll and diffraction; the machine is shared,
-so figures vary by 10-30 %): 24 panels + 6 lid panels about 65 µs (was
-85-89): Green values ~18 µs, assembly ~24 µs (row integrals ~9, split
-panels ~6), two LU solves ~22 µs; heave only ~52 µs (was 67-69); 48 + 10
-lid ~210 µs (was 290-305), heave only ~160 µs (was 230-240); without the lid
-24: ~44 µs (was 57-60), heave 35 (46); 48: ~140 µs (was 205-212), heave
-108 (162); the default route on the rectangle 2.8 ms (was 3.7) per
-frequency, heave only 1.85 ms (was 2.6). The issue's goals (50 and 150 µs
-with the lid) are met by heave only at 24 panels and not otherwise: the
-table's gather loads (22 per value) and LAPACK at these small sizes set the
-floor. A hand-written split real/imaginary LU vectorised by LLVM equals
-LAPACK at n = 30 but is 30 % slower at n = 58 and 2x at n ~ 160.
+vectorised assembly of the *real parts* of the panel and mirror-panel
+integrals into the symmetric / antisymmetric systems (the split panels from
+one vectorised table row of the split-point values), and per symmetry class
+requested one real LU solve: the imaginary parts of the system and potential
+matrices are exactly rank one (the wave term of :math:`G` is separable,
+THEORY §4.1), so :math:`M=A+iuv^T` is solved by LAPACK dgetrf on :math:`A`
+(called by symbol, :mod:`sections._lapack`), written-out substitutions for
+the right-hand sides and :math:`u`, and Sherman–Morrison. :math:`A` is
+singular at isolated wave numbers (and ill-conditioned near them), so the
+residual of :math:`Mx=r` is checked (relative 1e-12); on failure the shifted
+split :math:`(A+uv^T)+(i-1)uv^T` (another real LU) and finally the complex LU
+(zgetrf/zgetrs) are used (``FrankSolution.solve_path``; on the test and
+benchmark frequencies the first path always passes, the guard triggers only
+within about 1e-4 relative of a singular :math:`A`). Heave only assembles and
+solves the symmetric class alone. Measured (one core, OPENBLAS_NUM_THREADS=1,
+medians of ``python -m sections.bench``, :func:`benchmark`'s rectangle; full
+= heave, sway, roll and diffraction; the machine is shared, so figures vary
+by 10-30 %; "was" = the complex-LU kernel): 24 panels + 6 lid panels about
+47-49 µs (was 66-72): Green values ~17 µs, assembly ~11 µs (row integrals ~9,
+split panels ~1, combination ~2), two solves ~15 µs, the rest ~6; heave only
+~38 µs (was 52); 48 + 10 lid ~133-146 µs (was 201-216): Green ~58, assembly
+~22, solves ~40; heave only ~107-121 µs (was 159-170); without the lid 24:
+~32 µs (was 43), heave 27 (34); 48: ~96-102 µs (was 146-154), heave 79-83
+(108-115); the default route on the rectangle 1.7-2.3 ms per frequency. The
+table's gather loads (22 per value) and dgetrf now set the floor (a
+hand-written real LU is 25 % faster than dgetrf at n = 30 but 10 % slower at
+n = 58; not used).
 
 References: Frank, W. (1967) Oscillation of cylinders in or below the free
 surface of deep fluids, NSRDC Rep. 2375. Journée & Massie, *Offshore
@@ -129,6 +139,7 @@ import numpy as np
 from .dataset import DOFS, radiation_dataset, select_dofs
 from .errors import InvalidSectionError
 from .geometry import Section
+from ._lapack import _dgetrf
 from ._lapack import lu_solve as _lu_solve
 from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row, rankine_panel_integrals
 from .radiation import register, validate_omega
@@ -579,21 +590,45 @@ CLASS_ALL = 7
 # * complex quantities of the hot loops are held as separate float64 real / imaginary arrays and the
 #   inner loops run over unsigned indices: then LLVM vectorises them (complex structs, and numba's
 #   negative-index wraparound on signed indices, keep such loops scalar);
+# * only the real parts of the panel integrals are assembled: the imaginary parts of the system and
+#   potential matrices are exactly rank one (the wave term of G is separable, THEORY §4.1), so each
+#   class is solved by one real LU and Sherman-Morrison (_node_values, _rank_one_solve), with a
+#   residual guard and fallbacks; the complex matrices are formed only for the singular values or
+#   the last-resort complex LU;
 # * the panel integrals over panel j and over its mirror are computed row by row into a small buffer
-#   and combined at once into the symmetric / antisymmetric system matrices, which are the augmented
-#   matrices [M | right-hand sides] of an in-place LU (no P, D arrays, no copies for LAPACK);
+#   and combined into the real symmetric / antisymmetric system matrices and the potential matrices
+#   (the split panels of the row overwrite their entries in the buffer first);
 # * everything that does not depend on the frequency (split arrays, side and cut signs, row ranges
 #   of ln w, n_2 n_3 n_4) is set up once per batch in _solve_all; nothing is allocated per frequency;
 # * no numpy.linalg in the kernels: its numba wrappers cost seconds of compilation per
-#   specialisation, and at these sizes the LU below is about as fast as LAPACK through the wrapper.
+#   specialisation and copy their arguments; LAPACK is called by symbol (sections._lapack).
 
 
 @numba.njit(cache=True)
 def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
-                 gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di):
+                 gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di,
+                 normals, nb, ivr, ivi, uS, vS, uA, vA, uPS, uPA,
+                 s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, s_cell, s_dr, s_di, s_zero, s_pi):
     """g, g + ln u and e^u for every (field point, node) pair at wave number K, split real / imaginary
     (into gr, gi, gpr, gpi, er, ei); e^{iK conj q} at the nodes into Fq, e^{-iK p} at the field points
-    into Ei. ``lw_lo``, ``lw_hi``: row minima / maxima of Re ln w (frequency-independent)."""
+    into Ei. ``lw_lo``, ``lw_hi``: row minima / maxima of Re ln w (frequency-independent).
+
+    Also (here rather than in helpers of their own: every numba function costs compile time, and
+    these use the same exponentials and table):
+
+    * the rank-one imaginary parts (THEORY §4.1). Im G = 2 pi e^{K(z + zeta)} cos K(y - eta) is
+      separable, so the wave term of panel j at field point i is Z_ij = Ei_i H_j with
+      H_j = (Fq[b_j] - Fq[a_j]) / conj(e_j); the mirror panel has H_j' = -conj(H_j), so the
+      symmetric class sees H + H' = 2i Im H and the antisymmetric one H - H' = 2 Re H. With
+      Im P = (2 pi / K) Im Z and Im D = -2 pi Re(nc Z) (the split panels have the same imaginary
+      parts: the split point's term is real) this gives, after the 1/(2 pi), Im AS = uS vS^T,
+      Im AA = uA vA^T (body rows from D, lid rows from -K P) and, on the body rows,
+      Im PS = uPS vS^T, Im PA = uPA vA^T;
+    * g, g + ln u (upper side of the cut) and e^u at every split point (u = K w_s real <= 0, arrays
+      s*): one vectorised table row (ln u = ln K + ln(-w_s) + i pi) when all the split points with
+      w_s < 0 (ln(-w_s) in [s_lo, s_hi]) are inside the table's range, else g_fast point by point;
+      u = 0 (w_s = 0) takes the limits g = 0, g + ln u = -gamma. ``s_zero``: zeros (Im w_s),
+      ``s_pi``: pi (Im ln w_s), ``s_cell``, ``s_dr``, ``s_di``: scratch."""
     n_f = pf.size
     n_nodes = all_nodes.size
     nh = n_nodes // 2
@@ -634,15 +669,58 @@ def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef
                 gi[i, k] = g.imag
                 gpr[i, k] = gp.real
                 gpi[i, k] = gp.imag
+    # rank-one imaginary parts
+    n_pan = n_f
+    for j in range(n_pan):
+        H = (Fq[j + 1] - Fq[j]) * complex(ivr[0, j], ivi[0, j])
+        vS[j] = H.imag
+        vA[j] = H.real
+    two_k = 2.0 / K
+    for i in range(n_pan):
+        e = Ei[i]
+        if i < nb:
+            w = normals[i] * e
+            uS[i] = 2.0 * w.imag
+            uA[i] = -2.0 * w.real
+            uPS[i] = two_k * e.real
+            uPA[i] = two_k * e.imag
+        else:
+            uS[i] = -2.0 * e.real
+            uA[i] = -2.0 * e.imag
+    # split points
+    n_s = s_w.size
+    if n_s == 0:
+        return
+    for s in range(n_s):
+        ses[s] = math.exp(K * s_w[s])
+    if lnK + s_lo >= lo and lnK + s_hi < hi:
+        g_table_row(K, lnK, s_w, s_zero, s_lw, s_pi, n_s, s_cell, s_dr, s_di, sgr, sgi, sgpr, sgpi)
+    else:
+        for s in range(n_s):
+            if s_w[s] < 0.0:
+                g, gp = g_fast(complex(K * s_w[s], 0.0), complex(lnK + s_lw[s], math.pi), complex(ses[s], 0.0),
+                               centres, coef, series, asym)
+                sgr[s] = g.real
+                sgi[s] = g.imag
+                sgpr[s] = gp.real
+                sgpi[s] = gp.imag
+    for s in range(n_s):
+        if s_w[s] == 0.0:
+            sgr[s] = 0.0
+            sgi[s] = 0.0
+            sgpr[s] = -0.5772156649015329
+            sgpi[s] = 0.0
+            ses[s] = 1.0
 
 
 @numba.njit(cache=True)
 def _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf):
-    """P (and, for body rows i < nb, D) over every panel j (m = 0) and its mirror (m = 1) at every field
-    point i, into ``buf[i]`` rows [P0r, P0i, P1r, P1i, D0r, D0i, D1r, D1i]; without the 1/(2 pi).
-    The entries of panels split at the field point's abscissa (side 0) are garbage here (see
-    _split_entry). All rows in one call: a call per row with these many array arguments costs more
-    than the row itself."""
+    """Real parts of P (and, for body rows i < nb, D) over every panel j (m = 0) and its mirror (m = 1)
+    at every field point i, into ``buf[i]`` rows [P0r, P1r, D0r, D1r]; without the 1/(2 pi).
+    The imaginary parts are not formed: they are the rank-one wave term (THEORY §4.1, see
+    _rank_one_vectors). The entries of panels split at the field point's abscissa (side 0) are
+    garbage here (see _split_entry). All rows in one call: a call per row with these many array
+    arguments costs more than the row itself."""
     for i in range(normals.size):
         _assemble_one(i, K, normals[i], i < nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii,
                       sgn, ca, cb, RP, RD, buf[i])
@@ -651,7 +729,8 @@ def _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir
 @numba.njit(cache=True)
 def _assemble_one(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb,
                   RP, RD, buf):
-    # one row of _assemble (LLVM inlines it there)
+    # one row of _assemble (LLVM inlines it there; merging the two by hand was 8 µs slower per
+    # frequency at 48 panels, 2 µs faster at 24)
     two_pi_k = TWO_PI / K
     ncr = nc.real
     nci = nc.imag
@@ -664,10 +743,8 @@ def _assemble_one(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi,
     one = numba.uint64(1)
     for m in range(2):
         base = numba.uint64(m * nh)        # panel j of half m runs from node base + j to base + j + 1
-        pr_ = buf[2 * m]
-        pi_ = buf[2 * m + 1]
-        dr_ = buf[4 + 2 * m]
-        di_ = buf[5 + 2 * m]
+        pr_ = buf[m]
+        dr_ = buf[2 + m]
         rp = RP[i, m]
         rd = RD[i, m]
         sg = sgn[i, m]
@@ -695,16 +772,13 @@ def _assemble_one(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi,
             dLi = fb * gpii[b] - fa * gpii[a]
             # side X > 0: Z and nc Z; side X < 0: -conj(Z) and conj(nc Z) (anti-analytic wave term)
             pr_[j] = (rp[j] - 2.0 * (dLr * wr_[j] - dLi * wi_[j])) + two_pi_k * (fs * Zr)
-            pi_[j] = two_pi_k * Zi
             if body:
                 dGr = gri[b] - gri[a]
                 dGi = fb * gii[b] - fa * gii[a]
                 tr = ncr * dGr - nci * dGi
                 ti = ncr * dGi + nci * dGr
-                w1r = ncr * Zr - nci * Zi
                 w1i = ncr * Zi + nci * Zr
                 dr_[j] = (rd[j] + 2.0 * (tr * vr - ti * vi)) + TWO_PI * (fs * w1i)
-                di_[j] = -TWO_PI * w1r
 
 
 @numba.njit(cache=True)
@@ -717,52 +791,204 @@ def _combine(dst, a, b, sign, scale, scale2, n):
         dst[j] = (scale * (a[j] + sign * b[j])) * scale2
 
 
-@numba.njit(cache=True)
-def _combine_c(dst, ar, ai, br, bi, sign, scale, scale2, n):
-    """Complex dst[j] = (scale * (a[j] + sign * b[j])) * scale2 from split a, b (j < n): a row of the
-    symmetric (sign 1) or antisymmetric (-1) system from a panel and its mirror."""
-    for j0 in range(n):
-        j = numba.uint64(j0)
-        dst[j] = complex((scale * (ar[j] + sign * br[j])) * scale2, (scale * (ai[j] + sign * bi[j])) * scale2)
-
-
 @numba.njit(cache=True, fastmath={"reassoc"})
-def _cdot(ar, ai, br, bi, n):
-    """Complex dot product sum_j a_j b_j of split arrays (j < n). Reassociation is allowed here (only
-    the order of the summation changes) so that LLVM vectorises the reductions."""
+def _rdot2(a, br, bi, n):
+    """(sum_j a_j br_j, sum_j a_j bi_j) (j < n): a real row times a split complex vector."""
     sr = 0.0
     si = 0.0
     for j0 in range(n):
         j = numba.uint64(j0)
-        sr += ar[j] * br[j] - ai[j] * bi[j]
-        si += ar[j] * bi[j] + ai[j] * br[j]
+        sr += a[j] * br[j]
+        si += a[j] * bi[j]
     return sr, si
 
 
+#: Relative residual (to max |r|, per right-hand side) above which the real-LU solution of a class is
+#: rejected and the next path of _rank_one_solve is tried.
+_RESIDUAL_TOLERANCE = 1e-12
+
+
+@numba.njit(cache=True, fastmath={"reassoc"})
+def _rank_one_solve(A, u, v, R, nr, LU, Y, AY, Xr, Xi, Mc, Bc, ipiv, ints, trans, first, tol):
+    """Solve (A + i u v^T) X = R for nr real right-hand sides (rows of R), A real, into Xr + i Xi.
+
+    The system matrices of the panel method are real up to a rank-one imaginary part
+    (_node_values), so one real LU (dgetrf, about a quarter of the flops of zgetrf) and real
+    solves with the columns [R, u] (all four rows of Y are solved, rows past nr + 1 unused) give, by
+    Sherman-Morrison with M = A' + alpha u v^T,
+    x = y - alpha (v.y) / (1 + alpha v.w) w, y = A'^{-1} r, w = A'^{-1} u.
+    Path 0: A' = A, alpha = i. A is singular at isolated frequencies (the standing-wave problem of
+    the real part) and ill-conditioned near them, where y and w are large and cancel; the residual
+    |r - A x - i u (v.x)| (max norm, from A y and A w: (nr + 1) real products) is then checked
+    against ``tol`` max|r|. Path 1: A' = A + u v^T, alpha = i - 1 (another real LU, singular at other
+    frequencies). Path 2: complex LU of the assembled complex matrix (zgetrf / zgetrs).
+    ``first`` is the first path tried (tests force the fallbacks). A is not modified; LU, Y (4 rows:
+    all four are multiplied by A, rows past nr are ignored), AY, Mc, Bc are work arrays. Returns the path that succeeded, or -1 (singular or not finite)."""
+    n = A.shape[0]
+    w = Y[nr]
+    for path in range(first, 3):
+        if path == 2:
+            for i in range(n):
+                for j in range(n):
+                    Mc[i, j] = complex(A[i, j], u[i] * v[j])
+            for c in range(nr):
+                for i in range(n):
+                    Bc[c, i] = R[c, i]
+            if _lu_solve(Mc, Bc, nr, ipiv, ints, trans) != 0:
+                return -1
+            for c in range(nr):
+                for i in range(n):
+                    Xr[c, i] = Bc[c, i].real
+                    Xi[c, i] = Bc[c, i].imag
+            return 2
+        shift = float(path)
+        for i in range(n):
+            su = shift * u[i]
+            for j0 in range(n):
+                j = numba.uint64(j0)
+                LU[i, j] = A[i, j] + su * v[j]
+        for c in range(nr):
+            for i in range(n):
+                Y[c, i] = R[c, i]
+        for i in range(n):
+            w[i] = u[i]
+        ints[0] = n
+        ints[2] = 0
+        _dgetrf(ints, LU, ipiv)
+        if ints[2] != 0:
+            continue
+        # the substitutions of dgetrs written out for the four rows of Y (dgetrs costs 2-3x this at
+        # n = 30 - 60: call and blocking overhead of the BLAS triangular solves; and a helper function
+        # of its own would cost compile time). The factors of A'^T (Fortran) are A'^T = P L U, so
+        # A' = U^T L^T P^T and x = P L^-T U^-T b; in the C-ordered array, row c of U^T is LU[c, :c+1]
+        # and row c of L^T is LU[c, c+1:] (unit diagonal): dot products over contiguous rows.
+        y0 = Y[0]
+        y1 = Y[1]
+        y2 = Y[2]
+        y3 = Y[3]
+        for c in range(n):                      # U^T z = b
+            r = LU[c]
+            s0 = 0.0
+            s1 = 0.0
+            s2 = 0.0
+            s3 = 0.0
+            for k0 in range(c):
+                k = numba.uint64(k0)
+                x = r[k]
+                s0 += x * y0[k]
+                s1 += x * y1[k]
+                s2 += x * y2[k]
+                s3 += x * y3[k]
+            d = 1.0 / r[c]
+            y0[c] = (y0[c] - s0) * d
+            y1[c] = (y1[c] - s1) * d
+            y2[c] = (y2[c] - s2) * d
+            y3[c] = (y3[c] - s3) * d
+        for c in range(n - 1, -1, -1):          # L^T y = z
+            r = LU[c]
+            s0 = 0.0
+            s1 = 0.0
+            s2 = 0.0
+            s3 = 0.0
+            for k0 in range(c + 1, n):
+                k = numba.uint64(k0)
+                x = r[k]
+                s0 += x * y0[k]
+                s1 += x * y1[k]
+                s2 += x * y2[k]
+                s3 += x * y3[k]
+            y0[c] -= s0
+            y1[c] -= s1
+            y2[c] -= s2
+            y3[c] -= s3
+        for c in range(n - 1, -1, -1):          # x = P y: the interchanges in reverse order
+            p = ipiv[c] - 1
+            if p != c:
+                for q in range(4):
+                    t = Y[q, c]
+                    Y[q, c] = Y[q, p]
+                    Y[q, p] = t
+        finite = True
+        for q in range(nr + 1):
+            for i in range(n):
+                if not np.isfinite(Y[q, i]):
+                    finite = False
+        if not finite:
+            continue
+        # A [y_0 .. y_nr-1, w] (all four rows of Y) for the residual; loops written out here rather than
+        # small helpers (compile time); the reductions vectorise with the reassociation allowed
+        for i in range(n):
+            a = A[i]
+            s0 = 0.0
+            s1 = 0.0
+            s2 = 0.0
+            s3 = 0.0
+            for j0 in range(n):
+                j = numba.uint64(j0)
+                x = a[j]
+                s0 += x * y0[j]
+                s1 += x * y1[j]
+                s2 += x * y2[j]
+                s3 += x * y3[j]
+            AY[0, i] = s0
+            AY[1, i] = s1
+            AY[2, i] = s2
+            AY[3, i] = s3
+        alpha = complex(-shift, 1.0)
+        t = 0.0
+        for j0 in range(n):
+            j = numba.uint64(j0)
+            t += v[j] * w[j]
+        den = 1.0 + alpha * t          # |den| >= |t| and >= 1 - shift t: never 0 for shift 0 or 1
+        ok = True
+        for c in range(nr):
+            yc = Y[c]
+            s = 0.0
+            for j0 in range(n):
+                j = numba.uint64(j0)
+                s += v[j] * yc[j]
+            coef = alpha * s / den
+            vx = s - coef * t          # v.x
+            cr = coef.real
+            ci = coef.imag
+            rmax = 0.0
+            emax = 0.0
+            for i in range(n):
+                yi = Y[c, i]
+                wi = w[i]
+                Xr[c, i] = yi - cr * wi
+                Xi[c, i] = -(ci * wi)
+                # residual of M x = r with M = A + i u v^T
+                er = R[c, i] - (AY[c, i] - cr * AY[nr, i]) + u[i] * vx.imag
+                ei = ci * AY[nr, i] - u[i] * vx.real
+                emax = max(emax, abs(er), abs(ei))
+                rmax = max(rmax, abs(R[c, i]))
+            if not emax <= tol * rmax:      # also false for nan
+                ok = False
+                break
+        if ok:
+            return path
+    return -1
+
+
 @numba.njit(cache=True)
-def _split_entry(K, lnK, i, k_a, k_b, first, ws, lws, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
-                 gr, gi, gpr, gpi, er, ei, centres, coef, series, asym):
-    """P and D (complex, without 1/(2 pi)) over a panel split at the field point's abscissa: node a ->
-    split point on side ``first``, split point -> node b on the other side. ``ws`` = Y of the split
-    point (<= 0), ``lws`` = ln(-ws), ``rp``, ``rd`` the Rankine parts."""
-    us = K * ws
-    if ws == 0.0:
-        gs_up = complex(0.0, 0.0)
-        gps_up = complex(-0.5772156649015329, 0.0)
-        es = complex(1.0, 0.0)
-    else:
-        es = complex(math.exp(us), 0.0)
-        gs_up, gps_up = g_fast(complex(us, 0.0), complex(lnK + lws, math.pi), es, centres, coef, series, asym)
+def _split_entry(K, first, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
+                 g_a, l_a, e_a, g_b, l_b, e_b, gs_up, gps_up, es):
+    """Real parts of P and D (without 1/(2 pi)) over a panel split at the field point's abscissa:
+    node a -> split point on side ``first``, split point -> node b on the other side. ``g_*``, ``l_*``,
+    ``e_*``: g, g + ln u and e^u at the nodes (upper side of the cut); ``gs_up``, ``gps_up``, ``es``
+    the same at the split point (upper side, _node_values); ``rp``, ``rd`` the Rankine parts. Scalars
+    only: a call with the node arrays and tables as arguments cost more than the entry itself. (The
+    imaginary parts are the rank-one wave term, see _node_values.)"""
     pot = complex(rp, 0.0)
     der = complex(rd, 0.0) if body else complex(0.0, 0.0)
     for part in range(2):
         # part 0: node a -> split point; part 1: split point -> node b
-        k0 = k_a if part == 0 else k_b
         sd = first if part == 0 else -first
         on_cut = cut_a if part == 0 else cut_b
-        gn = complex(gr[i, k0], gi[i, k0])
-        ln_ = complex(gpr[i, k0], gpi[i, k0])
-        en = complex(er[i, k0], ei[i, k0])
+        gn = g_a if part == 0 else g_b
+        ln_ = l_a if part == 0 else l_b
+        en = e_a if part == 0 else e_b
         g1 = gs_up
         l1 = gps_up
         if sd > 0:
@@ -787,18 +1013,21 @@ def _split_entry(K, lnK, i, k_a, k_b, first, ws, lws, rp, rd, nc, inv_eb, inv_ie
                 der += -TWO_PI * 1j * nc * Z
             else:
                 der += -TWO_PI * 1j * (nc * Z).conjugate()
-    return pot, der
+    return pot.real, der.real
 
 
 @numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
-               centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL):
+               centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL, first_path=0,
+               tol=_RESIDUAL_TOLERANCE):
     """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
 
     The frequency-independent set-up and the work arrays once, then per wave number: node values
     (:func:`_node_values`), the rows of the symmetric / antisymmetric systems (:func:`_assemble`,
-    :func:`_split_entry`), the LU solves (:func:`_lu_solve`), potentials, Z, far field and excitation.
+    :func:`_split_entry`; real parts only, the imaginary parts are rank one, see :func:`_node_values`),
+    the solves (:func:`_rank_one_solve`: real LU and Sherman-Morrison, guarded, complex LU as the last
+    resort), potentials, Z, far field and excitation.
     One function rather than a per-frequency kernel called from a loop: every numba function
     re-optimises the code of all its callees, so a shallower call tree compiles faster.
 
@@ -806,7 +1035,9 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     int e^{iK conj p} over the whole contour; fk, fd, fh (n, 3) per unit rho g zeta; M (n, 2, n_pan,
     n_pan) the symmetric / antisymmetric system matrices if ``want_sv`` (else shape (0, 2, 0, 0));
     phi (n, 3, nb) the radiation potentials per unit velocity if ``want_phi`` (else (0, 3, nb));
-    status (n,) 0, or 1 / 2 if the symmetric / antisymmetric system is singular or not finite).
+    status (n,) 0, or 1 / 2 if the symmetric / antisymmetric system is singular or not finite;
+    path (n, 2) the path of _rank_one_solve taken by the symmetric / antisymmetric class, -1 if not
+    solved). ``first_path`` and ``tol``: see _rank_one_solve (tests force the fallbacks with them).
     Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects the
     symmetric / antisymmetric systems and the diffraction columns; the entries of a class not solved
     are zero. Work arrays: PS, PA the potential matrices, phr, phi_ the potentials
@@ -826,6 +1057,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     fds = np.empty((n, 3), dtype=np.complex128)
     fhs = np.empty((n, 3), dtype=np.complex128)
     status = np.zeros(n, dtype=np.int64)
+    paths = np.full((n, 2), -1, dtype=np.int64)
     phis = np.zeros((n if want_phi else 0, 3, nb), dtype=np.complex128)
     Ms = np.zeros((n if want_sv else 0, 2, n_pan if want_sv else 0, n_pan if want_sv else 0),
                   dtype=np.complex128)
@@ -891,20 +1123,48 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     di = np.empty(n_nodes)
     iir = np.empty((2, n_pan))
     iii = np.empty((2, n_pan))
-    buf = np.zeros((n_f, 8, n_pan))
-    AS = np.zeros((n_pan, n_pan), dtype=np.complex128)      # system matrices, row by row
-    AA = np.zeros((n_pan, n_pan), dtype=np.complex128)
-    BS = np.zeros((3, n_pan), dtype=np.complex128)          # right-hand sides / solutions, one per row
-    BA = np.zeros((3, n_pan), dtype=np.complex128)
+    n_s = s_w.size
+    s_lo = np.inf          # range of ln(-w) over the split points with w < 0
+    s_hi = -np.inf
+    for s in range(n_s):
+        if s_w[s] < 0.0:
+            s_lo = min(s_lo, s_lw[s])
+            s_hi = max(s_hi, s_lw[s])
+    sgr = np.zeros(n_s)    # split-point values per frequency (_node_values) and their scratch
+    sgi = np.zeros(n_s)
+    sgpr = np.zeros(n_s)
+    sgpi = np.zeros(n_s)
+    ses = np.zeros(n_s)
+    s_cell = np.zeros(n_s, dtype=np.uint64)
+    s_dr = np.zeros(n_s)
+    s_di = np.zeros(n_s)
+    s_zero = np.zeros(n_s)
+    s_pi = np.full(n_s, math.pi)
+    buf = np.zeros((n_f, 4, n_pan))
+    AS = np.zeros((n_pan, n_pan))          # real parts of the system matrices, row by row
+    AA = np.zeros((n_pan, n_pan))
+    uS = np.zeros(n_pan)                   # their imaginary parts: uS vS^T, uA vA^T
+    vS = np.zeros(n_pan)
+    uA = np.zeros(n_pan)
+    vA = np.zeros(n_pan)
+    uPS = np.zeros(nb)                     # imaginary parts of the potential matrices: uPS vS^T, uPA vA^T
+    uPA = np.zeros(nb)
+    RS = np.zeros((2, n_pan))              # real right-hand sides, one per row (lid rows 0)
+    RA = np.zeros((3, n_pan))
+    XSr = np.zeros((2, n_pan))             # source strengths, split real / imaginary
+    XSi = np.zeros((2, n_pan))
+    XAr = np.zeros((3, n_pan))
+    XAi = np.zeros((3, n_pan))
+    LU = np.zeros((n_pan, n_pan))          # solver work
+    Y = np.zeros((4, n_pan))
+    AY = np.zeros((4, n_pan))
+    Mc = np.zeros((n_pan, n_pan), dtype=np.complex128)
+    Bc = np.zeros((3, n_pan), dtype=np.complex128)
     ipiv = np.zeros(n_pan, dtype=np.int32)     # LAPACK work: pivots; n, nrhs, info; "T"
     ints = np.zeros(4, dtype=np.int32)
     trans = np.full(1, 84, dtype=np.uint8)
     PSr = np.zeros((nb, n_pan))
-    PSi = np.zeros((nb, n_pan))
     PAr = np.zeros((nb, n_pan))
-    PAi = np.zeros((nb, n_pan))
-    Gr = np.zeros(n_pan)
-    Gi = np.zeros(n_pan)
     phr = np.zeros((5, nb))
     phi_ = np.zeros((5, nb))
     phi1 = np.zeros((3, nb), dtype=np.complex128)
@@ -918,12 +1178,15 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
         K = Ks[q]
         lnK = math.log(K)
         _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
-                     gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di)
+                     gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di,
+                     normals, nb, ivr, ivi, uS, vS, uA, vA, uPS, uPA,
+                     s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, s_cell, s_dr, s_di, s_zero, s_pi)
+        # 1 / (iK conj e) = (1 / conj e) (-i / K): products, no complex divisions per frequency
+        inv_k = 1.0 / K
         for m in range(2):
             for j in range(n_pan):
-                v = 1.0 / (1j * K * dirs[m, j].conjugate())
-                iir[m, j] = v.real
-                iii[m, j] = v.imag
+                iir[m, j] = ivi[m, j] * inv_k
+                iii[m, j] = -(ivr[m, j] * inv_k)
         _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf)
         for i in range(n_f):
             body = i < nb
@@ -934,74 +1197,78 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 j = s_j[s]
                 a = pa_idx[m, j]
                 b = pb_idx[m, j]
-                pot, der = _split_entry(K, lnK, i, a, b, s_first[s], s_w[s], s_lw[s], RP[i, m, j], RD[i, m, j], nc,
+                pot, der = _split_entry(K, s_first[s], RP[i, m, j], RD[i, m, j], nc,
                                         complex(ivr[m, j], ivi[m, j]), complex(iir[m, j], iii[m, j]), body,
-                                        on_cut[i, a], on_cut[i, b], gr, gi, gpr, gpi, er, ei,
-                                        centres, coef, series, asym)
-                bi[2 * m, j] = pot.real
-                bi[2 * m + 1, j] = pot.imag
+                                        on_cut[i, a], on_cut[i, b],
+                                        complex(gr[i, a], gi[i, a]), complex(gpr[i, a], gpi[i, a]),
+                                        complex(er[i, a], ei[i, a]), complex(gr[i, b], gi[i, b]),
+                                        complex(gpr[i, b], gpi[i, b]), complex(er[i, b], ei[i, b]),
+                                        complex(sgr[s], sgi[s]), complex(sgpr[s], sgpi[s]), complex(ses[s], 0.0))
+                bi[m, j] = pot
                 if body:
-                    bi[4 + 2 * m, j] = der.real
-                    bi[5 + 2 * m, j] = der.imag
+                    bi[2 + m, j] = der
             p0r = bi[0]
-            p0i = bi[1]
-            p1r = bi[2]
-            p1i = bi[3]
-            d0r = bi[4]
-            d0i = bi[5]
-            d1r = bi[6]
-            d1i = bi[7]
+            p1r = bi[1]
+            d0r = bi[2]
+            d1r = bi[3]
             if body:
                 if do_s:
-                    _combine_c(AS[i], d0r, d0i, d1r, d1i, 1.0, 1.0, inv2pi, n_pan)
+                    _combine(AS[i], d0r, d1r, 1.0, 1.0, inv2pi, n_pan)
                     _combine(PSr[i], p0r, p1r, 1.0, 1.0, inv2pi, n_pan)
-                    _combine(PSi[i], p0i, p1i, 1.0, 1.0, inv2pi, n_pan)
                 if do_a:
-                    _combine_c(AA[i], d0r, d0i, d1r, d1i, -1.0, 1.0, inv2pi, n_pan)
+                    _combine(AA[i], d0r, d1r, -1.0, 1.0, inv2pi, n_pan)
                     _combine(PAr[i], p0r, p1r, -1.0, 1.0, inv2pi, n_pan)
-                    _combine(PAi[i], p0i, p1i, -1.0, 1.0, inv2pi, n_pan)
             else:
                 # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
                 if do_s:
-                    _combine_c(AS[i], p0r, p0i, p1r, p1i, 1.0, -K, inv2pi, n_pan)
+                    _combine(AS[i], p0r, p1r, 1.0, -K, inv2pi, n_pan)
                     AS[i, i] += 1.0
                 if do_a:
-                    _combine_c(AA[i], p0r, p0i, p1r, p1i, -1.0, -K, inv2pi, n_pan)
+                    _combine(AA[i], p0r, p1r, -1.0, -K, inv2pi, n_pan)
                     AA[i, i] += 1.0
-        # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti] (lid rows 0);
+        # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti / i] (lid rows 0; all
+        # real: the antisymmetric diffraction column i K e^{Kz}(n2 c + n3 s) is solved without its i);
         # Ei = e^{Kz}(cos Ky - i sin Ky), dS = K e^{Kz}(n3 c - n2 s), dA = -i K e^{Kz}(n2 c + n3 s)
-        for c in range(3):
-            for i in range(n_pan):
-                BS[c, i] = 0.0
-                BA[c, i] = 0.0
         for i in range(nb):
             ezc = Ei[i].real
             ezs = -Ei[i].imag
-            BS[0, i] = n3[i]
-            BA[0, i] = n2[i]
-            BA[1, i] = n4[i]
+            RS[0, i] = n3[i]
+            RA[0, i] = n2[i]
+            RA[1, i] = n4[i]
             if do_d:
-                BS[1, i] = -(K * ezc * n3[i] - K * ezs * n2[i])
-                BA[2, i] = complex(0.0, K * ezc * n2[i] + K * ezs * n3[i])
+                RS[1, i] = -(K * ezc * n3[i] - K * ezs * n2[i])
+                RA[2, i] = K * ezc * n2[i] + K * ezs * n3[i]
         if want_sv:
             for i in range(n_pan):
                 for j in range(n_pan):
-                    Ms[q, 0, i, j] = AS[i, j] if do_s else 0.0
-                    Ms[q, 1, i, j] = AA[i, j] if do_a else 0.0
-        if do_s:
-            if _lu_solve(AS, BS, ns, ipiv, ints, trans) != 0:
-                status[q] = 1
-        else:
+                    Ms[q, 0, i, j] = complex(AS[i, j], uS[i] * vS[j]) if do_s else 0.0
+                    Ms[q, 1, i, j] = complex(AA[i, j], uA[i] * vA[j]) if do_a else 0.0
+        # one call site for both classes (a second one would duplicate the inlined solver code)
+        for cls in range(2):
+            if (do_s if cls == 0 else do_a):
+                if cls == 0:
+                    A_, u_, v_, R_, nr_, Xr_, Xi_ = AS, uS, vS, RS, ns, XSr, XSi
+                else:
+                    A_, u_, v_, R_, nr_, Xr_, Xi_ = AA, uA, vA, RA, na, XAr, XAi
+                paths[q, cls] = _rank_one_solve(A_, u_, v_, R_, nr_, LU, Y, AY, Xr_, Xi_, Mc, Bc, ipiv, ints, trans,
+                                                first_path, tol)
+                if paths[q, cls] < 0:
+                    status[q] = cls + 1
+            else:
+                # class not solved: zero source strengths (far field, potentials)
+                Xr_ = XSr if cls == 0 else XAr
+                Xi_ = XSi if cls == 0 else XAi
+                for c in range(Xr_.shape[0]):
+                    for i in range(n_pan):
+                        Xr_[c, i] = 0.0
+                        Xi_[c, i] = 0.0
+        if do_a and do_d:
+            # the antisymmetric diffraction column was solved without its factor i
             for i in range(n_pan):
-                BS[0, i] = 0.0
-        if do_a:
-            if _lu_solve(AA, BA, na, ipiv, ints, trans) != 0:
-                status[q] = 2
-        else:
-            for i in range(n_pan):
-                BA[0, i] = 0.0
-                BA[1, i] = 0.0
-        # potentials on the body, sum_j P_ij gamma_j
+                t = XAr[2, i]
+                XAr[2, i] = -XAi[2, i]
+                XAi[2, i] = t
+        # potentials on the body, sum_j P_ij gamma_j with P = Pr + i uP v^T
         for c in range(5):
             if (c < 2 and (not do_s or c >= ns)) or (c >= 2 and (not do_a or c - 2 >= na)):
                 for i in range(nb):
@@ -1009,14 +1276,14 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                     phi_[c, i] = 0.0
                 continue
             if c < 2:
-                Pr, Pi, G = PSr, PSi, BS[c]
+                Pr, uP, vv, xr, xi = PSr, uPS, vS, XSr[c], XSi[c]
             else:
-                Pr, Pi, G = PAr, PAi, BA[c - 2]
-            for j in range(n_pan):
-                Gr[j] = G[j].real
-                Gi[j] = G[j].imag
+                Pr, uP, vv, xr, xi = PAr, uPA, vA, XAr[c - 2], XAi[c - 2]
+            vxr, vxi = _rdot2(vv, xr, xi, n_pan)
             for i in range(nb):
-                phr[c, i], phi_[c, i] = _cdot(Pr[i], Pi[i], Gr, Gi, n_pan)
+                sr, si = _rdot2(Pr[i], xr, xi, n_pan)
+                phr[c, i] = sr - uP[i] * vxi
+                phi_[c, i] = si + uP[i] * vxr
         phi = phis[q] if want_phi else phi1
         for i in range(nb):
             phi[0, i] = complex(phr[2, i], phi_[2, i])
@@ -1041,9 +1308,9 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) * complex(iir[0, j], iii[0, j])
             sym = 2.0 * I.real
             anti = 2j * I.imag
-            farfield[1] += BS[0, j] * sym
-            farfield[0] += BA[0, j] * anti
-            farfield[2] += BA[1, j] * anti
+            farfield[1] += complex(XSr[0, j], XSi[0, j]) * sym
+            farfield[0] += complex(XAr[0, j], XAi[0, j]) * anti
+            farfield[2] += complex(XAr[1, j], XAi[1, j]) * anti
         # excitation per unit rho g zeta_a
         fk = fks[q]
         fd = fds[q]
@@ -1070,7 +1337,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             fh[1] += 2.0 * phi[1, i] * dS * L
             fh[0] += 2.0 * phi[0, i] * dA * L
             fh[2] += 2.0 * phi[2, i] * dA * L
-    return Zs, ffs, fks, fds, fhs, Ms, phis, status
+    return Zs, ffs, fks, fds, fhs, Ms, phis, status, paths
 
 
 @numba.njit(cache=True)
@@ -1148,6 +1415,10 @@ class FrankSolution:
         Radiation potentials per unit velocity on the body panels (if requested).
     Z_inf : ndarray (3, 3)
         Infinite-frequency :math:`a_{jk}/\\rho`.
+    solve_path : ndarray (n, 2) of int
+        Set by :func:`solve_panelling`: how the symmetric / antisymmetric system
+        was solved at every wave number (0 real LU + Sherman–Morrison, 1 the
+        shifted real split, 2 complex LU, -1 class not solved).
     """
 
     def __init__(self, pm, K, Z, farfield, fk, fd, fh, sv, phi, Z_inf):
@@ -1161,6 +1432,7 @@ class FrankSolution:
         self.sv = sv
         self.phi = phi
         self.Z_inf = Z_inf
+        self.solve_path = np.full((np.size(K), 2), -1, dtype=np.int64)
 
     @property
     def wave_amplitude_ratio(self):
@@ -1174,7 +1446,7 @@ class FrankSolution:
 
 
 def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False,
-                    classes=CLASS_ALL) -> FrankSolution:
+                    classes=CLASS_ALL, _first_path=0) -> FrankSolution:
     """Solve the radiation and beam-sea diffraction problems on one panelling.
 
     Parameters
@@ -1192,10 +1464,15 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
         columns of the classes solved); default all. The entries of a class
         not solved are zero (singular values nan), those solved are the same
         as in the full solve (to round-off).
+    _first_path : int
+        Private (tests): first solver path tried per class, 0 real LU with Sherman–Morrison
+        (default), 1 the shifted real split, 2 the complex LU.
 
     Returns
     -------
     FrankSolution
+        With the attribute ``solve_path`` (n, 2): the path that solved the symmetric /
+        antisymmetric class at every wave number (-1: class not solved).
     """
     K = np.ascontiguousarray(np.atleast_1d(np.asarray(K, dtype=float)))
     classes = int(classes)
@@ -1206,8 +1483,8 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
                                f"lid panels) could not be solved: {why}")
 
     try:
-        Z, ff, fk, fd, fh, M, phi, status = _solve_all(K, *_kernel_args(pm), bool(singular_values),
-                                                       bool(potentials), classes)
+        Z, ff, fk, fd, fh, M, phi, status, paths = _solve_all(K, *_kernel_args(pm), bool(singular_values),
+                                                              bool(potentials), classes, int(_first_path))
         Z_inf, ok_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
     except Exception as exc:            # a numba-raised error: name the section instead
         raise fail(exc) from exc
@@ -1223,7 +1500,9 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
         for c, bit in enumerate((CLASS_SYMMETRIC, CLASS_ANTISYMMETRIC)):
             if classes & bit:
                 sv[:, c] = np.linalg.svd(M[:, c], compute_uv=False).min(axis=-1)
-    return FrankSolution(pm, K, Z, ff, fk, fd, fh, sv, phi, Z_inf)
+    sol = FrankSolution(pm, K, Z, ff, fk, fd, fh, sv, phi, Z_inf)
+    sol.solve_path = paths
+    return sol
 
 
 # =============================================================================================
