@@ -808,6 +808,50 @@ def _rdot2(a, br, bi, n):
 _RESIDUAL_TOLERANCE = 1e-12
 
 
+#: Largest system solved by the unblocked LU of :func:`_small_getrf` instead of LAPACK's dgetrf
+#: (whose call, blocking and recursion overheads dominate below about 40 unknowns).
+SMALL_LU = 40
+
+
+@numba.njit(cache=True)
+def _small_getrf(LU, ipiv, ints):
+    """dgetrf of the Fortran matrix held (transposed) in the C-ordered ``LU``, unblocked: the same
+    factors, pivots (1-based ``ipiv``) and ``info`` (``ints[2]``) as LAPACK up to round-off.
+
+    Fortran row r of the matrix is C column r, so a row interchange of dgetrf swaps two C columns
+    over all rows, and the update of the trailing matrix runs along contiguous C rows."""
+    n = LU.shape[0]
+    for k in range(n):
+        p = k
+        amax = abs(LU[k, k])
+        for r in range(k + 1, n):
+            a = abs(LU[k, r])
+            if a > amax:
+                amax = a
+                p = r
+        ipiv[k] = p + 1
+        if amax == 0.0:
+            if ints[2] == 0:
+                ints[2] = k + 1
+            continue
+        if p != k:
+            for c in range(n):
+                t = LU[c, k]
+                LU[c, k] = LU[c, p]
+                LU[c, p] = t
+        d = 1.0 / LU[k, k]
+        rk = LU[k]
+        for r in range(k + 1, n):
+            rk[r] *= d
+        for c in range(k + 1, n):
+            rc = LU[c]
+            f = rc[k]
+            if f != 0.0:
+                for r0 in range(k + 1, n):
+                    r = numba.uint64(r0)
+                    rc[r] -= f * rk[r]
+
+
 @numba.njit(cache=True, fastmath={"reassoc"})
 def _rank_one_solve(A, u, v, R, nr, LU, Y, AY, Xr, Xi, Mc, Bc, ipiv, ints, trans, first, tol):
     """Solve (A + i u v^T) X = R for nr real right-hand sides (rows of R), A real, into Xr + i Xi.
@@ -854,7 +898,10 @@ def _rank_one_solve(A, u, v, R, nr, LU, Y, AY, Xr, Xi, Mc, Bc, ipiv, ints, trans
             w[i] = u[i]
         ints[0] = n
         ints[2] = 0
-        _dgetrf(ints, LU, ipiv)
+        if n <= SMALL_LU:
+            _small_getrf(LU, ipiv, ints)
+        else:
+            _dgetrf(ints, LU, ipiv)
         if ints[2] != 0:
             continue
         # the substitutions of dgetrs written out for the four rows of Y (dgetrs costs 2-3x this at

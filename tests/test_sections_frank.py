@@ -683,3 +683,35 @@ def test_wave_numbers_outside_the_table_range(lid):
         assert np.isfinite(getattr(s, name)).all(), name
     ref = frank.solve_panelling(pm, K, potentials=True, _first_path=2)
     _assert_same_solution(s, ref, 1e-10)
+
+
+def test_small_unblocked_lu_equals_lapack_dgetrf():
+    """frank._small_getrf (systems up to SMALL_LU unknowns) gives LAPACK dgetrf's factors and pivots
+    (truth: LAPACK through sections._lapack) on random matrices, and dgetrf's info on a singular one."""
+    import numba
+
+    from sections._lapack import _dgetrf
+
+    @numba.njit
+    def lapack(a, ipiv, ints):
+        ints[0] = a.shape[0]
+        ints[2] = 0
+        _dgetrf(ints, a, ipiv)
+
+    rng = np.random.default_rng(11)
+    for n in (1, 2, 7, 30, frank.SMALL_LU):
+        a = rng.normal(size=(n, n))
+        out = []
+        for f in (lapack, frank._small_getrf):
+            m, piv, ints = a.copy(), np.zeros(n, np.int32), np.zeros(4, np.int32)
+            f(m, piv, ints)
+            out.append((m, piv, ints[2]))
+        np.testing.assert_array_equal(out[0][1], out[1][1])
+        np.testing.assert_allclose(out[1][0], out[0][0], rtol=0, atol=1e-12 * np.abs(out[0][0]).max())
+        assert out[0][2] == out[1][2] == 0
+    a = rng.normal(size=(6, 6))
+    a[:, 3] = 0.0                       # C column 3 = Fortran row 3: singular
+    for f in (lapack, frank._small_getrf):
+        piv, ints = np.zeros(6, np.int32), np.zeros(4, np.int32)
+        f(a.copy(), piv, ints)
+        assert ints[2] > 0
