@@ -1387,49 +1387,32 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     return Zs, ffs, fks, fds, fhs, Ms, phis, status, paths
 
 
-@numba.njit(cache=True)
 def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
     """K -> infinity: G = ln(r/r1) (Phi = 0 on z = 0), body panels only. Returns Z (real) / rho, and
-    False if a system is singular."""
+    False if a system is singular.
+
+    Plain numpy (once per panelling, two real solves): a numba version cost more than a second of
+    compilation for no measurable run time."""
     inv2pi = 1.0 / TWO_PI
-    n2 = np.empty(nb)
-    n3 = np.empty(nb)
-    n4 = np.empty(nb)
-    for i in range(nb):
-        n2[i] = normals[i].real
-        n3[i] = normals[i].imag
-        n4[i] = pf[i].real * n3[i] - pf[i].imag * n2[i]
-    MS = np.empty((nb, nb), dtype=np.complex128)
-    MA = np.empty((nb, nb), dtype=np.complex128)
-    BS = np.zeros((1, nb), dtype=np.complex128)
-    BA = np.zeros((2, nb), dtype=np.complex128)
-    for i in range(nb):
-        for j in range(nb):
-            MS[i, j] = (RD[i, 0, j] + RD[i, 1, j]) * inv2pi
-            MA[i, j] = (RD[i, 0, j] - RD[i, 1, j]) * inv2pi
-        BS[0, i] = n3[i]
-        BA[0, i] = n2[i]
-        BA[1, i] = n4[i]
-    ipiv = np.zeros(nb, dtype=np.int32)
-    ints = np.zeros(4, dtype=np.int32)
-    trans = np.full(1, 84, dtype=np.uint8)
-    ok = _lu_solve(MS, BS, 1, ipiv, ints, trans) == 0
-    ok = _lu_solve(MA, BA, 2, ipiv, ints, trans) == 0 and ok
-    phi = np.zeros((3, nb))
-    for i in range(nb):
-        for j in range(nb):
-            phi[1, i] += (RP[i, 0, j] + RP[i, 1, j]) * inv2pi * BS[0, j].real
-            pa = (RP[i, 0, j] - RP[i, 1, j]) * inv2pi
-            phi[0, i] += pa * BA[0, j].real
-            phi[2, i] += pa * BA[1, j].real
+    n2 = normals[:nb].real
+    n3 = normals[:nb].imag
+    n4 = pf[:nb].real * n3 - pf[:nb].imag * n2
+    rd0, rd1 = RD[:nb, 0, :nb], RD[:nb, 1, :nb]
+    rp0, rp1 = RP[:nb, 0, :nb], RP[:nb, 1, :nb]
+    try:
+        gs = np.linalg.solve((rd0 + rd1) * inv2pi, n3)
+        ga = np.linalg.solve((rd0 - rd1) * inv2pi, np.stack([n2, n4], axis=1))
+    except np.linalg.LinAlgError:
+        return np.full((3, 3), np.nan), False
+    ok = bool(np.isfinite(gs).all() and np.isfinite(ga).all())
+    phi_h = ((rp0 + rp1) * inv2pi) @ gs
+    phi_a = ((rp0 - rp1) * inv2pi) @ ga          # columns: sway, roll
+    L = lengths[:nb]
     Z = np.zeros((3, 3))
-    for i in range(nb):
-        L = lengths[i]
-        Z[1, 1] += -2.0 * phi[1, i] * n3[i] * L
-        for jj in (0, 2):
-            nj = n2[i] if jj == 0 else n4[i]
-            for kk in (0, 2):
-                Z[jj, kk] += -2.0 * phi[kk, i] * nj * L
+    Z[1, 1] = -2.0 * np.sum(phi_h * n3 * L)
+    for jj, nj in ((0, n2), (2, n4)):
+        Z[jj, 0] = -2.0 * np.sum(phi_a[:, 0] * nj * L)
+        Z[jj, 2] = -2.0 * np.sum(phi_a[:, 1] * nj * L)
     return Z, ok
 
 
