@@ -26,10 +26,12 @@ Two evaluations of :math:`g` are provided: the reference
 :func:`sections.special.exp_e1` (series / continued fraction / asymptotic,
 ~0.3–1 µs a call), used by the scalar functions of this module, and
 :func:`g_fast`, a table of Taylor expansions of :math:`g` about the nodes of a
-log-polar grid whose coefficients are generated *from* ``exp_e1`` by the exact
-recursion :math:`g^{(n)}=g^{(n-1)}+(-1)^n(n-1)!/u^n` (from
+log-polar grid whose coefficients are generated from :math:`g` at the nodes
+(:func:`scipy.special.exp1`, which agrees with ``exp_e1`` there within 1.5e-13) by
+the exact recursion :math:`g^{(n)}=g^{(n-1)}+(-1)^n(n-1)!/u^n` (from
 :math:`g'=g-1/u`), used by the Frank solver's per-frequency assembly
-(~10 ns a call, agreement with ``exp_e1`` better than 1e-13 relative; a test);
+(~10 ns a call, agreement with ``scipy.special.exp1`` within 1e-12 over
+1e-5 <= |u| <= 1e3; a test);
 :func:`g_table_row` evaluates a whole row of arguments with the same
 operations, vectorised (~7-8 ns a value).
 This is THEORY §4.2's "Newman-style alternative" in its simplest form.
@@ -68,28 +70,32 @@ _N_SERIES = 16
 _N_ASYMPTOTIC = 18
 
 
-@numba.njit(cache=True)
 def _build_table(n_rho, n_theta, n_taylor, r0, d_rho, d_theta):
-    centres = np.empty((n_rho, n_theta), dtype=np.complex128)
+    """Centres and Taylor coefficients :math:`t_n=g^{(n)}(c)/n!` of the log-polar table.
+
+    :math:`t_0=e^cE_1(c)` from :func:`scipy.special.exp1` (the reference of the
+    accuracy tests; agrees with :func:`sections.special.exp_e1` within 1.5e-13
+    at the centres), then the exact recursion :math:`t_n=t_{n-1}/n+(-1)^n/(nc^n)`
+    from :math:`g'=g-1/u`. numpy at import: a numba version cost 1.4 s of
+    compilation in a fresh environment.
+    """
+    from scipy.special import exp1
+
+    rad = r0 * np.exp((np.arange(n_rho) + 0.5) * d_rho)
+    th = 0.5 * np.pi + (np.arange(n_theta) + 0.5) * d_theta
+    centres = rad[:, None] * np.exp(1j * th)[None, :]
     coef = np.empty((n_rho, n_theta, n_taylor), dtype=np.complex128)
-    for a in range(n_rho):
-        rad = r0 * math.exp((a + 0.5) * d_rho)
-        for b in range(n_theta):
-            th = 0.5 * math.pi + (b + 0.5) * d_theta
-            c = complex(rad * math.cos(th), rad * math.sin(th))
-            centres[a, b] = c
-            # t_n = g^(n)(c)/n! = t_{n-1}/n + (-1)^n/(n c^n), from g' = g - 1/u
-            t = exp_e1(c)
-            coef[a, b, 0] = t
-            cinv = 1.0 / c
-            cpow = complex(1.0, 0.0)
-            sign = -1.0
-            for n in range(1, n_taylor):
-                cpow = cpow * cinv
-                t = t / n + sign * cpow / n
-                coef[a, b, n] = t
-                sign = -sign
-    return centres, coef
+    t = np.exp(centres) * exp1(centres)
+    coef[..., 0] = t
+    cinv = 1.0 / centres
+    cpow = np.ones_like(centres)
+    sign = -1.0
+    for n in range(1, n_taylor):
+        cpow = cpow * cinv
+        t = t / n + sign * cpow / n
+        coef[..., n] = t
+        sign = -sign
+    return np.ascontiguousarray(centres), coef
 
 
 _TABLE_CENTRES, _TABLE_COEF = _build_table(_N_RHO, _N_THETA, _N_TAYLOR, FAST_R0, _D_RHO, _D_THETA)
