@@ -313,10 +313,13 @@ def _rankine(pf, normals, all_nodes, pa_idx, pb_idx, nb, nl):
     lr = np.empty((2, n_nodes))      # ln|p - q|, ln|p - conj q|
     th = np.empty((2, n_nodes))      # their arguments
     pi = math.pi
+    nh = n_nodes // 2
     for i in range(nb):
         p = pf[i]
         nc = normals[i]
         for k in range(n_nodes):
+            if k % nh > nb:              # lid nodes: no Rankine part (on z = 0, r = r1)
+                continue
             q = all_nodes[k]
             dy = p.real - q.real
             dz0 = p.imag - q.imag
@@ -1830,6 +1833,41 @@ def _attrs(run):
     }
 
 
+def frank_coefficients(section, omega, *, rho=1025.0, g=9.81, **options):
+    """Added mass and damping of the ``"frank"`` route as plain arrays (no Dataset).
+
+    The numerics of :func:`frank_radiation` without its xarray assembly and
+    diagnostics, for callers that solve many sections (strip theory: one call
+    per station).
+
+    Parameters
+    ----------
+    section : Section or ConformalMap
+    omega : array_like
+        Radian frequencies [rad/s], > 0.
+    rho, g : float
+        Density [kg/m³] and gravity [m/s²].
+    **options
+        The options of :func:`frank_radiation` (``panels``, ``tolerance``,
+        ``irregular_frequency_removal``/``lid``, ``richardson``, ``dofs``, panelling options).
+
+    Returns
+    -------
+    added_mass, damping : ndarray, shape (n_omega, n_dofs, n_dofs)
+        :math:`a_{jk}`, :math:`b_{jk}` [SI per unit length] for the requested
+        dofs in dataset order (default sway, heave, roll), as in the Dataset
+        of :func:`frank_radiation`.
+    """
+    _check_options(options)
+    options.pop("singular_values", None)
+    if not (np.isfinite(rho) and rho > 0):
+        raise FrankInputError(f"frank: rho must be positive and finite, got {rho!r}")
+    run = _Run(section, validate_omega(omega), g, diffraction=False, **options)
+    a, b = run.coefficients(rho)
+    idx = [DOFS.index(d) for d in run.dofs]
+    return a[:, idx][:, :, idx], b[:, idx][:, :, idx]
+
+
 @register("frank")
 def frank_radiation(section, omega, *, rho, g, **options):
     """``sections.radiation(..., method="frank")``: Frank close-fit panel method (THEORY §4).
@@ -2150,7 +2188,7 @@ def print_benchmark(rows=None):
               f"{r['us_per_frequency_min']:>8.1f} {r['setup_ms']:>9.2f} {r['frequencies_per_second']:>9.0f}")
 
 
-__all__ = ["frank_radiation", "wave_excitation", "radiation_potentials", "panelling", "Panelling",
+__all__ = ["frank_radiation", "frank_coefficients", "wave_excitation", "radiation_potentials", "panelling", "Panelling",
            "solve_panelling", "FrankSolution", "choose_panel_count", "irregular_wavenumbers",
            "near_irregular_frequency", "benchmark", "print_benchmark", "FrankInputError", "FrankSolveError",
            "DEFAULT_TOLERANCE", "CLASS_SYMMETRIC", "CLASS_ANTISYMMETRIC", "CLASS_DIFFRACTION", "CLASS_ALL"]

@@ -31,6 +31,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline, PchipInterpolator
 
 import sections
+from sections.dataset import DOFS
 from sections.errors import ConvergenceError, LewisRangeError
 
 #: Default relative interpolation tolerance of the frequency table.
@@ -103,6 +104,13 @@ def _solve_station(section, omega, method, rho, g, options, clipped, index, unco
     opts = dict(options)
     if method in ("lewis", "conformal", "frank", "auto"):
         opts.setdefault("dofs", ("Heave",))      # strip theory of vertical motions needs heave only
+    if method == "frank":
+        # the array-level route: the same numbers without the Dataset assembly (per station)
+        from sections.frank import frank_coefficients
+
+        a, b = frank_coefficients(section, omega, rho=rho, g=g, **opts)
+        heave = [d for d in DOFS if d in opts["dofs"]].index("Heave")
+        return np.asarray(a[:, heave, heave], float), np.asarray(b[:, heave, heave], float)
     try:
         ds = _radiation(section, omega, method, rho, g, opts, index, unconverged)
     except LewisRangeError:

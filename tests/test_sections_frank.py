@@ -715,3 +715,18 @@ def test_small_unblocked_lu_equals_lapack_dgetrf():
         piv, ints = np.zeros(6, np.int32), np.zeros(4, np.int32)
         f(a.copy(), piv, ints)
         assert ints[2] > 0
+
+
+def test_frank_coefficients_are_the_route_without_the_dataset():
+    """frank_coefficients returns exactly the added mass and damping of sections.radiation(method='frank')
+    (truth: the Dataset route, same numerics), for all dofs and for a dofs subset."""
+    sec = Section.rectangle(20.0, 8.0, bilge_radius=2.0)
+    omega = np.sqrt(G * np.array([0.2, 0.8, 1.5]) * 2 / sec.beam)
+    for dofs in (None, ("Heave",), ("Roll", "Sway")):
+        opts = {} if dofs is None else {"dofs": dofs}
+        a, b = frank.frank_coefficients(sec, omega, rho=1025.0, g=G, **opts)
+        ds = sections.radiation(sec, omega, method="frank", rho=1025.0, g=G, **opts)
+        np.testing.assert_array_equal(a, ds.added_mass.values)
+        np.testing.assert_array_equal(b, ds.radiation_damping.values)
+    with pytest.raises(frank.FrankInputError):
+        frank.frank_coefficients(sec, omega, panels=2)
