@@ -307,9 +307,9 @@ def g_fast(u, log_u, eu, centres, coef, series, asym):
 
     Regions: :math:`|u|<10^{-8}` power series of :math:`E_1`; :math:`|u|>50`
     asymptotic series (18 terms); in between a Taylor polynomial of degree 9
-    about the nearest node of a log-polar grid (360 x 27 nodes on
+    about the nearest node of a log-polar grid (:func:`g_table`; 360 x 27 nodes on
     :math:`\\arg u\\in[\\pi/2,\\pi]`, :math:`|\\delta/c|\\le0.045`), whose
-    coefficients come from :func:`sections.special.exp_e1` by the recursion
+    coefficients come from :func:`scipy.special.exp1` at the nodes by the recursion
     :math:`t_n=t_{n-1}/n+(-1)^n/(nc^n)`. The lower half-plane follows from
     :math:`g(\\bar u)=\\overline{g(u)}`; the side of the cut is the sign of
     ``log_u.imag``.
@@ -332,26 +332,13 @@ def g_fast(u, log_u, eu, centres, coef, series, asym):
         :math:`g(u)` and :math:`g(u)+\\ln u`; at :math:`u=0` the first is 0
         (undefined) and the second its limit :math:`-\\gamma_E`.
     """
+    lr = log_u.real
+    if lr >= _LOG_R0 and lr < _LOG_R1:
+        return g_table(u, log_u, centres, coef)
     lower = log_u.imag < 0.0
     uu = complex(u.real, abs(u.imag))
     lu = complex(log_u.real, abs(log_u.imag))
-    lr = log_u.real
-    if lr >= _LOG_R0 and lr < _LOG_R1:
-        a = int((lr - _LOG_R0) * _INV_D_RHO)
-        if a >= _N_RHO:
-            a = _N_RHO - 1
-        b = int((lu.imag - _HALF_PI) * _INV_D_THETA)
-        if b < 0:
-            b = 0
-        elif b >= _N_THETA:
-            b = _N_THETA - 1
-        d = uu - centres[a, b]
-        s = coef[a, b, _N_TAYLOR - 1]
-        for n in range(_N_TAYLOR - 2, -1, -1):
-            s = s * d + coef[a, b, n]
-        gv = s
-        gpl = s + lu
-    elif lr < _LOG_R0:
+    if lr < _LOG_R0:
         gv, gpl = _g_small(uu, lu, eu.conjugate() if lower else eu, series)
     else:
         gv, gpl = _g_large(uu, lu, asym)
