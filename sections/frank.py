@@ -241,6 +241,20 @@ class Panelling:
         self.side = side
         self.splits = splits
         self.RP, self.RD = _rankine(pf, self.normals, all_nodes, self.pa_idx, self.pb_idx, nb, nl)
+        # the kernel's frequency-independent inputs (see _solve_all), split real / imaginary
+        self.node_w = np.ascontiguousarray(np.stack([W.real, W.imag, LW.real, LW.imag]))
+        self.lw_range = np.ascontiguousarray(np.stack([LW.real.min(axis=1), LW.real.max(axis=1)]))
+        inv = 1.0 / self.dirs.conjugate()
+        self.inv_dirs = np.ascontiguousarray(np.stack([inv.real, inv.imag]))
+        # a panel on the side X > 0 takes the lower-side (conjugate) values at its ends on the cut
+        upper = side > 0
+        self.signs = np.ascontiguousarray(np.stack([side.astype(float),
+                                                    np.where(upper & on_cut[:, self.pa_idx], -1.0, 1.0),
+                                                    np.where(upper & on_cut[:, self.pb_idx], -1.0, 1.0)]))
+        self.n234 = np.ascontiguousarray(self.body_arrays()[3])
+        neg = splits["w"] < 0.0
+        lw = splits["lw"][neg]
+        self.split_range = np.array([lw.min(), lw.max()] if lw.size else [np.inf, -np.inf])
 
     # ------------------------------------------------------------------ convenience
     @property
@@ -310,8 +324,8 @@ def _rankine(pf, normals, all_nodes, pa_idx, pb_idx, nb, nl):
     n_nodes = all_nodes.size
     RP = np.zeros((n_f, 2, n_pan))
     RD = np.zeros((n_f, 2, n_pan))
-    lr = np.empty((2, n_nodes))      # ln|p - q|, ln|p - conj q|
-    th = np.empty((2, n_nodes))      # their arguments
+    lr = np.zeros((2, n_nodes))      # ln|p - q|, ln|p - conj q|
+    th = np.zeros((2, n_nodes))      # their arguments
     pi = math.pi
     nh = n_nodes // 2
     for i in range(nb):
@@ -1067,27 +1081,33 @@ def _split_entry(K, first, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
 
 
 @numba.njit(cache=True)
-def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
+def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, node_w, lw_range, inv_dirs, signs, n234,
+               on_cut, s_lw, s_m, s_j, s_w, s_first, s_start, s_range, RP, RD, nb, nl,
                centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL, first_path=0,
                tol=_RESIDUAL_TOLERANCE):
     """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
 
-    The frequency-independent set-up and the work arrays once, then per wave number: node values
-    (:func:`_node_values`), the rows of the symmetric / antisymmetric systems (:func:`_assemble`,
-    :func:`_split_entry`; real parts only, the imaginary parts are rank one, see :func:`_node_values`),
-    the solves (:func:`_rank_one_solve`: real LU and Sherman-Morrison, guarded, complex LU as the last
-    resort), potentials, Z, far field and excitation.
+    The work arrays once, then per wave number: node values (:func:`_node_values`), the rows of the
+    symmetric / antisymmetric systems (:func:`_assemble`, :func:`_split_entry`; real parts only, the
+    imaginary parts are rank one, see :func:`_node_values`), the solves (:func:`_rank_one_solve`: real
+    LU and Sherman-Morrison, guarded, complex LU as the last resort), potentials, Z, far field and
+    excitation. The frequency-independent inputs come from :meth:`Panelling._precompute` (numpy):
+    ``node_w`` (4, n_f, n_nodes) Re w, Im w, Re ln w, Im ln w; ``lw_range`` (2, n_f) the row minima
+    and maxima of Re ln w; ``inv_dirs`` (2, 2, n_pan) Re, Im of 1 / conj(e) per half; ``signs``
+    (3, n_f, 2, n_pan) the panel side (+1 / -1, 0 split) and the factors (-1 on the cut, else 1) of
+    the imaginary node values at the panel's ends a and b; ``n234`` (3, nb) n_2, n_3, n_4;
+    ``s_range`` the range of ln(-w) over the split points with w < 0.
     One function rather than a per-frequency kernel called from a loop: every numba function
-    re-optimises the code of all its callees, so a shallower call tree compiles faster.
+    re-optimises the code of all its callees, so a shallower call tree compiles faster. The work
+    arrays are rows of a few blocks: every distinct np.zeros signature costs compile time.
 
     Returns (Z (n, 3, 3) = -2 sum phi_k n_j L, i.e. (a - i b/omega)/rho; farfield (n, 3) = sum gamma
     int e^{iK conj p} over the whole contour; fk, fd, fh (n, 3) per unit rho g zeta; M (n, 2, n_pan,
     n_pan) the symmetric / antisymmetric system matrices if ``want_sv`` (else shape (0, 2, 0, 0));
-    phi (n, 3, nb) the radiation potentials per unit velocity if ``want_phi`` (else (0, 3, nb));
-    status (n,) 0, or 1 / 2 if the symmetric / antisymmetric system is singular or not finite;
-    path (n, 2) the path of _rank_one_solve taken by the symmetric / antisymmetric class, -1 if not
-    solved). ``first_path`` and ``tol``: see _rank_one_solve (tests force the fallbacks with them).
+    phi (n, 3, nb) the radiation potentials per unit velocity if ``want_phi`` (else (1, 3, nb),
+    scratch); path (n, 2) the path of _rank_one_solve taken by the symmetric / antisymmetric class,
+    -1 if not solved or if the system is singular or not finite). ``first_path`` and ``tol``: see
+    _rank_one_solve (tests force the fallbacks with them).
     Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects the
     symmetric / antisymmetric systems and the diffraction columns; the entries of a class not solved
     are zero. Work arrays: PS, PA the potential matrices, phr, phi_ the potentials
@@ -1101,123 +1121,99 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
         for j in range(n_pan):
             if pa_idx[m, j] != m * nh + j or pb_idx[m, j] != m * nh + j + 1:
                 raise ValueError("frank: unexpected node order of the panelling")
-    Zs = np.empty((n, 3, 3), dtype=np.complex128)
-    ffs = np.empty((n, 3), dtype=np.complex128)
-    fks = np.empty((n, 3), dtype=np.complex128)
-    fds = np.empty((n, 3), dtype=np.complex128)
-    fhs = np.empty((n, 3), dtype=np.complex128)
-    status = np.zeros(n, dtype=np.int64)
-    paths = np.full((n, 2), -1, dtype=np.int64)
-    phis = np.zeros((n if want_phi else 0, 3, nb), dtype=np.complex128)
-    Ms = np.zeros((n if want_sv else 0, 2, n_pan if want_sv else 0, n_pan if want_sv else 0),
-                  dtype=np.complex128)
-    # frequency-independent parts
+    # outputs
     # (explicit loops throughout: numpy array expressions and slice assignments cost much compile time)
-    Wr = np.empty((n_f, n_nodes))
-    Wi = np.empty((n_f, n_nodes))
-    LWr = np.empty((n_f, n_nodes))
-    LWi = np.empty((n_f, n_nodes))
-    lw_lo = np.empty(n_f)
-    lw_hi = np.empty(n_f)
-    for i in range(n_f):
-        lo = np.inf
-        hi = -np.inf
-        for k in range(n_nodes):
-            Wr[i, k] = W[i, k].real
-            Wi[i, k] = W[i, k].imag
-            v = LW[i, k].real
-            LWr[i, k] = v
-            LWi[i, k] = LW[i, k].imag
-            lo = min(lo, v)
-            hi = max(hi, v)
-        lw_lo[i] = lo
-        lw_hi[i] = hi
-    ivr = np.empty((2, n_pan))
-    ivi = np.empty((2, n_pan))
-    sgn = np.empty((n_f, 2, n_pan))
-    ca = np.ones((n_f, 2, n_pan))
-    cb = np.ones((n_f, 2, n_pan))
-    for m in range(2):
-        for j in range(n_pan):
-            v = 1.0 / dirs[m, j].conjugate()
-            ivr[m, j] = v.real
-            ivi[m, j] = v.imag
-    for i in range(n_f):
-        for m in range(2):
-            for j in range(n_pan):
-                sd = side[i, m, j]
-                sgn[i, m, j] = float(sd)
-                if sd > 0:
-                    if on_cut[i, pa_idx[m, j]]:
-                        ca[i, m, j] = -1.0
-                    if on_cut[i, pb_idx[m, j]]:
-                        cb[i, m, j] = -1.0
-    n2 = np.empty(nb)
-    n3 = np.empty(nb)
-    n4 = np.empty(nb)
-    for i in range(nb):
-        n2[i] = normals[i].real
-        n3[i] = normals[i].imag
-        n4[i] = pf[i].real * n3[i] - pf[i].imag * n2[i]
-    # work arrays
-    gr = np.empty((n_f, n_nodes))
-    gi = np.empty((n_f, n_nodes))
-    gpr = np.empty((n_f, n_nodes))
-    gpi = np.empty((n_f, n_nodes))
-    er = np.empty((n_f, n_nodes))
-    ei = np.empty((n_f, n_nodes))
-    Fq = np.empty(n_nodes, dtype=np.complex128)
-    Ei = np.empty(n_f, dtype=np.complex128)
-    cell = np.empty(n_nodes, dtype=np.uint64)
-    dr = np.empty(n_nodes)
-    di = np.empty(n_nodes)
-    iir = np.empty((2, n_pan))
-    iii = np.empty((2, n_pan))
+    Zs = np.zeros((n, 3, 3), np.complex128)
+    forces = np.zeros((4, n, 3), np.complex128)
+    ffs = forces[0]
+    fks = forces[1]
+    fds = forces[2]
+    fhs = forces[3]
+    paths = np.zeros((n, 2), np.int64)
+    phis = np.zeros((n if want_phi else 1, 3, nb), np.complex128)
+    Ms = np.zeros((n if want_sv else 0, 2, n_pan if want_sv else 0, n_pan if want_sv else 0), np.complex128)
+    # frequency-independent inputs
+    Wr = node_w[0]
+    Wi = node_w[1]
+    LWr = node_w[2]
+    LWi = node_w[3]
+    lw_lo = lw_range[0]
+    lw_hi = lw_range[1]
+    ivr = inv_dirs[0]
+    ivi = inv_dirs[1]
+    sgn = signs[0]
+    ca = signs[1]
+    cb = signs[2]
+    n2 = n234[0]
+    n3 = n234[1]
+    n4 = n234[2]
+    s_lo = s_range[0]
+    s_hi = s_range[1]
     n_s = s_w.size
-    s_lo = np.inf          # range of ln(-w) over the split points with w < 0
-    s_hi = -np.inf
+    # work arrays, as rows of a few blocks
+    node_work = np.zeros((7, n_f, n_nodes))
+    gr = node_work[0]
+    gi = node_work[1]
+    gpr = node_work[2]
+    gpi = node_work[3]
+    er = node_work[4]
+    ei = node_work[5]
+    dr = node_work[6, 0]
+    di = node_work[6, 1]
+    complex_lu = np.zeros((n_pan + 3, n_pan), np.complex128)
+    Mc = complex_lu[:n_pan]                # the last-resort complex LU: matrix and right-hand sides
+    Bc = complex_lu[n_pan:]
+    exponentials = np.zeros((2, n_nodes), np.complex128)
+    Fq = exponentials[0]                   # e^{iK conj q} at the nodes
+    Ei = exponentials[1]                   # e^{-iK p} at the field points (n_f < n_nodes)
+    uwork = np.zeros((2, max(n_nodes, n_s)), np.uint64)
+    cell = uwork[0]
+    s_cell = uwork[1]
+    rows = np.zeros((31, n_pan))
+    iir = rows[0:2]
+    iii = rows[2:4]
+    uS = rows[4]                           # imaginary parts of the system matrices: uS vS^T, uA vA^T
+    vS = rows[5]
+    uA = rows[6]
+    vA = rows[7]
+    RS = rows[8:10]                        # real right-hand sides, one per row (lid rows 0)
+    RA = rows[10:13]
+    XSr = rows[13:15]                      # source strengths, split real / imaginary
+    XSi = rows[15:17]
+    XAr = rows[17:20]
+    XAi = rows[20:23]
+    Y = rows[23:27]                        # solver work
+    AY = rows[27:31]
+    split_work = np.zeros((10, n_s))       # split-point values per frequency (_node_values), scratch
+    sgr = split_work[0]
+    sgi = split_work[1]
+    sgpr = split_work[2]
+    sgpi = split_work[3]
+    ses = split_work[4]
+    s_dr = split_work[5]
+    s_di = split_work[6]
+    s_zero = split_work[7]
+    s_pi = split_work[8]
     for s in range(n_s):
-        if s_w[s] < 0.0:
-            s_lo = min(s_lo, s_lw[s])
-            s_hi = max(s_hi, s_lw[s])
-    sgr = np.zeros(n_s)    # split-point values per frequency (_node_values) and their scratch
-    sgi = np.zeros(n_s)
-    sgpr = np.zeros(n_s)
-    sgpi = np.zeros(n_s)
-    ses = np.zeros(n_s)
-    s_cell = np.zeros(n_s, dtype=np.uint64)
-    s_dr = np.zeros(n_s)
-    s_di = np.zeros(n_s)
-    s_zero = np.zeros(n_s)
-    s_pi = np.full(n_s, math.pi)
+        s_pi[s] = math.pi
     buf = np.zeros((n_f, 4, n_pan))
-    AS = np.zeros((n_pan, n_pan))          # real parts of the system matrices, row by row
-    AA = np.zeros((n_pan, n_pan))
-    uS = np.zeros(n_pan)                   # their imaginary parts: uS vS^T, uA vA^T
-    vS = np.zeros(n_pan)
-    uA = np.zeros(n_pan)
-    vA = np.zeros(n_pan)
-    uPS = np.zeros(nb)                     # imaginary parts of the potential matrices: uPS vS^T, uPA vA^T
-    uPA = np.zeros(nb)
-    RS = np.zeros((2, n_pan))              # real right-hand sides, one per row (lid rows 0)
-    RA = np.zeros((3, n_pan))
-    XSr = np.zeros((2, n_pan))             # source strengths, split real / imaginary
-    XSi = np.zeros((2, n_pan))
-    XAr = np.zeros((3, n_pan))
-    XAi = np.zeros((3, n_pan))
-    LU = np.zeros((n_pan, n_pan))          # solver work
-    Y = np.zeros((4, n_pan))
-    AY = np.zeros((4, n_pan))
-    Mc = np.zeros((n_pan, n_pan), dtype=np.complex128)
-    Bc = np.zeros((3, n_pan), dtype=np.complex128)
-    ipiv = np.zeros(n_pan, dtype=np.int32)     # LAPACK work: pivots; n, nrhs, info; "T"
-    ints = np.zeros(4, dtype=np.int32)
-    trans = np.full(1, 84, dtype=np.uint8)
-    PSr = np.zeros((nb, n_pan))
-    PAr = np.zeros((nb, n_pan))
-    phr = np.zeros((5, nb))
-    phi_ = np.zeros((5, nb))
-    phi1 = np.zeros((3, nb), dtype=np.complex128)
+    square = np.zeros((3, n_pan, n_pan))
+    AS = square[0]                         # real parts of the system matrices, row by row
+    AA = square[1]
+    LU = square[2]
+    pot_matrices = np.zeros((2, nb, n_pan))
+    PSr = pot_matrices[0]                  # real parts of the potential matrices
+    PAr = pot_matrices[1]
+    body_rows = np.zeros((12, nb))
+    phr = body_rows[0:5]
+    phi_ = body_rows[5:10]
+    uPS = body_rows[10]                    # imaginary parts of the potential matrices: uPS vS^T, uPA vA^T
+    uPA = body_rows[11]
+    lapack_ints = np.zeros(n_pan + 4, np.int32)    # LAPACK work: pivots; n, nrhs, info; "T"
+    ipiv = lapack_ints[:n_pan]
+    ints = lapack_ints[n_pan:]
+    trans = np.zeros(1, np.uint8)
+    trans[0] = 84
     inv2pi = 1.0 / TWO_PI
     do_s = (classes & CLASS_SYMMETRIC) != 0
     do_a = (classes & CLASS_ANTISYMMETRIC) != 0
@@ -1302,9 +1298,8 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                     A_, u_, v_, R_, nr_, Xr_, Xi_ = AA, uA, vA, RA, na, XAr, XAi
                 paths[q, cls] = _rank_one_solve(A_, u_, v_, R_, nr_, LU, Y, AY, Xr_, Xi_, Mc, Bc, ipiv, ints, trans,
                                                 first_path, tol)
-                if paths[q, cls] < 0:
-                    status[q] = cls + 1
             else:
+                paths[q, cls] = -1
                 # class not solved: zero source strengths (far field, potentials)
                 Xr_ = XSr if cls == 0 else XAr
                 Xi_ = XSi if cls == 0 else XAi
@@ -1334,7 +1329,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 sr, si = _rdot2(Pr[i], xr, xi, n_pan)
                 phr[c, i] = sr - uP[i] * vxi
                 phi_[c, i] = si + uP[i] * vxr
-        phi = phis[q] if want_phi else phi1
+        phi = phis[q if want_phi else 0]
         for i in range(nb):
             phi[0, i] = complex(phr[2, i], phi_[2, i])
             phi[1, i] = complex(phr[0, i], phi_[0, i])
@@ -1387,7 +1382,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             fh[1] += 2.0 * phi[1, i] * dS * L
             fh[0] += 2.0 * phi[0, i] * dA * L
             fh[2] += 2.0 * phi[2, i] * dA * L
-    return Zs, ffs, fks, fds, fhs, Ms, phis, status, paths
+    return Zs, ffs, fks, fds, fhs, Ms, phis, paths
 
 
 def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
@@ -1424,9 +1419,9 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
 # =============================================================================================
 def _kernel_args(pm: Panelling):
     sp = pm.splits
-    return (pm.midpoints, pm.normals, pm.lengths, pm.all_nodes, pm.pa_idx, pm.pb_idx, pm.dirs,
-            pm.W, pm.LW, pm.on_cut, pm.side, sp["lw"], sp["m"], sp["j"], sp["w"], sp["first"],
-            sp["start"], pm.RP, pm.RD, pm.n_body, pm.n_lid) + fast_table()
+    return (pm.midpoints, pm.normals, pm.lengths, pm.all_nodes, pm.pa_idx, pm.pb_idx, pm.node_w,
+            pm.lw_range, pm.inv_dirs, pm.signs, pm.n234, pm.on_cut, sp["lw"], sp["m"], sp["j"], sp["w"],
+            sp["first"], sp["start"], pm.split_range, pm.RP, pm.RD, pm.n_body, pm.n_lid) + fast_table()
 
 
 class FrankSolution:
@@ -1516,14 +1511,18 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
                                f"lid panels) could not be solved: {why}")
 
     try:
-        Z, ff, fk, fd, fh, M, phi, status, paths = _solve_all(K, *_kernel_args(pm), bool(singular_values),
-                                                              bool(potentials), classes, int(_first_path))
+        Z, ff, fk, fd, fh, M, phi, paths = _solve_all(K, *_kernel_args(pm), bool(singular_values),
+                                                      bool(potentials), classes, int(_first_path))
         Z_inf, ok_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
     except Exception as exc:            # a numba-raised error: name the section instead
         raise fail(exc) from exc
-    if status.any():
-        q = int(np.argmax(status != 0))
-        cls = "symmetric" if status[q] == 1 else "antisymmetric"
+    if not potentials:
+        phi = phi[:0]
+    # a class asked for with no solution (-1): its matrix was singular or not finite
+    failed = (paths < 0) & (np.array([classes & CLASS_SYMMETRIC, classes & CLASS_ANTISYMMETRIC]) != 0)
+    if failed.any():
+        q, c = (int(v) for v in np.argwhere(failed)[0])
+        cls = "symmetric" if c == 0 else "antisymmetric"
         raise fail(f"singular or non-finite {cls} matrix at K = {K[q]!r}")
     if not ok_inf:
         raise fail("singular infinite-frequency matrix")

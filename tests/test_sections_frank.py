@@ -634,7 +634,7 @@ def test_forced_fallback_paths_equal_the_complex_lu():
             _assert_same_solution(s, ref, 1e-11)
     # a residual tolerance nothing meets: every class falls through to the complex LU
     out = frank._solve_all(K, *frank._kernel_args(pm), False, False, frank.CLASS_ALL, 0, 0.0)
-    assert (out[8] == 2).all()
+    assert (out[-1] == 2).all()          # the solve paths
     np.testing.assert_allclose(out[0], ref.Z, rtol=0, atol=1e-12 * np.abs(ref.Z).max())
 
 
