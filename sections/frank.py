@@ -241,20 +241,6 @@ class Panelling:
         self.side = side
         self.splits = splits
         self.RP, self.RD = _rankine(pf, self.normals, all_nodes, self.pa_idx, self.pb_idx, nb, nl)
-        # the kernel's frequency-independent inputs (see _solve_all), split real / imaginary
-        self.node_w = np.ascontiguousarray(np.stack([W.real, W.imag, LW.real, LW.imag]))
-        self.lw_range = np.ascontiguousarray(np.stack([LW.real.min(axis=1), LW.real.max(axis=1)]))
-        inv = 1.0 / self.dirs.conjugate()
-        self.inv_dirs = np.ascontiguousarray(np.stack([inv.real, inv.imag]))
-        # a panel on the side X > 0 takes the lower-side (conjugate) values at its ends on the cut
-        upper = side > 0
-        self.signs = np.ascontiguousarray(np.stack([side.astype(float),
-                                                    np.where(upper & on_cut[:, self.pa_idx], -1.0, 1.0),
-                                                    np.where(upper & on_cut[:, self.pb_idx], -1.0, 1.0)]))
-        self.n234 = np.ascontiguousarray(self.body_arrays()[3])
-        neg = splits["w"] < 0.0
-        lw = splits["lw"][neg]
-        self.split_range = np.array([lw.min(), lw.max()] if lw.size else [np.inf, -np.inf])
 
     # ------------------------------------------------------------------ convenience
     @property
@@ -1081,22 +1067,17 @@ def _split_entry(K, first, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
 
 
 @numba.njit(cache=True)
-def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, node_w, lw_range, inv_dirs, signs, n234,
-               on_cut, s_lw, s_m, s_j, s_w, s_first, s_start, s_range, RP, RD, nb, nl,
+def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
+               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
                centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL, first_path=0,
                tol=_RESIDUAL_TOLERANCE):
     """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
 
-    The work arrays once, then per wave number: node values (:func:`_node_values`), the rows of the
-    symmetric / antisymmetric systems (:func:`_assemble`, :func:`_split_entry`; real parts only, the
-    imaginary parts are rank one, see :func:`_node_values`), the solves (:func:`_rank_one_solve`: real
-    LU and Sherman-Morrison, guarded, complex LU as the last resort), potentials, Z, far field and
-    excitation. The frequency-independent inputs come from :meth:`Panelling._precompute` (numpy):
-    ``node_w`` (4, n_f, n_nodes) Re w, Im w, Re ln w, Im ln w; ``lw_range`` (2, n_f) the row minima
-    and maxima of Re ln w; ``inv_dirs`` (2, 2, n_pan) Re, Im of 1 / conj(e) per half; ``signs``
-    (3, n_f, 2, n_pan) the panel side (+1 / -1, 0 split) and the factors (-1 on the cut, else 1) of
-    the imaginary node values at the panel's ends a and b; ``n234`` (3, nb) n_2, n_3, n_4;
-    ``s_range`` the range of ln(-w) over the split points with w < 0.
+    The frequency-independent set-up and the work arrays once, then per wave number: node values
+    (:func:`_node_values`), the rows of the symmetric / antisymmetric systems (:func:`_assemble`,
+    :func:`_split_entry`; real parts only, the imaginary parts are rank one, see :func:`_node_values`),
+    the solves (:func:`_rank_one_solve`: real LU and Sherman-Morrison, guarded, complex LU as the last
+    resort), potentials, Z, far field and excitation.
     One function rather than a per-frequency kernel called from a loop: every numba function
     re-optimises the code of all its callees, so a shallower call tree compiles faster. The work
     arrays are rows of a few blocks: every distinct np.zeros signature costs compile time.
@@ -1132,24 +1113,64 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, node_w, lw_r
     paths = np.zeros((n, 2), np.int64)
     phis = np.zeros((n if want_phi else 1, 3, nb), np.complex128)
     Ms = np.zeros((n if want_sv else 0, 2, n_pan if want_sv else 0, n_pan if want_sv else 0), np.complex128)
-    # frequency-independent inputs
+    # frequency-independent parts, split real / imaginary
+    node_w = np.zeros((4, n_f, n_nodes))
     Wr = node_w[0]
     Wi = node_w[1]
     LWr = node_w[2]
     LWi = node_w[3]
-    lw_lo = lw_range[0]
+    lw_range = np.zeros((2, n_f))
+    lw_lo = lw_range[0]                    # row minima and maxima of Re ln w
     lw_hi = lw_range[1]
-    ivr = inv_dirs[0]
-    ivi = inv_dirs[1]
+    for i in range(n_f):
+        lo = np.inf
+        hi = -np.inf
+        for k in range(n_nodes):
+            Wr[i, k] = W[i, k].real
+            Wi[i, k] = W[i, k].imag
+            v = LW[i, k].real
+            LWr[i, k] = v
+            LWi[i, k] = LW[i, k].imag
+            lo = min(lo, v)
+            hi = max(hi, v)
+        lw_lo[i] = lo
+        lw_hi[i] = hi
+    inv_dirs = np.zeros((4, n_pan))
+    ivr = inv_dirs[0:2]                    # 1 / conj(e) per half
+    ivi = inv_dirs[2:4]
+    for m in range(2):
+        for j in range(n_pan):
+            v = 1.0 / dirs[m, j].conjugate()
+            ivr[m, j] = v.real
+            ivi[m, j] = v.imag
+    # panel side (+1 / -1, 0 split); factors of the imaginary node values at the ends a, b: -1 where
+    # a panel on the side X > 0 takes the lower-side (conjugate) values on the cut
+    signs = np.zeros((3, n_f, 2, n_pan))
     sgn = signs[0]
     ca = signs[1]
     cb = signs[2]
+    for i in range(n_f):
+        for m in range(2):
+            for j in range(n_pan):
+                sd = side[i, m, j]
+                sgn[i, m, j] = float(sd)
+                ca[i, m, j] = -1.0 if sd > 0 and on_cut[i, pa_idx[m, j]] else 1.0
+                cb[i, m, j] = -1.0 if sd > 0 and on_cut[i, pb_idx[m, j]] else 1.0
+    n234 = np.zeros((3, nb))
     n2 = n234[0]
     n3 = n234[1]
     n4 = n234[2]
-    s_lo = s_range[0]
-    s_hi = s_range[1]
+    for i in range(nb):
+        n2[i] = normals[i].real
+        n3[i] = normals[i].imag
+        n4[i] = pf[i].real * n3[i] - pf[i].imag * n2[i]
     n_s = s_w.size
+    s_lo = np.inf          # range of ln(-w) over the split points with w < 0
+    s_hi = -np.inf
+    for s in range(n_s):
+        if s_w[s] < 0.0:
+            s_lo = min(s_lo, s_lw[s])
+            s_hi = max(s_hi, s_lw[s])
     # work arrays, as rows of a few blocks
     node_work = np.zeros((7, n_f, n_nodes))
     gr = node_work[0]
@@ -1419,9 +1440,9 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
 # =============================================================================================
 def _kernel_args(pm: Panelling):
     sp = pm.splits
-    return (pm.midpoints, pm.normals, pm.lengths, pm.all_nodes, pm.pa_idx, pm.pb_idx, pm.node_w,
-            pm.lw_range, pm.inv_dirs, pm.signs, pm.n234, pm.on_cut, sp["lw"], sp["m"], sp["j"], sp["w"],
-            sp["first"], sp["start"], pm.split_range, pm.RP, pm.RD, pm.n_body, pm.n_lid) + fast_table()
+    return (pm.midpoints, pm.normals, pm.lengths, pm.all_nodes, pm.pa_idx, pm.pb_idx, pm.dirs,
+            pm.W, pm.LW, pm.on_cut, pm.side, sp["lw"], sp["m"], sp["j"], sp["w"], sp["first"],
+            sp["start"], pm.RP, pm.RD, pm.n_body, pm.n_lid) + fast_table()
 
 
 class FrankSolution:
