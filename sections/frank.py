@@ -1406,9 +1406,10 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     return Zs, ffs, fks, fds, fhs, Ms, phis, paths
 
 
-def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
+def _infinite_frequency(pf, normals, lengths, RP, RD, nb, classes=CLASS_ALL):
     """K -> infinity: G = ln(r/r1) (Phi = 0 on z = 0), body panels only. Returns Z (real) / rho, and
-    False if a system is singular.
+    False if a system is singular. Only the classes in ``classes`` are solved (the entries of the
+    others are zero).
 
     Plain numpy (once per panelling, two real solves): a numba version cost more than a second of
     compilation for no measurable run time."""
@@ -1418,20 +1419,24 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb):
     n4 = pf[:nb].real * n3 - pf[:nb].imag * n2
     rd0, rd1 = RD[:nb, 0, :nb], RD[:nb, 1, :nb]
     rp0, rp1 = RP[:nb, 0, :nb], RP[:nb, 1, :nb]
-    try:
-        gs = np.linalg.solve((rd0 + rd1) * inv2pi, n3)
-        ga = np.linalg.solve((rd0 - rd1) * inv2pi, np.stack([n2, n4], axis=1))
-    except np.linalg.LinAlgError:
-        return np.full((3, 3), np.nan), False
-    ok = bool(np.isfinite(gs).all() and np.isfinite(ga).all())
-    phi_h = ((rp0 + rp1) * inv2pi) @ gs
-    phi_a = ((rp0 - rp1) * inv2pi) @ ga          # columns: sway, roll
     L = lengths[:nb]
     Z = np.zeros((3, 3))
-    Z[1, 1] = -2.0 * np.sum(phi_h * n3 * L)
-    for jj, nj in ((0, n2), (2, n4)):
-        Z[jj, 0] = -2.0 * np.sum(phi_a[:, 0] * nj * L)
-        Z[jj, 2] = -2.0 * np.sum(phi_a[:, 1] * nj * L)
+    ok = True
+    try:
+        if classes & CLASS_SYMMETRIC:
+            gs = np.linalg.solve((rd0 + rd1) * inv2pi, n3)
+            ok &= bool(np.isfinite(gs).all())
+            phi_h = ((rp0 + rp1) * inv2pi) @ gs
+            Z[1, 1] = -2.0 * np.sum(phi_h * n3 * L)
+        if classes & CLASS_ANTISYMMETRIC:
+            ga = np.linalg.solve((rd0 - rd1) * inv2pi, np.stack([n2, n4], axis=1))
+            ok &= bool(np.isfinite(ga).all())
+            phi_a = ((rp0 - rp1) * inv2pi) @ ga          # columns: sway, roll
+            for jj, nj in ((0, n2), (2, n4)):
+                Z[jj, 0] = -2.0 * np.sum(phi_a[:, 0] * nj * L)
+                Z[jj, 2] = -2.0 * np.sum(phi_a[:, 1] * nj * L)
+    except np.linalg.LinAlgError:
+        return np.full((3, 3), np.nan), False
     return Z, ok
 
 
@@ -1462,8 +1467,8 @@ class FrankSolution:
         Minimum singular values of the symmetric / antisymmetric matrices (nan if not requested).
     phi : ndarray (n, 3, n_body) complex
         Radiation potentials per unit velocity on the body panels (if requested).
-    Z_inf : ndarray (3, 3)
-        Infinite-frequency :math:`a_{jk}/\\rho`.
+    Z_inf : ndarray (3, 3) or None
+        Infinite-frequency :math:`a_{jk}/\\rho` (None if not asked for).
     solve_path : ndarray (n, 2) of int
         Set by :func:`solve_panelling`: how the symmetric / antisymmetric system
         was solved at every wave number (0 real LU + Sherman–Morrison, 1 the
@@ -1495,7 +1500,7 @@ class FrankSolution:
 
 
 def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False,
-                    classes=CLASS_ALL, _first_path=0) -> FrankSolution:
+                    classes=CLASS_ALL, infinite_frequency=True, _first_path=0) -> FrankSolution:
     """Solve the radiation and beam-sea diffraction problems on one panelling.
 
     Parameters
@@ -1513,6 +1518,9 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
         columns of the classes solved); default all. The entries of a class
         not solved are zero (singular values nan), those solved are the same
         as in the full solve (to round-off).
+    infinite_frequency : bool
+        Also solve the infinite-frequency problem (``Z_inf``; default True).
+        The accuracy pilots and :func:`frank_coefficients` do not need it.
     _first_path : int
         Private (tests): first solver path tried per class, 0 real LU with Sherman–Morrison
         (default), 1 the shifted real split, 2 the complex LU.
@@ -1534,7 +1542,10 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
     try:
         Z, ff, fk, fd, fh, M, phi, paths = _solve_all(K, *_kernel_args(pm), bool(singular_values),
                                                       bool(potentials), classes, int(_first_path))
-        Z_inf, ok_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body)
+        Z_inf, ok_inf = None, True
+        if infinite_frequency:
+            Z_inf, ok_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body,
+                                                classes)
     except Exception as exc:            # a numba-raised error: name the section instead
         raise fail(exc) from exc
     if not potentials:
@@ -1662,7 +1673,7 @@ def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, ric
         pm = base if factor == 1 else panelling(section, n, lid=lid,
                                                 piece_counts=[factor * c for c in base.piece_counts],
                                                 **panel_options)
-        f.append(solve_panelling(pm, Kp, classes=classes).Z)
+        f.append(solve_panelling(pm, Kp, classes=classes, infinite_frequency=False).Z)
     yw = section.half_breadth
     if richardson:
         r1 = 2 * f[1] - f[0]
@@ -1717,7 +1728,7 @@ class _Run:
     def __init__(self, section, omega, g, *, panels="auto", tolerance=DEFAULT_TOLERANCE,
                  irregular_frequency_removal=True, lid=None, richardson=True, singular_values=False,
                  potentials=False, waterline_clustering=1.0, bilge_clustering=1.0, interpolation="auto",
-                 dofs=None, diffraction=True):
+                 dofs=None, diffraction=True, infinite_frequency=True):
         section = _as_section(section)
         dofs = _dof_selection(dofs)
         classes = _classes(dofs, diffraction)
@@ -1751,7 +1762,7 @@ class _Run:
         else:
             pm_fine = pm_coarse
         fine = solve_panelling(pm_fine, K, singular_values=singular_values, potentials=potentials,
-                               classes=classes)
+                               classes=classes, infinite_frequency=infinite_frequency)
         self.section = section
         self.omega = omega
         self.K = K
@@ -1766,14 +1777,14 @@ class _Run:
         self.classes = classes
         A_f = fine.wave_amplitude_ratio
         if richardson:
-            coarse = solve_panelling(pm_coarse, K, classes=classes)
+            coarse = solve_panelling(pm_coarse, K, classes=classes, infinite_frequency=infinite_frequency)
             self.coarse = coarse
             self.Z = 2 * fine.Z - coarse.Z
             self.A = np.abs(2 * A_f - coarse.wave_amplitude_ratio)
             self.fk = 2 * fine.fk - coarse.fk
             self.fd = 2 * fine.fd - coarse.fd
             self.fh = 2 * fine.fh - coarse.fh
-            self.Z_inf = 2 * fine.Z_inf - coarse.Z_inf
+            self.Z_inf = 2 * fine.Z_inf - coarse.Z_inf if infinite_frequency else None
             self.panel_counts = (coarse.panelling.n_body, fine.panelling.n_body)
             self.lid_counts = (coarse.panelling.n_lid, fine.panelling.n_lid)
         else:
@@ -1882,7 +1893,7 @@ def frank_coefficients(section, omega, *, rho=1025.0, g=9.81, **options):
     options.pop("singular_values", None)
     if not (np.isfinite(rho) and rho > 0):
         raise FrankInputError(f"frank: rho must be positive and finite, got {rho!r}")
-    run = _Run(section, validate_omega(omega), g, diffraction=False, **options)
+    run = _Run(section, validate_omega(omega), g, diffraction=False, infinite_frequency=False, **options)
     a, b = run.coefficients(rho)
     idx = [DOFS.index(d) for d in run.dofs]
     return a[:, idx][:, :, idx], b[:, idx][:, :, idx]

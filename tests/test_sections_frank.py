@@ -525,6 +525,12 @@ def test_pinned_fixed_panelling_values(case):
                                   classes=frank.CLASS_SYMMETRIC)
     assert abs(heave.Z[q, 1, 1] - PINNED[case]["Z33"]) <= 1e-12 * abs(PINNED[case]["Z33"])
     assert np.all(heave.Z[:, 0, 0] == 0)
+    # ... also at infinite frequency (the antisymmetric entries are not solved: zero)
+    assert abs(heave.Z_inf[1, 1] - sol.Z_inf[1, 1]) <= 1e-12 * abs(sol.Z_inf[1, 1])
+    assert np.all(heave.Z_inf[[0, 0, 2, 2], [0, 2, 0, 2]] == 0)
+    skipped = frank.solve_panelling(frank.panelling(sec, n, lid=lid), K_PIN * 2 / sec.beam,
+                                    classes=frank.CLASS_SYMMETRIC, infinite_frequency=False)
+    assert skipped.Z_inf is None and np.array_equal(skipped.Z, heave.Z)
 
 
 def test_round_off_on_a_wall_does_not_change_the_solution():
