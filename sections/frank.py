@@ -608,13 +608,15 @@ CLASS_ALL = 7
 
 
 @numba.njit(cache=True)
-def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
-                 gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di,
-                 normals, nb, ivr, ivi, uS, vS, uA, vA, uPS, uPA,
-                 s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, s_cell, s_dr, s_di, s_zero, s_pi):
+def _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym, node_work, cell,
+                 exponentials, normals, nb, inv_dirs, rows, body_rows, s_w, s_lw, s_lo, s_hi, split_work,
+                 s_cell):
     """g, g + ln u and e^u for every (field point, node) pair at wave number K, split real / imaginary
     (into gr, gi, gpr, gpi, er, ei); e^{iK conj q} at the nodes into Fq, e^{-iK p} at the field points
     into Ei. ``lw_lo``, ``lw_hi``: row minima / maxima of Re ln w (frequency-independent).
+    The arrays are the rows of _solve_all's blocks (``node_w``, ``lw_range``, ``node_work``,
+    ``exponentials``, ``inv_dirs``, ``rows``, ``body_rows``, ``split_work``), passed whole: past 30
+    arguments Python compiles the call as f(*args), which numba types and lowers as one big tuple.
 
     Also (here rather than in helpers of their own: every numba function costs compile time, and
     these use the same exponentials and table):
@@ -632,6 +634,39 @@ def _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef
       w_s < 0 (ln(-w_s) in [s_lo, s_hi]) are inside the table's range, else g_fast point by point;
       u = 0 (w_s = 0) takes the limits g = 0, g + ln u = -gamma. ``s_zero``: zeros (Im w_s),
       ``s_pi``: pi (Im ln w_s), ``s_cell``, ``s_dr``, ``s_di``: scratch."""
+    Wr = node_w[0]
+    Wi = node_w[1]
+    LWr = node_w[2]
+    LWi = node_w[3]
+    lw_lo = lw_range[0]
+    lw_hi = lw_range[1]
+    gr = node_work[0]
+    gi = node_work[1]
+    gpr = node_work[2]
+    gpi = node_work[3]
+    er = node_work[4]
+    ei = node_work[5]
+    dr = node_work[6, 0]
+    di = node_work[6, 1]
+    Fq = exponentials[0]
+    Ei = exponentials[1]
+    ivr = inv_dirs[0:2]
+    ivi = inv_dirs[2:4]
+    uS = rows[4]
+    vS = rows[5]
+    uA = rows[6]
+    vA = rows[7]
+    uPS = body_rows[10]
+    uPA = body_rows[11]
+    sgr = split_work[0]
+    sgi = split_work[1]
+    sgpr = split_work[2]
+    sgpi = split_work[3]
+    ses = split_work[4]
+    s_dr = split_work[5]
+    s_di = split_work[6]
+    s_zero = split_work[7]
+    s_pi = split_work[8]
     n_f = pf.size
     n_nodes = all_nodes.size
     nh = n_nodes // 2
@@ -1171,16 +1206,15 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
         if s_w[s] < 0.0:
             s_lo = min(s_lo, s_lw[s])
             s_hi = max(s_hi, s_lw[s])
-    # work arrays, as rows of a few blocks
+    # work arrays, as rows of a few blocks (the layouts of node_work, exponentials, rows, body_rows and
+    # split_work are shared with _node_values, which unpacks them the same way)
     node_work = np.zeros((7, n_f, n_nodes))
-    gr = node_work[0]
+    gr = node_work[0]                      # g, g + ln u, e^u at (field point, node); row 6 scratch
     gi = node_work[1]
     gpr = node_work[2]
     gpi = node_work[3]
     er = node_work[4]
     ei = node_work[5]
-    dr = node_work[6, 0]
-    di = node_work[6, 1]
     complex_lu = np.zeros((n_pan + 3, n_pan), np.complex128)
     Mc = complex_lu[:n_pan]                # the last-resort complex LU: matrix and right-hand sides
     Bc = complex_lu[n_pan:]
@@ -1211,12 +1245,8 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     sgpr = split_work[2]
     sgpi = split_work[3]
     ses = split_work[4]
-    s_dr = split_work[5]
-    s_di = split_work[6]
-    s_zero = split_work[7]
-    s_pi = split_work[8]
     for s in range(n_s):
-        s_pi[s] = math.pi
+        split_work[8, s] = math.pi          # Im ln w at the split points (row 7: Im w = 0)
     buf = np.zeros((n_f, 4, n_pan))
     square = np.zeros((3, n_pan, n_pan))
     AS = square[0]                         # real parts of the system matrices, row by row
@@ -1244,10 +1274,9 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     for q in range(n):
         K = Ks[q]
         lnK = math.log(K)
-        _node_values(K, pf, all_nodes, Wr, Wi, LWr, LWi, lw_lo, lw_hi, centres, coef, series, asym,
-                     gr, gi, gpr, gpi, er, ei, Fq, Ei, cell, dr, di,
-                     normals, nb, ivr, ivi, uS, vS, uA, vA, uPS, uPA,
-                     s_w, s_lw, s_lo, s_hi, sgr, sgi, sgpr, sgpi, ses, s_cell, s_dr, s_di, s_zero, s_pi)
+        _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym, node_work, cell,
+                     exponentials, normals, nb, inv_dirs, rows, body_rows, s_w, s_lw, s_lo, s_hi, split_work,
+                     s_cell)
         # 1 / (iK conj e) = (1 / conj e) (-i / K): products, no complex divisions per frequency
         inv_k = 1.0 / K
         for m in range(2):
