@@ -610,7 +610,7 @@ CLASS_ALL = 7
 @numba.njit(cache=True)
 def _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym, node_work, cell,
                  exponentials, normals, nb, inv_dirs, rows, body_rows, s_w, s_lw, s_lo, s_hi, split_work,
-                 s_cell):
+                 scratch):
     """g, g + ln u and e^u for every (field point, node) pair at wave number K, split real / imaginary
     (into gr, gi, gpr, gpi, er, ei); e^{iK conj q} at the nodes into Fq, e^{-iK p} at the field points
     into Ei. ``lw_lo``, ``lw_hi``: row minima / maxima of Re ln w (frequency-independent).
@@ -633,7 +633,8 @@ def _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym
       s*): one vectorised table row (ln u = ln K + ln(-w_s) + i pi) when all the split points with
       w_s < 0 (ln(-w_s) in [s_lo, s_hi]) are inside the table's range, else g_fast point by point;
       u = 0 (w_s = 0) takes the limits g = 0, g + ln u = -gamma. ``s_zero``: zeros (Im w_s),
-      ``s_pi``: pi (Im ln w_s), ``s_cell``, ``s_dr``, ``s_di``: scratch."""
+      ``s_pi``: pi (Im ln w_s); ``cell`` and ``scratch`` (dr, di): g_table_row's scratch, sized
+      for the longer of a node row and the split points."""
     Wr = node_w[0]
     Wi = node_w[1]
     LWr = node_w[2]
@@ -646,8 +647,8 @@ def _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym
     gpi = node_work[3]
     er = node_work[4]
     ei = node_work[5]
-    dr = node_work[6, 0]
-    di = node_work[6, 1]
+    dr = scratch[0]
+    di = scratch[1]
     Fq = exponentials[0]
     Ei = exponentials[1]
     ivr = inv_dirs[0:2]
@@ -663,10 +664,8 @@ def _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym
     sgpr = split_work[2]
     sgpi = split_work[3]
     ses = split_work[4]
-    s_dr = split_work[5]
-    s_di = split_work[6]
-    s_zero = split_work[7]
-    s_pi = split_work[8]
+    s_zero = split_work[5]
+    s_pi = split_work[6]
     n_f = pf.size
     n_nodes = all_nodes.size
     nh = n_nodes // 2
@@ -680,33 +679,55 @@ def _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym
         Fq[k] = complex(ez * c, ez * s)
         Fq[k + nh] = complex(ez * c, -(ez * s))
     lo, hi = TABLE_LOG_RANGE
-    for i in range(n_f):
-        p = pf[i]
-        ez = math.exp(K * p.imag)
-        c = math.cos(K * p.real)
-        s = math.sin(K * p.real)
-        ea = ez * c
-        eb = -(ez * s)
-        Ei[i] = complex(ea, eb)
-        eri = er[i]
-        eii = ei[i]
-        for k0 in range(n_nodes):
-            k = numba.uint64(k0)
-            fr = Fq[k].real
-            fi = Fq[k].imag
-            eri[k] = ea * fr - eb * fi
-            eii[k] = ea * fi + eb * fr
-        if lnK + lw_lo[i] >= lo and lnK + lw_hi[i] < hi:
-            # whole row inside the table's range: the branch-free, vectorised evaluation
-            g_table_row(K, lnK, Wr[i], Wi[i], LWr[i], LWi[i], n_nodes, cell, dr, di, gr[i], gi[i], gpr[i], gpi[i])
+    n_s = s_w.size
+    # Rows 0 .. n_f - 1: the node values seen from field point i; row n_f: the split points (u = K w_s
+    # real <= 0, ln u = ln K + ln(-w_s) + i pi, e^u real). One loop, so that g_table_row and g_fast
+    # have one call site each: every call site is a copy of the callee for LLVM to optimise.
+    for i in range(n_f + 1):
+        if i < n_f:
+            p = pf[i]
+            ez = math.exp(K * p.imag)
+            c = math.cos(K * p.real)
+            s = math.sin(K * p.real)
+            ea = ez * c
+            eb = -(ez * s)
+            Ei[i] = complex(ea, eb)
+            eri = er[i]
+            eii = ei[i]
+            for k0 in range(n_nodes):
+                k = numba.uint64(k0)
+                fr = Fq[k].real
+                fi = Fq[k].imag
+                eri[k] = ea * fr - eb * fi
+                eii[k] = ea * fi + eb * fr
+            wr, wi, lwr, lwi, e_r, e_i = Wr[i], Wi[i], LWr[i], LWi[i], eri, eii
+            o_gr, o_gi, o_gpr, o_gpi = gr[i], gi[i], gpr[i], gpi[i]
+            n_row, row_lo, row_hi = n_nodes, lw_lo[i], lw_hi[i]
         else:
-            for k in range(n_nodes):
-                g, gp = g_fast(complex(K * Wr[i, k], K * Wi[i, k]), complex(lnK + LWr[i, k], LWi[i, k]),
-                               complex(er[i, k], ei[i, k]), centres, coef, series, asym)
-                gr[i, k] = g.real
-                gi[i, k] = g.imag
-                gpr[i, k] = gp.real
-                gpi[i, k] = gp.imag
+            for k in range(n_s):
+                ses[k] = math.exp(K * s_w[k])
+            wr, wi, lwr, lwi, e_r, e_i = s_w, s_zero, s_lw, s_pi, ses, s_zero
+            o_gr, o_gi, o_gpr, o_gpi = sgr, sgi, sgpr, sgpi
+            n_row, row_lo, row_hi = n_s, s_lo, s_hi
+        if lnK + row_lo >= lo and lnK + row_hi < hi:
+            # whole row inside the table's range: the branch-free, vectorised evaluation
+            g_table_row(K, lnK, wr, wi, lwr, lwi, n_row, cell, dr, di, o_gr, o_gi, o_gpr, o_gpi)
+        else:
+            for k in range(n_row):
+                if i < n_f or wr[k] < 0.0:          # split points with w_s = 0: below
+                    g, gp = g_fast(complex(K * wr[k], K * wi[k]), complex(lnK + lwr[k], lwi[k]),
+                                   complex(e_r[k], e_i[k]), centres, coef, series, asym)
+                    o_gr[k] = g.real
+                    o_gi[k] = g.imag
+                    o_gpr[k] = gp.real
+                    o_gpi[k] = gp.imag
+    for k in range(n_s):
+        if s_w[k] == 0.0:
+            sgr[k] = 0.0
+            sgi[k] = 0.0
+            sgpr[k] = -0.5772156649015329
+            sgpi[k] = 0.0
+            ses[k] = 1.0
     # rank-one imaginary parts
     n_pan = n_f
     for j in range(n_pan):
@@ -725,30 +746,6 @@ def _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym
         else:
             uS[i] = -2.0 * e.real
             uA[i] = -2.0 * e.imag
-    # split points
-    n_s = s_w.size
-    if n_s == 0:
-        return
-    for s in range(n_s):
-        ses[s] = math.exp(K * s_w[s])
-    if lnK + s_lo >= lo and lnK + s_hi < hi:
-        g_table_row(K, lnK, s_w, s_zero, s_lw, s_pi, n_s, s_cell, s_dr, s_di, sgr, sgi, sgpr, sgpi)
-    else:
-        for s in range(n_s):
-            if s_w[s] < 0.0:
-                g, gp = g_fast(complex(K * s_w[s], 0.0), complex(lnK + s_lw[s], math.pi), complex(ses[s], 0.0),
-                               centres, coef, series, asym)
-                sgr[s] = g.real
-                sgi[s] = g.imag
-                sgpr[s] = gp.real
-                sgpi[s] = gp.imag
-    for s in range(n_s):
-        if s_w[s] == 0.0:
-            sgr[s] = 0.0
-            sgi[s] = 0.0
-            sgpr[s] = -0.5772156649015329
-            sgpi[s] = 0.0
-            ses[s] = 1.0
 
 
 @numba.njit(cache=True)
@@ -1208,8 +1205,8 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             s_hi = max(s_hi, s_lw[s])
     # work arrays, as rows of a few blocks (the layouts of node_work, exponentials, rows, body_rows and
     # split_work are shared with _node_values, which unpacks them the same way)
-    node_work = np.zeros((7, n_f, n_nodes))
-    gr = node_work[0]                      # g, g + ln u, e^u at (field point, node); row 6 scratch
+    node_work = np.zeros((6, n_f, n_nodes))
+    gr = node_work[0]                      # g, g + ln u, e^u at (field point, node)
     gi = node_work[1]
     gpr = node_work[2]
     gpi = node_work[3]
@@ -1221,9 +1218,8 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     exponentials = np.zeros((2, n_nodes), np.complex128)
     Fq = exponentials[0]                   # e^{iK conj q} at the nodes
     Ei = exponentials[1]                   # e^{-iK p} at the field points (n_f < n_nodes)
-    uwork = np.zeros((2, max(n_nodes, n_s)), np.uint64)
-    cell = uwork[0]
-    s_cell = uwork[1]
+    cell = np.zeros(max(n_nodes, n_s), np.uint64)     # g_table_row's scratch, for node and split rows
+    scratch = np.zeros((2, max(n_nodes, n_s)))
     rows = np.zeros((31, n_pan))
     iir = rows[0:2]
     iii = rows[2:4]
@@ -1239,14 +1235,14 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     XAi = rows[20:23]
     Y = rows[23:27]                        # solver work
     AY = rows[27:31]
-    split_work = np.zeros((10, n_s))       # split-point values per frequency (_node_values), scratch
+    split_work = np.zeros((7, n_s))        # split-point values per frequency (_node_values); Im w, Im ln w
     sgr = split_work[0]
     sgi = split_work[1]
     sgpr = split_work[2]
     sgpi = split_work[3]
     ses = split_work[4]
     for s in range(n_s):
-        split_work[8, s] = math.pi          # Im ln w at the split points (row 7: Im w = 0)
+        split_work[6, s] = math.pi          # Im ln w at the split points (row 5: Im w = 0)
     buf = np.zeros((n_f, 4, n_pan))
     square = np.zeros((3, n_pan, n_pan))
     AS = square[0]                         # real parts of the system matrices, row by row
@@ -1276,7 +1272,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
         lnK = math.log(K)
         _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym, node_work, cell,
                      exponentials, normals, nb, inv_dirs, rows, body_rows, s_w, s_lw, s_lo, s_hi, split_work,
-                     s_cell)
+                     scratch)
         # 1 / (iK conj e) = (1 / conj e) (-i / K): products, no complex divisions per frequency
         inv_k = 1.0 / K
         for m in range(2):
