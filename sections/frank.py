@@ -310,8 +310,9 @@ def _rankine(pf, normals, all_nodes, pa_idx, pb_idx, nb, nl):
     n_nodes = all_nodes.size
     RP = np.zeros((n_f, 2, n_pan))
     RD = np.zeros((n_f, 2, n_pan))
-    lr = np.zeros((2, n_nodes))      # ln|p - q|, ln|p - conj q|
-    th = np.zeros((2, n_nodes))      # their arguments
+    logs = np.zeros((2, 2, n_nodes))
+    lr = logs[0]                     # ln|p - q|, ln|p - conj q|
+    th = logs[1]                     # their arguments
     pi = math.pi
     nh = n_nodes // 2
     for i in range(nb):
@@ -1100,7 +1101,7 @@ def _split_entry(K, first, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
 
 @numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
-               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl,
+               s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, cell, lapack_ints, trans,
                centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL, first_path=0,
                tol=_RESIDUAL_TOLERANCE):
     """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
@@ -1112,14 +1113,18 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     resort), potentials, Z, far field and excitation.
     One function rather than a per-frequency kernel called from a loop: every numba function
     re-optimises the code of all its callees, so a shallower call tree compiles faster. The work
-    arrays are rows of a few blocks: every distinct np.zeros signature costs compile time.
+    arrays are rows of a few float and complex blocks (2-D ones taken from 3-D blocks where that
+    saves a signature), and the integer ones come from the caller (``cell`` (>= max(n_nodes, n_s),
+    uint64), ``lapack_ints`` (n_pan + 4, int32), ``trans`` (uint8 "T")): every distinct np.zeros
+    signature costs compile time.
 
     Returns (Z (n, 3, 3) = -2 sum phi_k n_j L, i.e. (a - i b/omega)/rho; farfield (n, 3) = sum gamma
     int e^{iK conj p} over the whole contour; fk, fd, fh (n, 3) per unit rho g zeta; M (n, 2, n_pan,
-    n_pan) the symmetric / antisymmetric system matrices if ``want_sv`` (else shape (0, 2, 0, 0));
+    n_pan) the symmetric / antisymmetric system matrices, as (2 n, n_pan, n_pan), if ``want_sv`` (else
+    shape (0, 0, 0));
     phi (n, 3, nb) the radiation potentials per unit velocity if ``want_phi`` (else (1, 3, nb),
     scratch); path (n, 2) the path of _rank_one_solve taken by the symmetric / antisymmetric class,
-    -1 if not solved or if the system is singular or not finite). ``first_path`` and ``tol``: see
+    -1 if not solved or if the system is singular or not finite, as floats). ``first_path`` and ``tol``: see
     _rank_one_solve (tests force the fallbacks with them).
     Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects the
     symmetric / antisymmetric systems and the diffraction columns; the entries of a class not solved
@@ -1142,9 +1147,9 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     fks = forces[1]
     fds = forces[2]
     fhs = forces[3]
-    paths = np.zeros((n, 2), np.int64)
+    paths = np.zeros((1, n, 2))[0]
     phis = np.zeros((n if want_phi else 1, 3, nb), np.complex128)
-    Ms = np.zeros((n if want_sv else 0, 2, n_pan if want_sv else 0, n_pan if want_sv else 0), np.complex128)
+    Ms = np.zeros((2 * n if want_sv else 0, n_pan if want_sv else 0, n_pan if want_sv else 0), np.complex128)
     # frequency-independent parts, split real / imaginary
     node_w = np.zeros((4, n_f, n_nodes))
     Wr = node_w[0]
@@ -1177,10 +1182,10 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             ivi[m, j] = v.imag
     # panel side (+1 / -1, 0 split); factors of the imaginary node values at the ends a, b: -1 where
     # a panel on the side X > 0 takes the lower-side (conjugate) values on the cut
-    signs = np.zeros((3, n_f, 2, n_pan))
-    sgn = signs[0]
-    ca = signs[1]
-    cb = signs[2]
+    signs = np.zeros((3 * n_f, 2, n_pan))
+    sgn = signs[:n_f]
+    ca = signs[n_f:2 * n_f]
+    cb = signs[2 * n_f:]
     for i in range(n_f):
         for m in range(2):
             for j in range(n_pan):
@@ -1212,14 +1217,13 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     gpi = node_work[3]
     er = node_work[4]
     ei = node_work[5]
-    complex_lu = np.zeros((n_pan + 3, n_pan), np.complex128)
+    complex_lu = np.zeros((1, n_pan + 3, n_pan), np.complex128)[0]
     Mc = complex_lu[:n_pan]                # the last-resort complex LU: matrix and right-hand sides
     Bc = complex_lu[n_pan:]
-    exponentials = np.zeros((2, n_nodes), np.complex128)
+    exponentials = np.zeros((1, 2, n_nodes), np.complex128)[0]
     Fq = exponentials[0]                   # e^{iK conj q} at the nodes
     Ei = exponentials[1]                   # e^{-iK p} at the field points (n_f < n_nodes)
-    cell = np.zeros(max(n_nodes, n_s), np.uint64)     # g_table_row's scratch, for node and split rows
-    scratch = np.zeros((2, max(n_nodes, n_s)))
+    scratch = np.zeros((2, max(n_nodes, n_s)))       # g_table_row's scratch (with cell)
     rows = np.zeros((31, n_pan))
     iir = rows[0:2]
     iii = rows[2:4]
@@ -1256,11 +1260,8 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     phi_ = body_rows[5:10]
     uPS = body_rows[10]                    # imaginary parts of the potential matrices: uPS vS^T, uPA vA^T
     uPA = body_rows[11]
-    lapack_ints = np.zeros(n_pan + 4, np.int32)    # LAPACK work: pivots; n, nrhs, info; "T"
-    ipiv = lapack_ints[:n_pan]
+    ipiv = lapack_ints[:n_pan]             # LAPACK work: pivots; n, nrhs, info
     ints = lapack_ints[n_pan:]
-    trans = np.zeros(1, np.uint8)
-    trans[0] = 84
     inv2pi = 1.0 / TWO_PI
     do_s = (classes & CLASS_SYMMETRIC) != 0
     do_a = (classes & CLASS_ANTISYMMETRIC) != 0
@@ -1333,8 +1334,8 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
         if want_sv:
             for i in range(n_pan):
                 for j in range(n_pan):
-                    Ms[q, 0, i, j] = complex(AS[i, j], uS[i] * vS[j]) if do_s else 0.0
-                    Ms[q, 1, i, j] = complex(AA[i, j], uA[i] * vA[j]) if do_a else 0.0
+                    Ms[2 * q, i, j] = complex(AS[i, j], uS[i] * vS[j]) if do_s else 0.0
+                    Ms[2 * q + 1, i, j] = complex(AA[i, j], uA[i] * vA[j]) if do_a else 0.0
         # one call site for both classes (a second one would duplicate the inlined solver code)
         for cls in range(2):
             if (do_s if cls == 0 else do_a):
@@ -1468,11 +1469,18 @@ def _infinite_frequency(pf, normals, lengths, RP, RD, nb, classes=CLASS_ALL):
 # =============================================================================================
 # Python-level solves
 # =============================================================================================
+#: LAPACK's "T" (transposed solve), for the kernel.
+_TRANS = np.array([ord("T")], dtype=np.uint8)
+
+
 def _kernel_args(pm: Panelling):
+    # the integer work arrays of the kernel are made here (in numba every dtype is a signature to compile)
     sp = pm.splits
+    cell = np.zeros(max(pm.all_nodes.size, sp["w"].size), dtype=np.uint64)
+    lapack_ints = np.zeros(pm.n_panels + 4, dtype=np.int32)
     return (pm.midpoints, pm.normals, pm.lengths, pm.all_nodes, pm.pa_idx, pm.pb_idx, pm.dirs,
             pm.W, pm.LW, pm.on_cut, pm.side, sp["lw"], sp["m"], sp["j"], sp["w"], sp["first"],
-            sp["start"], pm.RP, pm.RD, pm.n_body, pm.n_lid) + fast_table()
+            sp["start"], pm.RP, pm.RD, pm.n_body, pm.n_lid, cell, lapack_ints, _TRANS) + fast_table()
 
 
 class FrankSolution:
@@ -1567,6 +1575,7 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
     try:
         Z, ff, fk, fd, fh, M, phi, paths = _solve_all(K, *_kernel_args(pm), bool(singular_values),
                                                       bool(potentials), classes, int(_first_path))
+        paths = paths.astype(np.int64)
         Z_inf, ok_inf = None, True
         if infinite_frequency:
             Z_inf, ok_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body,
@@ -1588,7 +1597,7 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
         # outside the kernel: numpy's SVD, so that the numba kernels need no numpy.linalg
         for c, bit in enumerate((CLASS_SYMMETRIC, CLASS_ANTISYMMETRIC)):
             if classes & bit:
-                sv[:, c] = np.linalg.svd(M[:, c], compute_uv=False).min(axis=-1)
+                sv[:, c] = np.linalg.svd(M[c::2], compute_uv=False).min(axis=-1)
     sol = FrankSolution(pm, K, Z, ff, fk, fd, fh, sv, phi, Z_inf)
     sol.solve_path = paths
     return sol

@@ -595,6 +595,7 @@ def test_system_matrices_have_rank_one_imaginary_part(lid):
     pm = frank.panelling(sec, 10, lid=lid)
     Ks = np.array([0.05, 1.3, 4.0])
     M = frank._solve_all(Ks, *frank._kernel_args(pm), True, False, frank.CLASS_ALL)[5]
+    M = M.reshape(Ks.size, 2, pm.n_panels, pm.n_panels)     # the kernel stacks the classes per K
     for q, K in enumerate(Ks):
         for c, A in enumerate(_independent_system_matrices(pm, K)):
             s = np.linalg.svd(A.imag, compute_uv=False)
@@ -607,7 +608,7 @@ def _bisect_singular_real_part(pm, c, a, b):
     args = frank._kernel_args(pm)
 
     def det(K):
-        return np.linalg.det(frank._solve_all(np.array([K]), *args, True, False, frank.CLASS_ALL)[5][0, c].real)
+        return np.linalg.det(frank._solve_all(np.array([K]), *args, True, False, frank.CLASS_ALL)[5][c].real)
 
     fa = det(a)
     assert np.sign(fa) != np.sign(det(b))
