@@ -1151,12 +1151,13 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     phis = np.zeros((n if want_phi else 1, 3, nb), np.complex128)
     Ms = np.zeros((2 * n if want_sv else 0, n_pan if want_sv else 0, n_pan if want_sv else 0), np.complex128)
     # frequency-independent parts, split real / imaginary
+    # (every block is 3-D, 2-D ones as [0] of one: float and complex 3-D are the only np.zeros signatures)
     node_w = np.zeros((4, n_f, n_nodes))
     Wr = node_w[0]
     Wi = node_w[1]
     LWr = node_w[2]
     LWi = node_w[3]
-    lw_range = np.zeros((2, n_f))
+    lw_range = np.zeros((1, 2, n_f))[0]
     lw_lo = lw_range[0]                    # row minima and maxima of Re ln w
     lw_hi = lw_range[1]
     for i in range(n_f):
@@ -1172,7 +1173,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             hi = max(hi, v)
         lw_lo[i] = lo
         lw_hi[i] = hi
-    inv_dirs = np.zeros((4, n_pan))
+    inv_dirs = np.zeros((1, 4, n_pan))[0]
     ivr = inv_dirs[0:2]                    # 1 / conj(e) per half
     ivi = inv_dirs[2:4]
     for m in range(2):
@@ -1193,7 +1194,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 sgn[i, m, j] = float(sd)
                 ca[i, m, j] = -1.0 if sd > 0 and on_cut[i, pa_idx[m, j]] else 1.0
                 cb[i, m, j] = -1.0 if sd > 0 and on_cut[i, pb_idx[m, j]] else 1.0
-    n234 = np.zeros((3, nb))
+    n234 = np.zeros((1, 3, nb))[0]
     n2 = n234[0]
     n3 = n234[1]
     n4 = n234[2]
@@ -1223,8 +1224,8 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     exponentials = np.zeros((1, 2, n_nodes), np.complex128)[0]
     Fq = exponentials[0]                   # e^{iK conj q} at the nodes
     Ei = exponentials[1]                   # e^{-iK p} at the field points (n_f < n_nodes)
-    scratch = np.zeros((2, max(n_nodes, n_s)))       # g_table_row's scratch (with cell)
-    rows = np.zeros((31, n_pan))
+    scratch = np.zeros((1, 2, max(n_nodes, n_s)))[0]       # g_table_row's scratch (with cell)
+    rows = np.zeros((1, 31, n_pan))[0]
     iir = rows[0:2]
     iii = rows[2:4]
     uS = rows[4]                           # imaginary parts of the system matrices: uS vS^T, uA vA^T
@@ -1239,7 +1240,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     XAi = rows[20:23]
     Y = rows[23:27]                        # solver work
     AY = rows[27:31]
-    split_work = np.zeros((7, n_s))        # split-point values per frequency (_node_values); Im w, Im ln w
+    split_work = np.zeros((1, 7, n_s))[0]        # split-point values per frequency (_node_values); Im w, Im ln w
     sgr = split_work[0]
     sgi = split_work[1]
     sgpr = split_work[2]
@@ -1255,7 +1256,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     pot_matrices = np.zeros((2, nb, n_pan))
     PSr = pot_matrices[0]                  # real parts of the potential matrices
     PAr = pot_matrices[1]
-    body_rows = np.zeros((12, nb))
+    body_rows = np.zeros((1, 12, nb))[0]
     phr = body_rows[0:5]
     phi_ = body_rows[5:10]
     uPS = body_rows[10]                    # imaginary parts of the potential matrices: uPS vS^T, uPA vA^T
