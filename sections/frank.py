@@ -605,7 +605,12 @@ CLASS_ALL = 7
 # * everything that does not depend on the frequency (split arrays, side and cut signs, row ranges
 #   of ln w, n_2 n_3 n_4) is set up once per batch in _solve_all; nothing is allocated per frequency;
 # * no numpy.linalg in the kernels: its numba wrappers cost seconds of compilation per
-#   specialisation and copy their arguments; LAPACK is called by symbol (sections._lapack).
+#   specialisation and copy their arguments; LAPACK is called by symbol (sections._lapack);
+# * compile time (a cold start is mostly numba compiling _solve_all): every distinct np.zeros
+#   signature, every numba function and every call site of a large callee is compiled (and
+#   optimised by LLVM) separately, so the work arrays are rows of float / complex 3-D blocks, the
+#   integer ones come from the caller (_kernel_args), g_table_row and g_fast have one call site
+#   each, and calls stay under 30 arguments (past that Python passes them as one *args tuple).
 
 
 @numba.njit(cache=True)
