@@ -229,9 +229,10 @@ class Panelling:
         # cut of ln u and E1: snap it there, so that it takes the exact one-sided values instead of
         # a branch chosen by the sign of a round-off error (and a vertical panel is not split).
         X[np.abs(X) <= _CUT_SNAP * np.abs(all_nodes).max()] = 0.0
-        W = (pf.imag[:, None] + all_nodes.imag[None, :]) - 1j * X
+        W = np.empty(X.shape, dtype=np.complex128)
+        W.real = pf.imag[:, None] + all_nodes.imag[None, :]
+        W.imag = 0.0 - X                         # 0.0 - 0.0 = +0.0 on the cut: its upper side
         on_cut = X == 0.0
-        W = np.where(on_cut, W.real + 0j, W)     # +0.0 imaginary part: upper side of the cut
         with np.errstate(divide="ignore"):
             LW = np.log(W)
         self.W = np.ascontiguousarray(W)
