@@ -1768,8 +1768,8 @@ class _Run:
 
     def __init__(self, section, omega, g, *, panels="auto", tolerance=DEFAULT_TOLERANCE,
                  irregular_frequency_removal=True, lid=None, richardson=True, singular_values=False,
-                 potentials=False, waterline_clustering=1.0, bilge_clustering=1.0, interpolation="auto",
-                 dofs=None, diffraction=True, infinite_frequency=True):
+                 potentials=False, potentials_coarse=False, waterline_clustering=1.0, bilge_clustering=1.0,
+                 interpolation="auto", dofs=None, diffraction=True, infinite_frequency=True):
         section = _as_section(section)
         dofs = _dof_selection(dofs)
         classes = _classes(dofs, diffraction)
@@ -1797,9 +1797,16 @@ class _Run:
                 raise FrankInputError(f"frank: panels must be 'auto' or an integer >= 4, got {panels!r}")
             n = int(panels)
         pm_coarse = panelling(section, n, lid=lid, **pkw)
+        fine_standalone = True
         if richardson:
-            pm_fine = panelling(section, 2 * n, lid=lid,
-                                piece_counts=[2 * c for c in pm_coarse.piece_counts], **pkw)
+            doubled = [2 * c for c in pm_coarse.piece_counts]
+            pm_fine = panelling(section, 2 * n, lid=lid, piece_counts=doubled, **pkw)
+            # Whether panelling(section, 2 n) on its own would allocate the pieces the same way (the
+            # density of the contour is cached, so this costs one allocation): callers that mix this
+            # run's panellings with standalone ones (stripcore.excitation) need to know.
+            standalone_counts = _node_arclengths(pkw["contour"], 2 * n, float(waterline_clustering),
+                                                 float(bilge_clustering))[1]
+            fine_standalone = [int(c) for c in standalone_counts] == doubled
         else:
             pm_fine = pm_coarse
         fine = solve_panelling(pm_fine, K, singular_values=singular_values, potentials=potentials,
@@ -1813,12 +1820,14 @@ class _Run:
         self.tolerance = float(tolerance)
         self.error_estimate = float(estimate)
         self.fine = fine
+        self.fine_standalone = bool(fine_standalone)
         self.panels_requested = n
         self.dofs = dofs
         self.classes = classes
         A_f = fine.wave_amplitude_ratio
         if richardson:
-            coarse = solve_panelling(pm_coarse, K, classes=classes, infinite_frequency=infinite_frequency)
+            coarse = solve_panelling(pm_coarse, K, potentials=potentials_coarse, classes=classes,
+                                     infinite_frequency=infinite_frequency)
             self.coarse = coarse
             self.Z = 2 * fine.Z - coarse.Z
             self.A = np.abs(2 * A_f - coarse.wave_amplitude_ratio)
@@ -1841,6 +1850,14 @@ class _Run:
             i = int(np.argmax(bad))
             raise FrankSolveError(f"frank: non-finite result at omega = {omega[i]!r} rad/s "
                                   f"(section {section!r}); try other panels or clustering")
+
+    def contour_potentials(self):
+        """The potentials of the requested dofs of the panellings solved with ``potentials`` (coarse first)."""
+        out = []
+        for sol, standalone in ((self.coarse, True), (self.fine, self.fine_standalone)):
+            if sol is not None and sol.phi.shape[0]:
+                out.append(ContourPotentials(sol, self.omega, self.dofs, standalone))
+        return tuple(out)
 
     def coefficients(self, rho):
         w = self.omega[:, None, None]
@@ -1905,12 +1922,13 @@ def _attrs(run):
     }
 
 
-def frank_coefficients(section, omega, *, rho=1025.0, g=9.81, **options):
+def frank_coefficients(section, omega, *, rho=1025.0, g=9.81, return_potentials=False, **options):
     """Added mass and damping of the ``"frank"`` route as plain arrays (no Dataset).
 
     The numerics of :func:`frank_radiation` without its xarray assembly and
     diagnostics, for callers that solve many sections (strip theory: one call
-    per station).
+    per station); optionally with the radiation potentials of the panellings
+    solved (strip theory's STF excitation integrates them over the contour).
 
     Parameters
     ----------
@@ -1919,6 +1937,11 @@ def frank_coefficients(section, omega, *, rho=1025.0, g=9.81, **options):
         Radian frequencies [rad/s], > 0.
     rho, g : float
         Density [kg/m³] and gravity [m/s²].
+    return_potentials : bool, default False
+        Also return the radiation potentials of the requested dofs on every
+        panelling of the run (the same solves; the kernel then also forms
+        :math:`\\sum_jP_{ij}\\gamma_j` on the body panels: no measurable
+        extra time in strip theory's heave-only station solves).
     **options
         The options of :func:`frank_radiation` (``panels``, ``tolerance``,
         ``irregular_frequency_removal``/``lid``, ``richardson``, ``dofs``, panelling options).
@@ -1929,15 +1952,26 @@ def frank_coefficients(section, omega, *, rho=1025.0, g=9.81, **options):
         :math:`a_{jk}`, :math:`b_{jk}` [SI per unit length] for the requested
         dofs in dataset order (default sway, heave, roll), as in the Dataset
         of :func:`frank_radiation`.
+    potentials : tuple of ContourPotentials
+        Only with ``return_potentials=True``: one per panelling, the coarse
+        :math:`N` first and the fine :math:`2N` second (one element with
+        ``richardson=False``), at the frequencies ``omega`` as given. The
+        coefficients are the Richardson combination of the two; the
+        potentials are those of each panelling (no pointwise extrapolation).
     """
     _check_options(options)
     options.pop("singular_values", None)
     if not (np.isfinite(rho) and rho > 0):
         raise FrankInputError(f"frank: rho must be positive and finite, got {rho!r}")
-    run = _Run(section, validate_omega(omega), g, diffraction=False, infinite_frequency=False, **options)
+    keep = bool(return_potentials)
+    run = _Run(section, validate_omega(omega), g, diffraction=False, infinite_frequency=False,
+               potentials=keep, potentials_coarse=keep, **options)
     a, b = run.coefficients(rho)
     idx = [DOFS.index(d) for d in run.dofs]
-    return a[:, idx][:, :, idx], b[:, idx][:, :, idx]
+    a, b = a[:, idx][:, :, idx], b[:, idx][:, :, idx]
+    if keep:
+        return a, b, run.contour_potentials()
+    return a, b
 
 
 @register("frank")
@@ -2095,6 +2129,86 @@ def wave_excitation(section, omega, *, rho=1025.0, g=9.81, **options):
                                     "influenced_dof": list(DOFS)}, attrs=attrs)
 
 
+#: Parity of the radiation potentials under the mirror y -> -y (sway odd, heave even, roll odd), in DOFS order.
+_MIRROR_PARITY = np.array([-1.0, 1.0, -1.0])
+
+
+def _contour_geometry(pm):
+    """Body-panel midpoints y, z, normals n_y, n_z (into the fluid) and lengths on the whole contour.
+
+    Port panels (the mirror images) first, from the port waterline to the keel, then the starboard
+    ones from the keel to the starboard waterline: the panel order of :func:`radiation_potentials`.
+    """
+    pm_, nc, L, _ = pm.body_arrays()
+    y = np.concatenate([-pm_.real[::-1], pm_.real])
+    z = np.concatenate([pm_.imag[::-1], pm_.imag])
+    ny = np.concatenate([-nc.real[::-1], nc.real])
+    nz = np.concatenate([nc.imag[::-1], nc.imag])
+    return y, z, ny, nz, np.concatenate([L[::-1], L])
+
+
+def _mirror_potentials(phi, parity):
+    """Starboard potentials (..., dof, n_body) on the whole contour (panel order of :func:`_contour_geometry`)."""
+    return np.concatenate([(parity[:, None] * phi)[..., ::-1], phi], axis=-1)
+
+
+class ContourPotentials:
+    """Radiation potentials of one panelling on the whole contour, as arrays (no Dataset).
+
+    What :func:`frank_coefficients` keeps with ``return_potentials=True``:
+    the array form of :func:`radiation_potentials` for the panellings of the
+    coefficient run itself (coarse :math:`N` and fine :math:`2N` with the
+    default Richardson pair), so that a caller that integrates the potentials
+    over the contour (strip theory's STF excitation) needs no second solve.
+
+    Attributes
+    ----------
+    omega, wavenumber : ndarray, shape (n_omega,)
+        Radian frequencies [rad/s] as solved and :math:`K=\\omega^2/g` [1/m].
+    dofs : tuple of str
+        The radiating dofs of ``potential`` (those of the run, in dataset order).
+    potential : ndarray, shape (n_omega, n_dofs, n_panel), complex
+        :math:`\\hat\\varphi_k` per unit velocity at the body panel midpoints
+        [m per m/s; roll m² per rad/s] (time factor :math:`e^{+i\\omega t}`;
+        sway and roll odd, heave even under :math:`y\\to-y`). Dofs not solved
+        by the run are absent.
+    y, z : ndarray, shape (n_panel,)
+        Panel midpoints [m], ordered from the port waterline through the keel
+        to the starboard waterline (``n_panel = 2 * panels``), as in
+        :func:`radiation_potentials`.
+    normal_y, normal_z : ndarray, shape (n_panel,)
+        Unit normals into the fluid.
+    length : ndarray, shape (n_panel,)
+        Panel lengths [m]; contour integrals are sums weighted by ``length``.
+    panels, lid_panels : int
+        Body and lid panels per half-section of this panelling.
+    piece_counts : tuple of int
+        Body panels per corner-to-corner piece.
+    standalone : bool
+        True when this is the panelling that ``panelling(section, panels)``
+        makes on its own (always for the coarse one; the fine one of a
+        Richardson pair doubles the coarse piece counts exactly, which on
+        contours with corners may allocate the pieces differently).
+    """
+
+    def __init__(self, solution, omega, dofs, standalone):
+        pm = solution.panelling
+        idx = [DOFS.index(d) for d in dofs]
+        self.omega = np.asarray(omega, dtype=float)
+        self.wavenumber = np.asarray(solution.K, dtype=float)
+        self.dofs = tuple(dofs)
+        self.potential = _mirror_potentials(solution.phi[:, idx], _MIRROR_PARITY[idx])
+        self.y, self.z, self.normal_y, self.normal_z, self.length = _contour_geometry(pm)
+        self.panels = int(pm.n_body)
+        self.lid_panels = int(pm.n_lid)
+        self.piece_counts = tuple(int(c) for c in pm.piece_counts)
+        self.standalone = bool(standalone)
+
+    def __repr__(self):
+        return (f"ContourPotentials(panels={self.panels}, lid_panels={self.lid_panels}, dofs={self.dofs}, "
+                f"n_omega={self.omega.size}, standalone={self.standalone})")
+
+
 def radiation_potentials(section, omega, *, g=9.81, panels=None, **options):
     """Radiation potentials per unit velocity on the section contour (THEORY §4.6, §5.8).
 
@@ -2141,15 +2255,8 @@ def radiation_potentials(section, omega, *, g=9.81, panels=None, **options):
         panels = 2 * n
     run = _Run(section, omega, g, panels=panels, richardson=False, potentials=True, **options)
     pm = run.fine.panelling
-    pm_, nc, L, nj = pm.body_arrays()
-    phi = run.fine.phi                                   # (n, 3, nb) starboard
-    sign = np.array([-1.0, 1.0, -1.0])[None, :, None]    # sway odd, heave even, roll odd
-    phi_full = np.concatenate([(sign * phi)[:, :, ::-1], phi], axis=2)
-    y = np.concatenate([-pm_.real[::-1], pm_.real])
-    z = np.concatenate([pm_.imag[::-1], pm_.imag])
-    ny = np.concatenate([-nc.real[::-1], nc.real])
-    nz = np.concatenate([nc.imag[::-1], nc.imag])
-    Lf = np.concatenate([L[::-1], L])
+    phi_full = _mirror_potentials(run.fine.phi, _MIRROR_PARITY)     # (n, 3, 2 nb); starboard (n, 3, nb)
+    y, z, ny, nz, Lf = _contour_geometry(pm)
     return xr.Dataset(
         {"potential": (("omega", "radiating_dof", "panel"), phi_full,
                        {"units": "m per unit velocity (Roll: m^2 per rad/s)"})},
@@ -2260,7 +2367,8 @@ def print_benchmark(rows=None):
               f"{r['us_per_frequency_min']:>8.1f} {r['setup_ms']:>9.2f} {r['frequencies_per_second']:>9.0f}")
 
 
-__all__ = ["frank_radiation", "frank_coefficients", "wave_excitation", "radiation_potentials", "panelling", "Panelling",
+__all__ = ["frank_radiation", "frank_coefficients", "wave_excitation", "radiation_potentials", "ContourPotentials",
+           "panelling", "Panelling",
            "solve_panelling", "FrankSolution", "choose_panel_count", "irregular_wavenumbers",
            "near_irregular_frequency", "benchmark", "print_benchmark", "FrankInputError", "FrankSolveError",
            "DEFAULT_TOLERANCE", "CLASS_SYMMETRIC", "CLASS_ANTISYMMETRIC", "CLASS_DIFFRACTION", "CLASS_ALL"]

@@ -22,6 +22,12 @@ multipole solve that misses its tolerance (a clipped Lewis form near a cusp)
 is retried with ``strict=False`` and recorded. A callable
 may be given instead of a name: ``provider(section, omega) -> (a33, b33)``
 (arrays over ``omega``), e.g. for a user's own section code.
+
+With ``keep_potentials=True`` (method ``"frank"`` only) the heave radiation
+potentials of both panellings of every station's solve are kept
+(:class:`sections.frank.ContourPotentials`, attribute ``potentials``), so that
+the STF excitation (:func:`stripcore.excitation.stf_excitation`) integrates
+them instead of solving the stations again.
 """
 from __future__ import annotations
 
@@ -69,6 +75,16 @@ class SectionCoefficients:
         Wall time spent in the section solver.
     grid : ndarray
         The frequencies actually solved: the distinct ones (exact) or the table.
+    potentials : list or None
+        With ``keep_potentials=True``: per station ``None`` (zero-area end) or
+        the tuple ``(coarse, fine)`` of :class:`sections.frank.ContourPotentials`
+        (heave potentials per unit velocity of the :math:`N` and :math:`2N`
+        panellings whose Richardson combination gave ``added_mass`` and
+        ``damping``), at the frequencies that station was solved at, in
+        ascending order (their ``omega``): ``grid``, and on the stations that
+        measured the table error (and the stations of the same shape) also
+        the table midpoints :math:`\\sqrt{\\omega_j\\omega_{j+1}}`. None
+        otherwise.
     """
 
     omega: np.ndarray
@@ -82,6 +98,7 @@ class SectionCoefficients:
     seconds: float = 0.0
     unconverged: list = field(default_factory=list)
     grid: np.ndarray = None
+    potentials: list = None
 
 
 def _radiation(section, omega, method, rho, g, opts, index, unconverged):
@@ -96,10 +113,12 @@ def _radiation(section, omega, method, rho, g, opts, index, unconverged):
         return sections.radiation(section, omega, method=method, rho=rho, g=g, **dict(opts, strict=False))
 
 
-def _solve_station(section, omega, method, rho, g, options, clipped, index, unconverged=None):
+def _solve_station(section, omega, method, rho, g, options, clipped, index, unconverged=None,
+                   keep_potentials=False):
+    """(a33, b33, potentials) of one station over ``omega``; potentials None unless kept (Frank)."""
     if callable(method):
         a, b = method(section, omega)
-        return np.asarray(a, float), np.asarray(b, float)
+        return np.asarray(a, float), np.asarray(b, float), None
     unconverged = [] if unconverged is None else unconverged
     opts = dict(options)
     if method in ("lewis", "conformal", "frank", "auto"):
@@ -108,9 +127,11 @@ def _solve_station(section, omega, method, rho, g, options, clipped, index, unco
         # the array-level route: the same numbers without the Dataset assembly (per station)
         from sections.frank import frank_coefficients
 
-        a, b = frank_coefficients(section, omega, rho=rho, g=g, **opts)
+        out = frank_coefficients(section, omega, rho=rho, g=g, return_potentials=keep_potentials, **opts)
+        a, b = out[:2]
         heave = [d for d in DOFS if d in opts["dofs"]].index("Heave")
-        return np.asarray(a[:, heave, heave], float), np.asarray(b[:, heave, heave], float)
+        return (np.asarray(a[:, heave, heave], float), np.asarray(b[:, heave, heave], float),
+                out[2] if keep_potentials else None)
     try:
         ds = _radiation(section, omega, method, rho, g, opts, index, unconverged)
     except LewisRangeError:
@@ -124,7 +145,7 @@ def _solve_station(section, omega, method, rho, g, options, clipped, index, unco
             clipped.append(index)
     a = ds.added_mass.sel(influenced_dof="Heave", radiating_dof="Heave").values
     b = ds.radiation_damping.sel(influenced_dof="Heave", radiating_dof="Heave").values
-    return np.asarray(a, float), np.asarray(b, float)
+    return np.asarray(a, float), np.asarray(b, float), None
 
 
 def _shape_key(section):
@@ -132,12 +153,14 @@ def _shape_key(section):
     return section.y.tobytes(), section.z.tobytes()
 
 
-def _memoised_solver(hull_sections, method, rho, g, options, clipped, unconverged):
+def _memoised_solver(hull_sections, method, rho, g, options, clipped, unconverged, keep_potentials=False):
     """Station solver that solves each distinct (section shape, frequencies) pair once.
 
     Parallel-middle-body hulls and boxes repeat the same section at many
     stations; their coefficients are identical, so they are solved once and
-    shared (the clipped/unconverged records are kept per station).
+    shared (the clipped/unconverged records are kept per station). ``solve(i, freqs)``
+    returns ``(a33, b33, potentials)`` (potentials None unless ``keep_potentials``;
+    shared, like the coefficients, by the stations of one shape).
     """
     memo = {}
 
@@ -146,7 +169,8 @@ def _memoised_solver(hull_sections, method, rho, g, options, clipped, unconverge
         key = _shape_key(sec) + (np.asarray(freqs, float).tobytes(),)
         if key not in memo:
             was_clipped, was_unconverged = [], []
-            ab = _solve_station(sec, freqs, method, rho, g, options, was_clipped, i, was_unconverged)
+            ab = _solve_station(sec, freqs, method, rho, g, options, was_clipped, i, was_unconverged,
+                                keep_potentials)
             memo[key] = (ab, bool(was_clipped), bool(was_unconverged))
         ab, was_clipped, was_unconverged = memo[key]
         if was_clipped:
@@ -160,7 +184,7 @@ def _memoised_solver(hull_sections, method, rho, g, options, clipped, unconverge
 
 def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=9.81, frequencies="auto",
                          table_points=TABLE_POINTS, table_tolerance=TABLE_TOLERANCE, interpolation="spline",
-                         progress=None, **options) -> SectionCoefficients:
+                         progress=None, keep_potentials=False, **options) -> SectionCoefficients:
     """Heave :math:`a_{33}, b_{33}` of every station at the frequencies ``omega``.
 
     Parameters
@@ -185,6 +209,11 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         Interpolant of the table in :math:`\\ln\\omega`.
     progress : callable, optional
         ``progress(done, total)`` after each station.
+    keep_potentials : bool, default False
+        Method ``"frank"`` only: keep the heave radiation potentials of every
+        station's two panellings (attribute ``potentials``; for
+        :func:`stripcore.excitation.stf_excitation`). The coefficients are
+        the same either way.
     **options
         Passed to :func:`sections.radiation`.
 
@@ -208,18 +237,25 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
     if interpolation not in ("spline", "pchip"):
         raise ValueError(f"section_coefficients: interpolation must be 'spline' or 'pchip', got {interpolation!r}")
     interp = CubicSpline if interpolation == "spline" else PchipInterpolator
-    solve = _memoised_solver(hull_sections, method, rho, g, options, clipped, unconv)
+    keep_potentials = bool(keep_potentials)
+    if keep_potentials and method != "frank":
+        raise ValueError(f"section_coefficients: keep_potentials needs method='frank' (the contour potentials "
+                         f"of the Frank panels), got {method!r}")
+    solve = _memoised_solver(hull_sections, method, rho, g, options, clipped, unconv, keep_potentials)
+    pots = [None] * n_st if keep_potentials else None
     use_table = frequencies == "table" or (frequencies == "auto" and uniq.size > table_points)
     name = method if isinstance(method, str) else getattr(method, "__name__", "callable")
     if not use_table:
         pos = np.searchsorted(uniq, om)
         for n, i in enumerate(present):
-            ai, bi = solve(i, uniq)
+            ai, bi, pi = solve(i, uniq)
             a[i], b[i] = ai[pos], bi[pos]
+            if keep_potentials:
+                pots[i] = pi
             if progress:
                 progress(n + 1, len(present))
         return SectionCoefficients(om, a, b, name, "exact", 0.0, uniq.size, sorted(set(clipped)),
-                                   time.perf_counter() - t0, sorted(set(unconv)), uniq)
+                                   time.perf_counter() - t0, sorted(set(unconv)), uniq, pots)
 
     lo, hi = uniq[0], uniq[-1]
     if hi <= lo * (1 + 1e-12):
@@ -237,9 +273,11 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
             both = np.concatenate([grid, mid])
             order = np.argsort(both)
             a_both, b_both = np.empty_like(both), np.empty_like(both)
-            a_both[order], b_both[order] = solve(i, both[order])
+            a_both[order], b_both[order], p_both = solve(i, both[order])
             ag, bg, am, bm = a_both[:n], b_both[:n], a_both[n:], b_both[n:]
-            probed[_shape_key(hull_sections[i])] = (ag, bg)
+            # the potentials stay over the sorted table + midpoints: the STF excitation measures its
+            # own interpolation error at these midpoints
+            probed[_shape_key(hull_sections[i])] = (ag, bg, p_both)
             lg, lm = np.log(grid), np.log(mid)
             ea = np.abs(interp(lg, ag)(lm) - am).max() / np.abs(ag).max()
             eb = np.abs(interp(lg, bg)(lm) - bm).max() / max(np.abs(bg).max(), 1e-300)
@@ -254,15 +292,17 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
     for k, i in enumerate(present):
         key = _shape_key(hull_sections[i])
         if key in probed:         # this shape was solved on the final table while measuring the error
-            ag, bg = probed[key]
+            ag, bg, pi = probed[key]
         else:
-            ag, bg = solve(i, grid)
+            ag, bg, pi = solve(i, grid)
         a[i] = interp(lg, ag)(lo_)
         b[i] = interp(lg, bg)(lo_)
+        if keep_potentials:
+            pots[i] = pi
         if progress:
             progress(k + 1, len(present))
     return SectionCoefficients(om, a, b, name, "table", float(err), n, sorted(set(clipped)),
-                               time.perf_counter() - t0, sorted(set(unconv)), grid)
+                               time.perf_counter() - t0, sorted(set(unconv)), grid, pots)
 
 
 __all__ = ["SectionCoefficients", "section_coefficients", "TABLE_TOLERANCE", "TABLE_POINTS", "OMEGA_FLOOR"]

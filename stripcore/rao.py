@@ -56,6 +56,32 @@ def _as_1d(name, v, *, positive=False, nonneg=False):
     return arr
 
 
+#: Frank options at which the coefficient run solves the panellings of STF's own solves: stf_excitation
+#: pairs N with 2N always, chooses N for heave alone and with the default panelling options (only the
+#: tolerance and the lid are passed to its choice).
+_STF_NEUTRAL_OPTIONS = {"panels": "auto", "richardson": True, "dofs": ("Heave",), "waterline_clustering": 1.0,
+                        "bilge_clustering": 1.0, "interpolation": "auto"}
+
+
+def _stf_reuses_coefficient_run(options):
+    """True when the Frank coefficient run with ``options`` solves the panellings STF would choose."""
+    for key, default in _STF_NEUTRAL_OPTIONS.items():
+        if key not in options:
+            continue
+        value = options[key]
+        if key == "dofs":          # None is all dofs (the coefficients' default is heave alone)
+            ok = value is not None and not isinstance(value, str) and tuple(value) == default
+        elif key == "richardson":
+            ok = bool(value)
+        elif isinstance(default, str):
+            ok = isinstance(value, str) and value == default
+        else:
+            ok = isinstance(value, (int, float)) and not isinstance(value, bool) and float(value) == default
+        if not ok:
+            return False
+    return True
+
+
 def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength_over_length=None,
         froude_number=None, x=None, section_method="lewis", theory="ordinary", end_terms=True,
         frequencies="auto", section_options=None, progress=None, excitation="relative_motion") -> xr.Dataset:
@@ -100,8 +126,11 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         contour with the Frank heave potentials (THEORY §5.8,
         :mod:`stripcore.excitation`); needs ``section_method="frank"`` and
         ``theory="modified"`` (STF's coefficients: the ordinary form's speed
-        terms do not match STF's speed term of the diffraction force) and
-        costs about three times the section solves.
+        terms do not match STF's speed term of the diffraction force). It
+        integrates the heave potentials kept from the section-coefficient
+        solves (``keep_potentials``) and re-solves only the :math:`2N`
+        panellings that differ from theirs (:mod:`stripcore.excitation`):
+        about 1.4 times the relative-motion run (Series 60, 21 stations).
 
     Returns
     -------
@@ -161,8 +190,14 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
     WE = WW - KK * UU * np.cos(MM)
     shape = WE.shape
 
+    # STF integrates the heave potentials of the coefficient run's own panellings (no second solve of
+    # the stations) when that run is the one STF needs: automatic panel count, Richardson pair, heave
+    # alone, default panelling (the defaults); other section options keep STF's own solves (the
+    # fallback of stf_excitation), so that the forces do not depend on whether the potentials are reused
+    reuse = excitation == "stf" and _stf_reuses_coefficient_run(section_options or {})
     coef = section_coefficients(hull.sections, np.abs(WE).ravel(), section_method, rho=rho, g=g,
-                                frequencies=frequencies, progress=progress, **(section_options or {}))
+                                frequencies=frequencies, progress=progress, keep_potentials=reuse,
+                                **(section_options or {}))
     model = StripModel.from_hull(hull)
     a33 = coef.added_mass.T
     b33 = coef.damping.T
@@ -171,7 +206,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
     exc_attrs = {"excitation": excitation}
     if excitation == "stf":
         exc = stf_excitation(hull.sections, model.x, WW.ravel(), KK.ravel(), we_eval, MM.ravel(), grid=coef.grid,
-                             rho=rho, g=g, section_options=section_options)
+                             rho=rho, g=g, section_options=section_options, potentials=coef.potentials)
         wave_loads = (exc.froude_krylov, exc.diffraction)
         exc_attrs.update(excitation_table_error=exc.table_error, excitation_seconds=exc.seconds)
     t_num = time.perf_counter()

@@ -737,3 +737,28 @@ def test_frank_coefficients_are_the_route_without_the_dataset():
         np.testing.assert_array_equal(b, ds.radiation_damping.values)
     with pytest.raises(frank.FrankInputError):
         frank.frank_coefficients(sec, omega, panels=2)
+
+
+def test_frank_coefficients_keeps_the_potentials_of_both_panellings():
+    """return_potentials=True adds, without changing a and b, the potentials of the coarse N and fine 2N
+    panellings on the whole contour; each equals radiation_potentials on that panelling (truth: the public
+    route, all dofs solved there) to round-off, with the same geometry (the standalone panelling(section, 2N)
+    when ``standalone``; the rectangle with a bilge has no corners, so its 2N panellings coincide)."""
+    sec = Section.rectangle(20.0, 8.0, bilge_radius=2.0)
+    omega = np.sqrt(G * np.array([0.2, 0.8, 1.5]) * 2 / sec.beam)
+    for dofs in (("Heave",), None):
+        opts = {} if dofs is None else {"dofs": dofs}
+        a, b = frank.frank_coefficients(sec, omega, rho=RHO, g=G, **opts)
+        a2, b2, pots = frank.frank_coefficients(sec, omega, rho=RHO, g=G, return_potentials=True, **opts)
+        np.testing.assert_array_equal(a, a2)
+        np.testing.assert_array_equal(b, b2)
+        coarse, fine = pots
+        assert fine.panels == 2 * coarse.panels and fine.standalone and coarse.standalone
+        for pot in pots:
+            ds = frank.radiation_potentials(sec, omega, g=G, panels=pot.panels)
+            for name in ("y", "z", "normal_y", "normal_z", "length"):
+                np.testing.assert_array_equal(getattr(pot, name), ds[name].values)
+            ref = ds.potential.sel(radiating_dof=list(pot.dofs)).values
+            assert np.abs(pot.potential - ref).max() <= 1e-12 * np.abs(ref).max()
+    _, _, pots = frank.frank_coefficients(sec, omega, richardson=False, return_potentials=True)
+    assert len(pots) == 1

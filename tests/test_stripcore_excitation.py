@@ -76,6 +76,58 @@ def test_stf_table_interpolation_error_measured(s60):
     assert 0.0 < ds.attrs["excitation_table_error"] <= 1e-3
 
 
+@pytest.mark.parametrize("frequencies", ["table", "exact"])
+def test_stf_with_the_recorded_potentials_equals_its_own_solves(s60, frequencies):
+    """stf_excitation on the heave potentials kept by the Frank coefficient run (keep_potentials=True) gives
+    the forces, panel counts and table error of its independent path (its own panel-count choice and
+    radiation_potentials solves; truth: that path, validated by the tests above and the VERES check) to
+    round-off, in table and exact frequency mode. The hull has stations whose standalone 2N panelling is the
+    run's fine one and stations where it is not (corners: pieces allocated differently): both branches."""
+    model = fukuda.StripModel.from_hull(s60)
+    lam = np.linspace(0.4, 3.0, 16) if frequencies == "table" else np.array([0.6, 1.0, 1.6])
+    om = np.sqrt(2 * np.pi * G / (lam * s60.length))
+    U = np.array([0.0, 0.2 * np.sqrt(G * s60.length)])
+    UU, MM, WW = np.meshgrid(U, np.radians([90.0, 135.0, 180.0]), om, indexing="ij")
+    KK = WW ** 2 / G
+    WE = WW - KK * UU * np.cos(MM)
+    coef = section_coefficients(s60.sections, np.abs(WE).ravel(), "frank", rho=RHO, g=G, frequencies=frequencies,
+                                keep_potentials=True)
+    assert coef.frequencies == frequencies
+    plain = section_coefficients(s60.sections, np.abs(WE).ravel(), "frank", rho=RHO, g=G, frequencies=frequencies)
+    assert plain.potentials is None
+    np.testing.assert_array_equal(coef.added_mass, plain.added_mass)
+    recorded = [p for p in coef.potentials if p is not None]
+    assert len(recorded) == sum(s is not None for s in s60.sections)
+    assert {p[1].standalone for p in recorded} == {True, False}
+    args = (s60.sections, model.x, WW.ravel(), KK.ravel(), WE.ravel(), MM.ravel())
+    new = stf_excitation(*args, grid=coef.grid, rho=RHO, g=G, potentials=coef.potentials)
+    ref = stf_excitation(*args, grid=coef.grid, rho=RHO, g=G)
+    assert new.panels == ref.panels
+    for name in ("froude_krylov", "diffraction"):
+        a, b = getattr(new, name), getattr(ref, name)
+        assert np.abs(a - b).max() <= 1e-10 * np.abs(b).max(), name
+    if frequencies == "table":
+        assert ref.table_error > 0.0
+        assert new.table_error == pytest.approx(ref.table_error, rel=1e-8)
+    else:
+        assert new.table_error == ref.table_error == 0.0
+
+
+def test_keep_potentials_is_frank_only_and_shared_by_equal_stations():
+    """keep_potentials records one (coarse, fine) pair per station, shared (memoised) by stations of equal
+    shape, over the frequencies solved; other methods have no contour potentials (ValueError)."""
+    box = sections.Section.rectangle(16.0, 6.0)
+    om = np.array([0.5, 0.8, 1.1])
+    c = section_coefficients([None, box, box], om, "frank", rho=RHO, g=G, frequencies="exact", keep_potentials=True)
+    assert c.potentials[0] is None and c.potentials[1] is c.potentials[2]
+    coarse, fine = c.potentials[1]
+    assert fine.panels == 2 * coarse.panels and coarse.dofs == ("Heave",)
+    np.testing.assert_array_equal(coarse.omega, om)
+    assert coarse.potential.shape == (om.size, 1, 2 * coarse.panels)
+    with pytest.raises(ValueError, match="keep_potentials"):
+        section_coefficients([box], om, "lewis", keep_potentials=True)
+
+
 def test_stf_needs_frank_and_a_known_name(s60):
     """Bad requests: STF with a section method that has no contour potentials, or an unknown name."""
     with pytest.raises(CaseError, match="section_method='frank'"):
