@@ -826,8 +826,8 @@ def _assemble_one(i, K, nc, body, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi,
 @numba.njit(cache=True)
 def _combine(dst, a, b, sign, scale, scale2, n):
     """dst[j] = (scale * (a[j] + sign * b[j])) * scale2 for j < n: the symmetric (sign 1) or
-    antisymmetric (-1) combination of a panel and its mirror (one small function for all eight uses:
-    less code to compile)."""
+    antisymmetric (-1) combination of a panel and its mirror (one small function, called from one
+    site for all its uses: less code to compile)."""
     for j0 in range(n):
         j = numba.uint64(j0)
         dst[j] = (scale * (a[j] + sign * b[j])) * scale2
@@ -1307,25 +1307,24 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 bi[m, j] = pot
                 if body:
                     bi[2 + m, j] = der
-            p0r = bi[0]
-            p1r = bi[1]
-            d0r = bi[2]
-            d1r = bi[3]
-            if body:
-                if do_s:
-                    _combine(AS[i], d0r, d1r, 1.0, 1.0, inv2pi, n_pan)
-                    _combine(PSr[i], p0r, p1r, 1.0, 1.0, inv2pi, n_pan)
-                if do_a:
-                    _combine(AA[i], d0r, d1r, -1.0, 1.0, inv2pi, n_pan)
-                    _combine(PAr[i], p0r, p1r, -1.0, 1.0, inv2pi, n_pan)
-            else:
-                # lid rows: gamma_i - K sum_j P_ij gamma_j = 0
-                if do_s:
-                    _combine(AS[i], p0r, p1r, 1.0, -K, inv2pi, n_pan)
-                    AS[i, i] += 1.0
-                if do_a:
-                    _combine(AA[i], p0r, p1r, -1.0, -K, inv2pi, n_pan)
-                    AA[i, i] += 1.0
+            # row i of the symmetric / antisymmetric system matrices (t = 0, 1) and, on body rows, of
+            # the potential matrices (t = 2, 3): one call site of _combine (each is a copy to compile).
+            # Lid rows: gamma_i - K sum_j P_ij gamma_j = 0.
+            for t in range(4):
+                sym = t % 2 == 0
+                if not (do_s if sym else do_a) or (t >= 2 and not body):
+                    continue
+                if t < 2:
+                    dst = AS[i] if sym else AA[i]
+                    src = 2 if body else 0             # D rows on the body, P rows on the lid
+                    scale = 1.0 if body else -K
+                else:
+                    dst = PSr[i] if sym else PAr[i]
+                    src = 0
+                    scale = 1.0
+                _combine(dst, bi[src], bi[src + 1], 1.0 if sym else -1.0, scale, inv2pi, n_pan)
+                if t < 2 and not body:
+                    dst[i] += 1.0
         # right-hand sides: sym [n3, -dn phi_I sym], anti [n2, n4, -dn phi_I anti / i] (lid rows 0; all
         # real: the antisymmetric diffraction column i K e^{Kz}(n2 c + n3 s) is solved without its i);
         # Ei = e^{Kz}(cos Ky - i sin Ky), dS = K e^{Kz}(n3 c - n2 s), dA = -i K e^{Kz}(n2 c + n3 s)
