@@ -1158,7 +1158,9 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     Ms = np.zeros((2 * n if want_sv else 0, n_pan if want_sv else 0, n_pan if want_sv else 0), np.complex128)
     # frequency-independent parts, split real / imaginary
     # (every block is 3-D, 2-D ones as [0] of one: float and complex 3-D are the only np.zeros signatures)
-    node_w = np.zeros((4, n_f, n_nodes))
+    # (the two large blocks, written in full before any read, are not zero-filled: np.empty with the
+    # dtype given as float is the allocation inside np.zeros, no signature of its own)
+    node_w = np.empty((4, n_f, n_nodes), float)
     Wr = node_w[0]
     Wi = node_w[1]
     LWr = node_w[2]
@@ -1217,7 +1219,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
             s_hi = max(s_hi, s_lw[s])
     # work arrays, as rows of a few blocks (the layouts of node_work, exponentials, rows, body_rows and
     # split_work are shared with _node_values, which unpacks them the same way)
-    node_work = np.zeros((6, n_f, n_nodes))
+    node_work = np.empty((6, n_f, n_nodes), float)
     gr = node_work[0]                      # g, g + ln u, e^u at (field point, node)
     gi = node_work[1]
     gpr = node_work[2]
