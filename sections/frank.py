@@ -1108,7 +1108,7 @@ def _split_entry(K, first, rp, rd, nc, inv_eb, inv_ieb, body, cut_a, cut_b,
 @numba.njit(cache=True)
 def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW, on_cut, side,
                s_lw, s_m, s_j, s_w, s_first, s_start, RP, RD, nb, nl, cell, lapack_ints, trans,
-               centres, coef, series, asym, want_sv, want_phi, classes=CLASS_ALL, first_path=0,
+               centres, coef, series, asym, want_sv, classes=CLASS_ALL, first_path=0,
                tol=_RESIDUAL_TOLERANCE):
     """Radiation (heave; sway, roll) and beam-sea diffraction at all wave numbers ``Ks`` of one panelling.
 
@@ -1124,13 +1124,15 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     uint64), ``lapack_ints`` (n_pan + 4, int32), ``trans`` (uint8 "T")): every distinct np.zeros
     signature costs compile time.
 
-    Returns (Z (n, 3, 3) = -2 sum phi_k n_j L, i.e. (a - i b/omega)/rho; farfield (n, 3) = sum gamma
-    int e^{iK conj p} over the whole contour; fk, fd, fh (n, 3) per unit rho g zeta; M (n, 2, n_pan,
-    n_pan) the symmetric / antisymmetric system matrices, as (2 n, n_pan, n_pan), if ``want_sv`` (else
-    shape (0, 0, 0));
-    phi (n, 3, nb) the radiation potentials per unit velocity if ``want_phi`` (else (1, 3, nb),
-    scratch); path (n, 2) the path of _rank_one_solve taken by the symmetric / antisymmetric class,
-    -1 if not solved or if the system is singular or not finite, as floats). ``first_path`` and ``tol``: see
+    Returns (Z (n, 3, 3) = -2 sum phi_k n_j L, i.e. (a - i b/omega)/rho; M (n, 2, n_pan, n_pan) the
+    symmetric / antisymmetric system matrices, as (2 n, n_pan, n_pan), if ``want_sv`` (else shape
+    (0, 0, 0)); the body potentials (n, 5, nb) per unit velocity (unit incident-wave amplitude for the
+    diffraction columns) of the class columns heave, symmetric diffraction, sway, roll, antisymmetric
+    diffraction; the source strengths (n, 3, n_pan) of heave, sway and roll (the far field); path
+    (n, 2) the path of _rank_one_solve taken by the symmetric / antisymmetric class, -1 if not solved
+    or if the system is singular or not finite, as floats). The far field and the excitation forces
+    are sums over these (FrankSolution, numpy): compiled here they cost compile time on every cold
+    start, also in strip theory, which never uses them. ``first_path`` and ``tol``: see
     _rank_one_solve (tests force the fallbacks with them).
     Dof order 0 = sway, 1 = heave, 2 = roll (dataset order). ``classes`` (bits CLASS_*) selects the
     symmetric / antisymmetric systems and the diffraction columns; the entries of a class not solved
@@ -1148,13 +1150,9 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     # outputs
     # (explicit loops throughout: numpy array expressions and slice assignments cost much compile time)
     Zs = np.zeros((n, 3, 3), np.complex128)
-    forces = np.zeros((4, n, 3), np.complex128)
-    ffs = forces[0]
-    fks = forces[1]
-    fds = forces[2]
-    fhs = forces[3]
+    body_pot = np.zeros((n, 5, nb), np.complex128)
+    source_out = np.zeros((n, 3, n_pan), np.complex128)
     paths = np.zeros((1, n, 2))[0]
-    phis = np.zeros((n if want_phi else 1, 3, nb), np.complex128)
     Ms = np.zeros((2 * n if want_sv else 0, n_pan if want_sv else 0, n_pan if want_sv else 0), np.complex128)
     # frequency-independent parts, split real / imaginary
     # (every block is 3-D, 2-D ones as [0] of one: float and complex 3-D are the only np.zeros signatures)
@@ -1384,60 +1382,29 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
                 sr, si = _rdot2(Pr[i], xr, xi, n_pan)
                 phr[c, i] = sr - uP[i] * vxi
                 phi_[c, i] = si + uP[i] * vxr
-        phi = phis[q if want_phi else 0]
-        for i in range(nb):
-            phi[0, i] = complex(phr[2, i], phi_[2, i])
-            phi[1, i] = complex(phr[0, i], phi_[0, i])
-            phi[2, i] = complex(phr[3, i], phi_[3, i])
+        # the five class columns on the body (heave, sym. diffraction, sway, roll, anti. diffraction);
+        # far field and excitation are sums over them and the sources (FrankSolution, in numpy)
+        pot = body_pot[q]
+        for c in range(5):
+            for i in range(nb):
+                pot[c, i] = complex(phr[c, i], phi_[c, i])
         Z = Zs[q]
         for a in range(3):
             for b in range(3):
                 Z[a, b] = 0.0
         for i in range(nb):
             L = lengths[i]
-            Z[1, 1] += -2.0 * phi[1, i] * n3[i] * L
-            Z[0, 0] += -2.0 * phi[0, i] * n2[i] * L
-            Z[0, 2] += -2.0 * phi[2, i] * n2[i] * L
-            Z[2, 0] += -2.0 * phi[0, i] * n4[i] * L
-            Z[2, 2] += -2.0 * phi[2, i] * n4[i] * L
-        # far field: sum over the whole contour (body + lid, both halves) of gamma int e^{iK conj p'}
-        farfield = ffs[q]
-        for a in range(3):
-            farfield[a] = 0.0
+            Z[1, 1] += -2.0 * pot[0, i] * n3[i] * L
+            Z[0, 0] += -2.0 * pot[2, i] * n2[i] * L
+            Z[0, 2] += -2.0 * pot[3, i] * n2[i] * L
+            Z[2, 0] += -2.0 * pot[2, i] * n4[i] * L
+            Z[2, 2] += -2.0 * pot[3, i] * n4[i] * L
+        src = source_out[q]
         for j in range(n_pan):
-            I = (Fq[pb_idx[0, j]] - Fq[pa_idx[0, j]]) * complex(iir[0, j], iii[0, j])
-            sym = 2.0 * I.real
-            anti = 2j * I.imag
-            farfield[1] += complex(XSr[0, j], XSi[0, j]) * sym
-            farfield[0] += complex(XAr[0, j], XAi[0, j]) * anti
-            farfield[2] += complex(XAr[1, j], XAi[1, j]) * anti
-        # excitation per unit rho g zeta_a
-        fk = fks[q]
-        fd = fds[q]
-        fh = fhs[q]
-        for a in range(3):
-            fk[a] = 0.0
-            fd[a] = 0.0
-            fh[a] = 0.0
-        for i in range(nb):
-            L = lengths[i]
-            ezc = Ei[i].real
-            ezs = -Ei[i].imag
-            dS = K * ezc * n3[i] - K * ezs * n2[i]
-            dA = complex(0.0, -(K * ezc * n2[i] + K * ezs * n3[i]))
-            antiI = complex(0.0, -ezs)
-            fk[1] += -2.0 * ezc * n3[i] * L
-            fk[0] += -2.0 * antiI * n2[i] * L
-            fk[2] += -2.0 * antiI * n4[i] * L
-            if do_d:
-                fd[1] += -2.0 * complex(phr[1, i], phi_[1, i]) * n3[i] * L
-                pd = complex(phr[4, i], phi_[4, i])
-                fd[0] += -2.0 * pd * n2[i] * L
-                fd[2] += -2.0 * pd * n4[i] * L
-            fh[1] += 2.0 * phi[1, i] * dS * L
-            fh[0] += 2.0 * phi[0, i] * dA * L
-            fh[2] += 2.0 * phi[2, i] * dA * L
-    return Zs, ffs, fks, fds, fhs, Ms, phis, paths
+            src[0, j] = complex(XSr[0, j], XSi[0, j])
+            src[1, j] = complex(XAr[0, j], XAi[0, j])
+            src[2, j] = complex(XAr[1, j], XAi[1, j])
+    return Zs, Ms, body_pot, source_out, paths
 
 
 def _infinite_frequency(pf, normals, lengths, RP, RD, nb, classes=CLASS_ALL):
@@ -1503,7 +1470,8 @@ class FrankSolution:
         :math:`\\sum_j\\gamma_j\\int_{S_j}e^{iK\\bar p'}dl'` over the whole contour and lid.
     fk, fd, fh : ndarray (n, 3) complex
         Froude–Krylov, direct diffraction and Haskind diffraction force per
-        unit :math:`\\rho g\\zeta_a` [m, and m² for roll].
+        unit :math:`\\rho g\\zeta_a` [m, and m² for roll]. These four are
+        sums over the solution, formed (in numpy) on first access.
     sv : ndarray (n, 2)
         Minimum singular values of the symmetric / antisymmetric matrices (nan if not requested).
     phi : ndarray (n, 3, n_body) complex
@@ -1516,18 +1484,72 @@ class FrankSolution:
         shifted real split, 2 complex LU, -1 class not solved).
     """
 
-    def __init__(self, pm, K, Z, farfield, fk, fd, fh, sv, phi, Z_inf):
+    def __init__(self, pm, K, Z, sv, phi, Z_inf, body_potentials, sources):
         self.panelling = pm
         self.K = K
         self.Z = Z
-        self.farfield = farfield
-        self.fk = fk
-        self.fd = fd
-        self.fh = fh
         self.sv = sv
         self.phi = phi
         self.Z_inf = Z_inf
         self.solve_path = np.full((np.size(K), 2), -1, dtype=np.int64)
+        # the kernel's class columns on the body (heave, sym. diffraction, sway, roll, anti. diffraction)
+        # and the heave, sway and roll source strengths: the far field and the forces below are sums
+        # over them, formed on first use (strip theory's coefficients need none of them)
+        self._pot = body_potentials
+        self._sources = sources
+        self._sums = None
+
+    def _contour_sums(self):
+        if self._sums is None:
+            pm = self.panelling
+            K = self.K[:, None]
+            nb = pm.n_body
+            # far field: sum over the whole contour (body + lid, both halves) of gamma int e^{iK conj p'};
+            # the panel integral of the starboard panel j is (F(b) - F(a)) / (iK conj e_j), F = e^{iK conj q}
+            F = np.exp(1j * K * pm.nodes.conjugate()[None, :])
+            I = (F[:, 1:] - F[:, :-1]) / (1j * K * pm.directions.conjugate()[None, :])
+            src = self._sources
+            ff = np.zeros((K.size, 3), dtype=complex)
+            ff[:, 1] = (src[:, 0] * (2.0 * I.real)).sum(axis=1)            # the mirror: I + conj(I)
+            ff[:, 0] = (src[:, 1] * (2j * I.imag)).sum(axis=1)             # I - conj(I)
+            ff[:, 2] = (src[:, 2] * (2j * I.imag)).sum(axis=1)
+            # excitation per unit rho g zeta_a (beam sea toward +y), both halves (the factor 2)
+            p, nc, L, (n2, n3, n4) = pm.body_arrays()
+            E = np.exp(-1j * K * p[None, :])           # e^{Kz}(cos Ky - i sin Ky)
+            ezc, ezs = E.real, -E.imag
+            pot = self._pot
+            fk = np.zeros((K.size, 3), dtype=complex)
+            fd = np.zeros((K.size, 3), dtype=complex)
+            fh = np.zeros((K.size, 3), dtype=complex)
+            fk[:, 1] = (-2.0 * ezc * n3 * L).sum(axis=1)
+            fk[:, 0] = (2j * ezs * n2 * L).sum(axis=1)
+            fk[:, 2] = (2j * ezs * n4 * L).sum(axis=1)
+            fd[:, 1] = (-2.0 * pot[:, 1] * n3 * L).sum(axis=1)
+            fd[:, 0] = (-2.0 * pot[:, 4] * n2 * L).sum(axis=1)
+            fd[:, 2] = (-2.0 * pot[:, 4] * n4 * L).sum(axis=1)
+            dS = K * (ezc * n3 - ezs * n2)               # -dn of the incident potential: sym. and anti. parts
+            dA = -1j * K * (ezc * n2 + ezs * n3)
+            fh[:, 1] = (2.0 * pot[:, 0] * dS * L).sum(axis=1)
+            fh[:, 0] = (2.0 * pot[:, 2] * dA * L).sum(axis=1)
+            fh[:, 2] = (2.0 * pot[:, 3] * dA * L).sum(axis=1)
+            self._sums = ff, fk, fd, fh
+        return self._sums
+
+    @property
+    def farfield(self):
+        return self._contour_sums()[0]
+
+    @property
+    def fk(self):
+        return self._contour_sums()[1]
+
+    @property
+    def fd(self):
+        return self._contour_sums()[2]
+
+    @property
+    def fh(self):
+        return self._contour_sums()[3]
 
     @property
     def wave_amplitude_ratio(self):
@@ -1581,8 +1603,8 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
                                f"lid panels) could not be solved: {why}")
 
     try:
-        Z, ff, fk, fd, fh, M, phi, paths = _solve_all(K, *_kernel_args(pm), bool(singular_values),
-                                                      bool(potentials), classes, int(_first_path))
+        Z, M, body_pot, sources, paths = _solve_all(K, *_kernel_args(pm), bool(singular_values), classes,
+                                                    int(_first_path))
         paths = paths.astype(np.int64)
         Z_inf, ok_inf = None, True
         if infinite_frequency:
@@ -1590,8 +1612,8 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
                                                 classes)
     except Exception as exc:            # a numba-raised error: name the section instead
         raise fail(exc) from exc
-    if not potentials:
-        phi = phi[:0]
+    # radiation potentials in dof order (sway, heave, roll) from the class columns
+    phi = body_pot[:, [2, 0, 3]] if potentials else np.zeros((0, 3, pm.n_body), dtype=complex)
     # a class asked for with no solution (-1): its matrix was singular or not finite
     failed = (paths < 0) & (np.array([classes & CLASS_SYMMETRIC, classes & CLASS_ANTISYMMETRIC]) != 0)
     if failed.any():
@@ -1606,7 +1628,7 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
         for c, bit in enumerate((CLASS_SYMMETRIC, CLASS_ANTISYMMETRIC)):
             if classes & bit:
                 sv[:, c] = np.linalg.svd(M[c::2], compute_uv=False).min(axis=-1)
-    sol = FrankSolution(pm, K, Z, ff, fk, fd, fh, sv, phi, Z_inf)
+    sol = FrankSolution(pm, K, Z, sv, phi, Z_inf, body_pot, sources)
     sol.solve_path = paths
     return sol
 
@@ -1825,32 +1847,49 @@ class _Run:
         self.panels_requested = n
         self.dofs = dofs
         self.classes = classes
-        A_f = fine.wave_amplitude_ratio
         if richardson:
             coarse = solve_panelling(pm_coarse, K, potentials=potentials_coarse, classes=classes,
                                      infinite_frequency=infinite_frequency)
             self.coarse = coarse
             self.Z = 2 * fine.Z - coarse.Z
-            self.A = np.abs(2 * A_f - coarse.wave_amplitude_ratio)
-            self.fk = 2 * fine.fk - coarse.fk
-            self.fd = 2 * fine.fd - coarse.fd
-            self.fh = 2 * fine.fh - coarse.fh
             self.Z_inf = 2 * fine.Z_inf - coarse.Z_inf if infinite_frequency else None
             self.panel_counts = (coarse.panelling.n_body, fine.panelling.n_body)
             self.lid_counts = (coarse.panelling.n_lid, fine.panelling.n_lid)
         else:
             self.coarse = None
             self.Z = fine.Z
-            self.A = A_f
-            self.fk, self.fd, self.fh = fine.fk, fine.fd, fine.fh
             self.Z_inf = fine.Z_inf
             self.panel_counts = (fine.panelling.n_body,)
             self.lid_counts = (fine.panelling.n_lid,)
-        bad = ~(np.isfinite(self.Z).all(axis=(1, 2)) & np.isfinite(self.A).all(axis=1))
+        # (the far field and the forces are sums of the same finite solution: checked by the solve)
+        bad = ~np.isfinite(self.Z).all(axis=(1, 2))
         if bad.any():
             i = int(np.argmax(bad))
             raise FrankSolveError(f"frank: non-finite result at omega = {omega[i]!r} rad/s "
                                   f"(section {section!r}); try other panels or clustering")
+
+    def _richardson(self, name):
+        f = getattr(self.fine, name)
+        return f if self.coarse is None else 2 * f - getattr(self.coarse, name)
+
+    @property
+    def A(self):
+        """Far-field wave amplitude ratio (n, 3), Richardson-combined like Z (formed on first use)."""
+        if self.coarse is None:
+            return self.fine.wave_amplitude_ratio
+        return np.abs(2 * self.fine.wave_amplitude_ratio - self.coarse.wave_amplitude_ratio)
+
+    @property
+    def fk(self):
+        return self._richardson("fk")
+
+    @property
+    def fd(self):
+        return self._richardson("fd")
+
+    @property
+    def fh(self):
+        return self._richardson("fh")
 
     def contour_potentials(self):
         """The potentials of the requested dofs of the panellings solved with ``potentials`` (coarse first)."""
@@ -2328,11 +2367,11 @@ def benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, se
             setup = time.perf_counter() - t0
             args = _kernel_args(pm)
             for dofs, classes in (("all", CLASS_ALL), ("heave", CLASS_SYMMETRIC))[:2 if heave_only else 1]:
-                _solve_all(K[:2], *args, False, False, classes)        # compile / load cache
+                _solve_all(K[:2], *args, False, classes)        # compile / load cache
                 times = []
                 for _ in range(int(repeat)):
                     t0 = time.perf_counter()
-                    _solve_all(K, *args, False, False, classes)
+                    _solve_all(K, *args, False, classes)
                     times.append((time.perf_counter() - t0) / K.size)
                 med = float(np.median(times)) * 1e6
                 rows.append({"panels": int(pm.n_body), "lid": bool(with_lid), "lid_panels": int(pm.n_lid),

@@ -594,7 +594,7 @@ def test_system_matrices_have_rank_one_imaginary_part(lid):
     sec = Section.rectangle(2.0, 1.0, bilge_radius=0.2)
     pm = frank.panelling(sec, 10, lid=lid)
     Ks = np.array([0.05, 1.3, 4.0])
-    M = frank._solve_all(Ks, *frank._kernel_args(pm), True, False, frank.CLASS_ALL)[5]
+    M = frank._solve_all(Ks, *frank._kernel_args(pm), True, frank.CLASS_ALL)[1]
     M = M.reshape(Ks.size, 2, pm.n_panels, pm.n_panels)     # the kernel stacks the classes per K
     for q, K in enumerate(Ks):
         for c, A in enumerate(_independent_system_matrices(pm, K)):
@@ -608,7 +608,7 @@ def _bisect_singular_real_part(pm, c, a, b):
     args = frank._kernel_args(pm)
 
     def det(K):
-        return np.linalg.det(frank._solve_all(np.array([K]), *args, True, False, frank.CLASS_ALL)[5][c].real)
+        return np.linalg.det(frank._solve_all(np.array([K]), *args, True, frank.CLASS_ALL)[1][c].real)
 
     fa = det(a)
     assert np.sign(fa) != np.sign(det(b))
@@ -640,7 +640,7 @@ def test_forced_fallback_paths_equal_the_complex_lu():
             assert (s.solve_path == first).all()
             _assert_same_solution(s, ref, 1e-11)
     # a residual tolerance nothing meets: every class falls through to the complex LU
-    out = frank._solve_all(K, *frank._kernel_args(pm), False, False, frank.CLASS_ALL, 0, 0.0)
+    out = frank._solve_all(K, *frank._kernel_args(pm), False, frank.CLASS_ALL, 0, 0.0)
     assert (out[-1] == 2).all()          # the solve paths
     np.testing.assert_allclose(out[0], ref.Z, rtol=0, atol=1e-12 * np.abs(ref.Z).max())
 
