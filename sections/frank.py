@@ -141,7 +141,7 @@ from .errors import InvalidSectionError
 from .geometry import Section
 from ._lapack import _dgetrf
 from ._lapack import lu_solve as _lu_solve
-from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row, rankine_panel_integrals
+from .green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row
 from .radiation import register, validate_omega
 
 #: Default relative tolerance of the coefficients (normalised, see :func:`choose_panel_count`).
@@ -212,7 +212,6 @@ class Panelling:
     # ------------------------------------------------------------------ frequency-independent parts
     def _precompute(self):
         nb, nl = self.n_body, self.n_lid
-        n_pan = nb + nl
         nodes = self.nodes
         mirror_nodes = -nodes.conjugate()
         all_nodes = np.concatenate([nodes, mirror_nodes])
@@ -264,8 +263,6 @@ def _sides_and_splits(pf, all_nodes, pa_idx, pb_idx, X):
     field point's abscissa) and the split points of the straddling panels, in (i, m, j) order.
     ``X`` (field point, node): the snapped abscissa differences of :meth:`Panelling._precompute`."""
     n_f = pf.size
-    n_pan = pa_idx.shape[1]
-    y = pf.real[:, None, None]
     ya = all_nodes[pa_idx].real[None]          # (1, 2, n_pan)
     yb = all_nodes[pb_idx].real[None]
     za = all_nodes[pa_idx].imag[None]
@@ -1228,8 +1225,7 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     Mc = complex_lu[:n_pan]                # the last-resort complex LU: matrix and right-hand sides
     Bc = complex_lu[n_pan:]
     exponentials = np.zeros((1, 2, n_nodes), np.complex128)[0]
-    Fq = exponentials[0]                   # e^{iK conj q} at the nodes
-    Ei = exponentials[1]                   # e^{-iK p} at the field points (n_f < n_nodes)
+    Ei = exponentials[1]                   # e^{-iK p} at the field points (n_f < n_nodes); row 0: e^{iK conj q}
     scratch = np.zeros((1, 2, max(n_nodes, n_s)))[0]       # g_table_row's scratch (with cell)
     rows = np.zeros((1, 31, n_pan))[0]
     iir = rows[0:2]
@@ -1277,7 +1273,6 @@ def _solve_all(Ks, pf, normals, lengths, all_nodes, pa_idx, pb_idx, dirs, W, LW,
     na = 3 if do_d else 2
     for q in range(n):
         K = Ks[q]
-        lnK = math.log(K)
         _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym, node_work, cell,
                      exponentials, normals, nb, inv_dirs, rows, body_rows, s_w, s_lw, s_lo, s_hi, split_work,
                      scratch)
@@ -1503,7 +1498,6 @@ class FrankSolution:
         if self._sums is None:
             pm = self.panelling
             K = self.K[:, None]
-            nb = pm.n_body
             # far field: sum over the whole contour (body + lid, both halves) of gamma int e^{iK conj p'};
             # the panel integral of the starboard panel j is (F(b) - F(a)) / (iK conj e_j), F = e^{iK conj q}
             F = np.exp(1j * K * pm.nodes.conjugate()[None, :])
