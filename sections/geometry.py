@@ -418,8 +418,10 @@ class Section:
         grid = np.linspace(0.0, total, 2001)
         width = total / 12.0
         kappa = np.zeros_like(grid)
-        for sk, tk in zip(s[1:-1], turn):
-            kappa += tk * np.exp(-0.5 * ((grid - sk) / width) ** 2) / (width * np.sqrt(2 * np.pi))
+        if bilge_clustering != 0.0 and turn.size:
+            # one Gaussian per offset, summed in offset order (the sum over axis 0 runs row by row)
+            kappa = (turn[:, None] * np.exp(-0.5 * ((grid[None, :] - s[1:-1, None]) / width) ** 2)
+                     / (width * np.sqrt(2 * np.pi))).sum(axis=0)
         density = (1.0 + bilge_clustering * total / (np.pi / 2) * kappa
                    + waterline_clustering / 0.15 * np.exp(-(total - grid) / (0.15 * total)))
         cdf = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(grid))])
