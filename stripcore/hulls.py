@@ -17,7 +17,7 @@ from sections import Section
 
 from .hull import Hull, WaterlineOffsets
 from .quadrature import station_positions
-from .readers import read_offsets_csv, read_series60_table
+from .readers import _parse_series60_table, read_offsets_csv, read_series60_table
 
 #: Series 60 parents: Cb -> (model, L/B, B/T), Todd (1963) proportions.
 SERIES60_PARENTS = {
@@ -89,25 +89,38 @@ def series60(block_coefficient: float = 0.70, length: float = SERIES60_LENGTH, *
     B = length / lb if beam is None else float(beam)
     T = B / bt if draft is None else float(draft)
     name = f"Series 60 Cb {cb:.2f}"
+    # With n_stations the hull is built at the resampled stations straight from the offsets grid (what
+    # Hull.resample does) instead of first at the table's 25 stations; not with a weight curve given
+    # at the table's stations, which Hull.resample refuses to carry over.
+    direct = n_stations is not None and "mass_per_length" not in mass
     with _series60_table(lo).open() as fh:
-        h_lo = read_series60_table(fh, length=length, beam=B, draft=T, rho=rho, g=g, name=name, smooth=smooth,
-                                   **mass)
+        t_lo = _parse_series60_table(fh, length=length, beam=B, draft=T, name=name, smooth=smooth)
     if lo == hi:
-        hull = h_lo
-        hull.notes = hull.notes + (f"Todd (1963) parent {SERIES60_PARENTS[lo][0]}, L/B {lb:g}, B/T {bt:g}",)
+        notes = tuple(t_lo["notes"]) + (f"Todd (1963) parent {SERIES60_PARENTS[lo][0]}, L/B {lb:g}, B/T {bt:g}",)
+        grid, x, source, file, labels = t_lo["grid"], t_lo["x"], t_lo["source"], t_lo["file"], t_lo["labels"]
     else:
         with _series60_table(hi).open() as fh:
-            h_hi = read_series60_table(fh, length=length, beam=B, draft=T, rho=rho, g=g, smooth=smooth)
-        a, b = h_lo.offsets, h_hi.offsets
-        y = (1 - t) * a.y + t * b.y
-        grid = WaterlineOffsets(a.x, a.z, y, T, smooth=smooth, name=name)
-        secs = grid.sections(a.x)
-        hull = Hull(a.x, secs, length=length, draft=T, mass=mass, rho=rho, g=g, name=name,
-                    source="stripcore/data/series60",
-                    notes=(f"interpolated {1 - t:.3f} x Cb {lo:.2f} + {t:.3f} x Cb {hi:.2f} parents "
-                           f"(absolute half-breadths), L/B {lb:.4g}, B/T {bt:g}",), offsets=grid,
-                    labels=h_lo.labels)
-    hull.name = name
+            t_hi = _parse_series60_table(fh, length=length, beam=B, draft=T, name=name, smooth=smooth)
+        a, b = t_lo["grid"], t_hi["grid"]
+        grid = WaterlineOffsets(a.x, a.z, (1 - t) * a.y + t * b.y, T, smooth=smooth, name=name)
+        notes = (f"interpolated {1 - t:.3f} x Cb {lo:.2f} + {t:.3f} x Cb {hi:.2f} parents "
+                 f"(absolute half-breadths), L/B {lb:.4g}, B/T {bt:g}",)
+        x, source, file, labels = a.x, "stripcore/data/series60", None, t_lo["labels"]
+    if direct:
+        n = int(n_stations)
+        xs = station_positions(n, x[0], x[-1], 0.5)
+        return Hull(xs, grid.sections(xs), length=length, draft=T, mass=dict(mass), rho=rho, g=g, name=name,
+                    source=source, notes=notes + (f"resampled to {n} stations (clustering 0.5)",), offsets=grid,
+                    file=file)
+    if lo == hi:
+        # the table's own stations, sections and labels (and its checks)
+        with _series60_table(lo).open() as fh:
+            hull = read_series60_table(fh, length=length, beam=B, draft=T, rho=rho, g=g, name=name,
+                                       smooth=smooth, **mass)
+        hull.notes = notes
+    else:
+        hull = Hull(x, grid.sections(x), length=length, draft=T, mass=mass, rho=rho, g=g, name=name,
+                    source=source, notes=notes, offsets=grid, file=file, labels=labels)
     if n_stations is not None:
         hull = hull.resample(int(n_stations))
     return hull

@@ -339,7 +339,30 @@ def read_series60_table(path, *, length, beam, draft, n_stations=None, rho=1025.
     **mass
         Mass options.
     """
-    file = os.path.basename(str(getattr(path, "name", path)))
+    t = _parse_series60_table(path, length=length, beam=beam, draft=draft, name=name, smooth=smooth)
+    x, y, z, labs, file = t["x"], t["y"], t["z"], t["labels"], t["file"]
+    secs = []
+    for i in range(x.size):
+        try:
+            secs.append(_section_from_levels(y[i], z, draft, name=f"station {labs[i]}", smooth=smooth))
+        except InvalidSectionError as err:
+            raise wrap_section_error(err, file=file, station=labs[i], x=x[i]) from None
+    hull = Hull(x, secs, length=length, draft=draft, mass=mass, rho=rho, g=g, name=name or "series60",
+                source=t["source"], notes=t["notes"], offsets=t["grid"], file=file, labels=labs)
+    if n_stations is not None:
+        hull = hull.resample(int(n_stations))
+    return hull
+
+
+def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
+    """The offsets of a Series 60 fractional table (:func:`read_series60_table`) without its sections.
+
+    Returns a dict: ``x`` (aft to forward, midship axes) [m], ``z`` (waterline heights) [m], ``y``
+    (half-breadths, station x level) [m], ``labels`` (station labels, aft to forward), ``file``,
+    ``source`` (the path), ``notes`` and ``grid`` (:class:`WaterlineOffsets`).
+    """
+    source = str(getattr(path, "name", path))
+    file = os.path.basename(source)
     if hasattr(path, "read"):
         text = path.read()
     else:
@@ -411,19 +434,10 @@ def read_series60_table(path, *, length, beam, draft, n_stations=None, rho=1025.
 
     z = levels * draft
     grid = WaterlineOffsets(x, z, y, draft, smooth=smooth, name=name or file)
-    secs = []
-    for i in range(x.size):
-        try:
-            secs.append(_section_from_levels(y[i], z, draft, name=f"station {labs[i]}", smooth=smooth))
-        except InvalidSectionError as err:
-            raise wrap_section_error(err, file=file, station=labs[i], x=x[i]) from None
     notes = [f"Series 60 fractional table {file}: x = (10 - station)/20 L (station 0 = FP, 20 = AP)",
              "sections: shape-preserving cubic through the offsets" if smooth else "sections: straight lines"]
-    hull = Hull(x, secs, length=length, draft=draft, mass=mass, rho=rho, g=g, name=name or "series60",
-                source=str(path), notes=notes, offsets=grid, file=file, labels=labs)
-    if n_stations is not None:
-        hull = hull.resample(int(n_stations))
-    return hull
+    return {"x": x, "y": y, "z": z, "labels": labs, "file": file, "source": source, "notes": notes,
+            "grid": grid}
 
 
 def _isfloat(s):

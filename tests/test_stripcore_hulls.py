@@ -75,3 +75,29 @@ def test_mass_options_accepted_by_embedded_hulls():
         assert h.mass.pitch_gyradius == pytest.approx(0.24 * h0.length, rel=1e-9)
         assert h.mass.kg == pytest.approx(h0.draft)
         assert h.hydrostatics().gm_l == pytest.approx(h0.hydrostatics().gm_l - (h0.draft - h0.kb), rel=1e-9)
+
+
+@pytest.mark.parametrize("cb", [0.70, 0.72])
+def test_series60_with_n_stations_equals_the_resampled_table_hull(cb):
+    """series60(n_stations=N) builds the hull at the resampled stations directly from the offsets
+    grid; truth: the second route, the hull at the table's own stations resampled with Hull.resample
+    (same stations, sections, notes, masses and hydrostatics, exactly)."""
+    import numpy as np
+
+    direct = hulls.series60(cb, n_stations=21, kg=6.0)
+    ref = hulls.series60(cb, kg=6.0).resample(21)
+    np.testing.assert_array_equal(direct.x, ref.x)
+    for a, b in zip(direct.sections, ref.sections):
+        assert (a is None) == (b is None)
+        if a is not None:
+            np.testing.assert_array_equal(a.y, b.y)
+            np.testing.assert_array_equal(a.z, b.z)
+    assert direct.notes == ref.notes and direct.name == ref.name and direct.file == ref.file
+    assert direct.source == ref.source
+    if cb == 0.70:                  # a parent: the source is the table file (a path, not a file object)
+        assert direct.source.endswith(".csv") and not direct.source.startswith("<")
+    np.testing.assert_array_equal(direct.mass.mass_per_length, ref.mass.mass_per_length)
+    hd, hr = direct.hydrostatics().as_dict(), ref.hydrostatics().as_dict()
+    assert hd.keys() == hr.keys() and {"displacement", "lcb", "gm_l"} <= set(hd)
+    for key in hd:
+        assert hd[key] == hr[key], key
