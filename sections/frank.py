@@ -1492,10 +1492,12 @@ class FrankSolution:
         # over them, formed on first use (strip theory's coefficients need none of them)
         self._pot = body_potentials
         self._sources = sources
-        self._sums = None
+        self._farfield = None
+        self._forces = None
 
-    def _contour_sums(self):
-        if self._sums is None:
+    @property
+    def farfield(self):
+        if self._farfield is None:
             pm = self.panelling
             K = self.K[:, None]
             # far field: sum over the whole contour (body + lid, both halves) of gamma int e^{iK conj p'};
@@ -1507,8 +1509,14 @@ class FrankSolution:
             ff[:, 1] = (src[:, 0] * (2.0 * I.real)).sum(axis=1)            # the mirror: I + conj(I)
             ff[:, 0] = (src[:, 1] * (2j * I.imag)).sum(axis=1)             # I - conj(I)
             ff[:, 2] = (src[:, 2] * (2j * I.imag)).sum(axis=1)
+            self._farfield = ff
+        return self._farfield
+
+    def _excitation(self):
+        if self._forces is None:
+            K = self.K[:, None]
             # excitation per unit rho g zeta_a (beam sea toward +y), both halves (the factor 2)
-            p, nc, L, (n2, n3, n4) = pm.body_arrays()
+            p, nc, L, (n2, n3, n4) = self.panelling.body_arrays()
             E = np.exp(-1j * K * p[None, :])           # e^{Kz}(cos Ky - i sin Ky)
             ezc, ezs = E.real, -E.imag
             pot = self._pot
@@ -1526,24 +1534,20 @@ class FrankSolution:
             fh[:, 1] = (2.0 * pot[:, 0] * dS * L).sum(axis=1)
             fh[:, 0] = (2.0 * pot[:, 2] * dA * L).sum(axis=1)
             fh[:, 2] = (2.0 * pot[:, 3] * dA * L).sum(axis=1)
-            self._sums = ff, fk, fd, fh
-        return self._sums
-
-    @property
-    def farfield(self):
-        return self._contour_sums()[0]
+            self._forces = fk, fd, fh
+        return self._forces
 
     @property
     def fk(self):
-        return self._contour_sums()[1]
+        return self._excitation()[0]
 
     @property
     def fd(self):
-        return self._contour_sums()[2]
+        return self._excitation()[1]
 
     @property
     def fh(self):
-        return self._contour_sums()[3]
+        return self._excitation()[2]
 
     @property
     def wave_amplitude_ratio(self):
@@ -1818,12 +1822,13 @@ class _Run:
         if richardson:
             doubled = [2 * c for c in pm_coarse.piece_counts]
             pm_fine = panelling(section, 2 * n, lid=lid, piece_counts=doubled, **pkw)
-            # Whether panelling(section, 2 n) on its own would allocate the pieces the same way (the
-            # density of the contour is cached, so this costs one allocation): callers that mix this
-            # run's panellings with standalone ones (stripcore.excitation) need to know.
-            standalone_counts = _node_arclengths(pkw["contour"], 2 * n, float(waterline_clustering),
-                                                 float(bilge_clustering))[1]
-            fine_standalone = [int(c) for c in standalone_counts] == doubled
+            if potentials:
+                # Whether panelling(section, 2 n) on its own would allocate the pieces the same way (the
+                # density of the contour is cached, so this costs one allocation): callers that mix this
+                # run's potentials with those of standalone panellings (stripcore.excitation) need to know
+                standalone_counts = _node_arclengths(pkw["contour"], 2 * n, float(waterline_clustering),
+                                                     float(bilge_clustering))[1]
+                fine_standalone = [int(c) for c in standalone_counts] == doubled
         else:
             pm_fine = pm_coarse
         fine = solve_panelling(pm_fine, K, singular_values=singular_values, potentials=potentials,
