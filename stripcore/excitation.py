@@ -267,7 +267,7 @@ def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, rho=1025.0,
             sums.append(_contour_sums(pot, pairs, c_mu, x[i], phi_c))
             if want_mid and m == 2 * n:
                 phi_m = None if mid_rows is None else pot.phi[mid_rows]
-                table_error = _table_error(sec, grid, pot, phi, k, s_mu, c_mu, g, m, opts, phi_m)
+                table_error = _table_error(sec, grid, mid, pot, phi, k, s_mu, g, m, opts, phi_m)
         (fk_n, fd_n), (fk_2n, fd_2n) = sums
         fk[:, i] = -rho * g * (2.0 * fk_2n - fk_n)
         fd[:, i] = rho * omega * omega_e * (2.0 * fd_2n - fd_n)
@@ -295,11 +295,10 @@ def _recorded_pair(recorded, i, section, grid, mid, want_mid, g, opts):
     return (coarse, fine), rows, mid_rows, n
 
 
-def _table_error(section, grid, pot, phi, k, s_mu, c_mu, g, n_panels, opts, phi_m=None):
-    """Largest relative error of the interpolated diffraction integral at the table midpoints
+def _table_error(section, grid, mid, pot, phi, k, s_mu, g, n_panels, opts, phi_m=None):
+    """Largest relative error of the interpolated diffraction integral at the table midpoints ``mid``
     (every wave number and direction of the run), on one panelling. ``phi_m``: the potentials at the
     midpoints on that panelling if already solved (else solved here)."""
-    mid = np.sqrt(grid[:-1] * grid[1:])
     if phi_m is None:
         phi_m = _potentials(section, mid, g, n_panels, opts).phi
     phi_i = CubicSpline(np.log(grid), phi, axis=0)(np.log(mid))
