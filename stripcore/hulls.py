@@ -17,7 +17,7 @@ from sections import Section
 
 from .hull import Hull, WaterlineOffsets
 from .quadrature import station_positions
-from .readers import _parse_series60_table, read_offsets_csv, read_series60_table
+from .readers import _parse_series60_table, _series60_table_hull, read_offsets_csv
 
 #: Series 60 parents: Cb -> (model, L/B, B/T), Todd (1963) proportions.
 SERIES60_PARENTS = {
@@ -114,9 +114,8 @@ def series60(block_coefficient: float = 0.70, length: float = SERIES60_LENGTH, *
                     file=file)
     if lo == hi:
         # the table's own stations, sections and labels (and its checks)
-        with _series60_table(lo).open() as fh:
-            hull = read_series60_table(fh, length=length, beam=B, draft=T, rho=rho, g=g, name=name,
-                                       smooth=smooth, **mass)
+        hull = _series60_table_hull(t_lo, length=length, draft=T, rho=rho, g=g, name=name, smooth=smooth,
+                                    mass=mass)
         hull.notes = notes
     else:
         hull = Hull(x, grid.sections(x), length=length, draft=T, mass=mass, rho=rho, g=g, name=name,

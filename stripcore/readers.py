@@ -340,6 +340,16 @@ def read_series60_table(path, *, length, beam, draft, n_stations=None, rho=1025.
         Mass options.
     """
     t = _parse_series60_table(path, length=length, beam=beam, draft=draft, name=name, smooth=smooth)
+    hull = _series60_table_hull(t, length=length, draft=draft, rho=rho, g=g, name=name or "series60",
+                                smooth=smooth, mass=mass)
+    if n_stations is not None:
+        hull = hull.resample(int(n_stations))
+    return hull
+
+
+def _series60_table_hull(t, *, length, draft, rho, g, name, smooth, mass):
+    """Hull at the table's own stations from :func:`_parse_series60_table`'s result ``t`` (each station
+    checked, errors naming it)."""
     x, y, z, labs, file = t["x"], t["y"], t["z"], t["labels"], t["file"]
     secs = []
     for i in range(x.size):
@@ -347,11 +357,8 @@ def read_series60_table(path, *, length, beam, draft, n_stations=None, rho=1025.
             secs.append(_section_from_levels(y[i], z, draft, name=f"station {labs[i]}", smooth=smooth))
         except InvalidSectionError as err:
             raise wrap_section_error(err, file=file, station=labs[i], x=x[i]) from None
-    hull = Hull(x, secs, length=length, draft=draft, mass=mass, rho=rho, g=g, name=name or "series60",
-                source=t["source"], notes=t["notes"], offsets=t["grid"], file=file, labels=labs)
-    if n_stations is not None:
-        hull = hull.resample(int(n_stations))
-    return hull
+    return Hull(x, secs, length=length, draft=draft, mass=mass, rho=rho, g=g, name=name, source=t["source"],
+                notes=t["notes"], offsets=t["grid"], file=file, labels=labs)
 
 
 def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
