@@ -8,7 +8,7 @@ One cross-section in, added mass, damping and radiated waves out:
 * :mod:`sections.multipole` — Ursell–Tasai multipole solution on a mapping;
 * :func:`radiation` — the Dataset of sectional coefficients.
 
-Conventions are in DESIGN.md and the ``conventions`` attribute of every result.
+Conventions are in docs/conventions.md and the ``conventions`` attribute of every result.
 """
 from ._version import __version__
 

@@ -75,7 +75,7 @@ def _back_substitute(a, rhs, out):
 
 @numba.njit(cache=True)
 def _wave_functions(kind, K, y, d):
-    """Complex amplitudes of the wave singularity on the body (THEORY §3.3).
+    """Complex amplitudes of the wave singularity on the body (docs/theory.md §3.3).
 
     kind 0: heave pulsating source; kind 1: sway/roll horizontal wave dipole.
     Returns (phi_hat, psi_hat) with the e^{i omega t} bookkeeping of §3.3.

@@ -1,6 +1,6 @@
 """N-parameter close-fit conformal mapping fitted to ship-section offsets.
 
-THEORY.md §2. The map of the exterior of the unit circle onto the fluid,
+docs/theory.md §2. The map of the exterior of the unit circle onto the fluid,
 
 .. math:: w=y+i\\,d=\\sum_{n=0}^{N}c_n\\,\\chi^{-(2n-1)},\\qquad
           \\chi=i\\,e^{\\alpha}e^{-i\\theta},
@@ -39,7 +39,7 @@ so beam and draught are exact to round-off.  Each sweep alternates
    :math:`f(\\theta)=\\tfrac12|w(\\theta)-w_k|^2` per interior offset,
    clamped to :math:`[0,\\pi/2]` and kept monotone, endpoints fixed.
 
-The plain alternation (THEORY's algorithm) converges linearly, because the
+The plain alternation (docs/theory.md's algorithm) converges linearly, because the
 point-to-point residual penalises sliding *along* the contour, which the
 angle step then undoes.  Once a sweep has decreased the residual, the
 coefficient step here down-weights the tangential part of each residual by
@@ -83,7 +83,7 @@ sweeps; :func:`fit_best` with its 10 attempts 40–70 ms per station, up to
 
 A failure raises :class:`~sections.errors.MappingFitError` with a specific
 ``reason`` (§2.3: detect, do not return silent garbage), so that the caller
-can try other settings (:func:`fit_best`, THEORY §5.10) or fall back to the
+can try other settings (:func:`fit_best`, docs/theory.md §5.10) or fall back to the
 Frank panel route.
 """
 from __future__ import annotations
@@ -103,19 +103,19 @@ from .mapping import ConformalMap
 #: smooth sections; the cap leaves room for the slow plain-alternation phase.
 DEFAULT_MAX_ITERATIONS = 200
 #: Convergence: change of the rms distance per sweep below this times max(y_w, T)
-#: (THEORY §2.2 step 4).
+#: (docs/theory.md §2.2 step 4).
 DEFAULT_TOLERANCE = 1e-10
 #: Weight of the linearised area row (0 switches it off); see :func:`fit`.
 DEFAULT_AREA_WEIGHT = 0.0
 #: Largest accepted rms offset distance / max(y_w, T). A converged fit of a smooth
-#: hull section with 6-12 terms is at 0.02-0.5 %; THEORY §5.10 reports stalled
+#: hull section with 6-12 terms is at 0.02-0.5 %; docs/theory.md §5.10 reports stalled
 #: fits at about 20 %. 1 % of the section size changes added mass by about as much.
 DEFAULT_MAX_RELATIVE_RMS = 0.01
 #: Largest accepted distance of any single offset / max(y_w, T): catches a
 #: feature (a bulb, a skeg) that the map misses while the rms stays small.
 DEFAULT_MAX_RELATIVE_DEVIATION = 0.04
 #: Largest accepted |A_map/A - 1|: a map that misplaces 2 % of the area misrepresents
-#: the section even with a small rms (THEORY §5.10: check shape and area, not only B, T).
+#: the section even with a small rms (docs/theory.md §5.10: check shape and area, not only B, T).
 DEFAULT_MAX_AREA_ERROR = 0.02
 #: Univalence: accepted largest root modulus is 1 + this (as ConformalMap.is_univalent).
 DEFAULT_UNIVALENCE_TOLERANCE = 1e-9
@@ -124,9 +124,9 @@ DEFAULT_MAX_TAIL_COEFFICIENT = 0.2
 #: Decay: nor this multiple of the largest |a_{2n-1}| of the lower half (when that is
 #: larger than 0.02: nearly circular sections have all a_n ~ 0 and no ratio).
 DEFAULT_MAX_TAIL_RATIO = 1.0
-#: Newton steps of the angle step per sweep (THEORY: 3-5).
+#: Newton steps of the angle step per sweep (docs/theory.md: 3-5).
 NEWTON_STEPS = 4
-#: Term counts tried by :func:`fit_best`, in this order (THEORY §5.10).
+#: Term counts tried by :func:`fit_best`, in this order (docs/theory.md §5.10).
 DEFAULT_TERM_LADDER = (10, 8, 12, 6, 4)
 #: Starts tried by :func:`fit_best` for every term count.
 STARTS = ("lewis", "arc-length")
@@ -149,7 +149,7 @@ _HALF_PI = 0.5 * np.pi
 
 
 def minimum_offsets(n_terms: int) -> int:
-    """Fewest offsets used for an ``n_terms`` fit: :math:`2N+4` (THEORY §2.2).
+    """Fewest offsets used for an ``n_terms`` fit: :math:`2N+4` (docs/theory.md §2.2).
 
     Parameters
     ----------
@@ -233,7 +233,7 @@ def _contour(c, theta, b, order=0):
 
 
 def _angle_step(c, theta, yk, dk, b, steps=NEWTON_STEPS):
-    """Safeguarded Newton on f = |w(θ)-w_k|²/2 for every offset (THEORY §2.2 step 3).
+    """Safeguarded Newton on f = |w(θ)-w_k|²/2 for every offset (docs/theory.md §2.2 step 3).
 
     f' = (y-y_k) y_θ + (d-d_k) d_θ, f'' = |w_θ|² + (y-y_k) y_θθ + (d-d_k) d_θθ.
     Where f'' is not safely positive (far from the contour, or near a point
@@ -277,7 +277,7 @@ def _angle_step(c, theta, yk, dk, b, steps=NEWTON_STEPS):
 
 
 def _coefficient_step(c_old, theta, yk, dk, yw, t, area, b, mu, area_scale, n_active=None):
-    """Constrained least squares for c at fixed angles (THEORY §2.2 step 2).
+    """Constrained least squares for c at fixed angles (docs/theory.md §2.2 step 2).
 
     Interior offsets only: the keel and waterline rows are satisfied
     identically by the constraints.  ``mu`` < 1 down-weights the residual
@@ -381,7 +381,7 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         max_tail_coefficient: float = DEFAULT_MAX_TAIL_COEFFICIENT,
         max_tail_ratio: float = DEFAULT_MAX_TAIL_RATIO,
         resample: int | None = None) -> ConformalMap:
-    """Fit an N-term close-fit conformal map to the offsets of a section (THEORY §2.2).
+    """Fit an N-term close-fit conformal map to the offsets of a section (docs/theory.md §2.2).
 
     Minimises the sum of squared distances :math:`\\sum_k|w(\\theta_k)-w_k|^2`
     from the offsets :math:`w_k=y_k+i d_k` to the contour
@@ -408,7 +408,7 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         ``"not-converged"``.
     tolerance : float, default 1e-10
         Converged when the rms distance changes by less than
-        ``tolerance * max(y_w, T)`` in a sweep (THEORY §2.2 step 4).
+        ``tolerance * max(y_w, T)`` in a sweep (docs/theory.md §2.2 step 4).
     area_weight : float, default 0
         Weight :math:`w_A` of the linearised area row. The row is scaled so
         that the penalty is :math:`w_A^2K\\,(\\max(y_w,T)\\,\\Delta A/A)^2`
@@ -423,12 +423,12 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         :math:`(y_w,T,\\sigma)` (σ clipped into the Lewis range), or
         proportional to arc length along the offsets (then the first sweeps
         fit the two Lewis terms only, see the module docstring). The
-        coefficients start from the Lewis values in both cases (THEORY §2.2
+        coefficients start from the Lewis values in both cases (docs/theory.md §2.2
         step 1).
     max_relative_rms : float, default 0.01
         Reject (reason ``"residual"``) if the rms distance exceeds this times
         :math:`\\max(y_w,T)`. Good fits of ship sections are at 0.02–0.5 %;
-        stalled fits at ~20 % (THEORY §5.10); 1 % of the section size moves
+        stalled fits at ~20 % (docs/theory.md §5.10); 1 % of the section size moves
         added mass by roughly 1–2 %.
     max_relative_deviation : float, default 0.04
         Reject (``"residual"``) if any offset lies farther than this times
@@ -438,7 +438,7 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         polyline, ``info["max_contour_deviation"]``).
     max_area_error : float, default 0.02
         Reject (``"residual"``) if :math:`|A_{\rm map}/A-1|` exceeds this
-        (THEORY §5.10: a fit must not misrepresent the area). Good fits are
+        (docs/theory.md §5.10: a fit must not misrepresent the area). Good fits are
         within 0.1 % on smooth sections and within 1 % on bulbous bows.
     univalence_tolerance : float, default 1e-9
         Reject (``"not-univalent"``) if a root of
@@ -540,7 +540,7 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
     b = _Basis(n_terms)
     area_scale = float(area_weight) * size * math.sqrt(n_inner) / area if area_weight > 0 else 0.0
 
-    # ---- start (THEORY §2.2 step 1)
+    # ---- start (docs/theory.md §2.2 step 1)
     if n_terms == 1:  # two coefficients, fixed by the constraints: an ellipse
         c = b.particular(yw, t)
     else:
@@ -712,7 +712,7 @@ def _input_rms(mapping, section, b):
 # --------------------------------------------------------------------------- fit_best
 def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
              good_enough: float | None = None, **options) -> ConformalMap:
-    """Best acceptable close fit over several term counts and starts (THEORY §5.10).
+    """Best acceptable close fit over several term counts and starts (docs/theory.md §5.10).
 
     Runs :func:`fit` for every ``N`` in ``n_terms`` and every start in
     ``starts`` (N outer, in the order given) and returns, among the fits

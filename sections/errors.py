@@ -29,7 +29,7 @@ class ZeroAreaSectionError(InvalidSectionError):
 
 
 class LewisRangeError(ValueError):
-    """Area coefficient outside the range a Lewis form can represent (THEORY §1.3)."""
+    """Area coefficient outside the range a Lewis form can represent (docs/theory.md §1.3)."""
 
 
 class MappingFitError(RuntimeError):

@@ -1,6 +1,6 @@
 """Frank close-fit pulsating-source panel method, with irregular-frequency removal.
 
-THEORY.md §4.3–4.8, A.2. The starboard half-contour is cut into straight
+docs/theory.md §4.3–4.8, A.2. The starboard half-contour is cut into straight
 panels of constant source strength :math:`\\gamma_j`; the port half follows by
 symmetry (mirror panels, §4.5), so that the symmetric class (heave, the even
 part of diffraction) and the antisymmetric class (sway, roll, the odd part)
@@ -79,7 +79,7 @@ form then miss the 0.5 % agreement with Ursell–Tasai (0.52 %). Raising the
 damping floor to 1e-2 of :math:`|Z|` would cut the heave-only rectangle to
 N = 38 (1.5 ms) but lets the relative error of its smallest heave damping
 reach 0.4 %; not taken. Measured at the default on the test cases:
-semicircle within 0.18 % of THEORY §3.7 (N = 22/44 for KR <= 2; was 0.13 %
+semicircle within 0.18 % of docs/theory.md §3.7 (N = 22/44 for KR <= 2; was 0.13 %
 at 30/60); Lewis test vector as before (N = 40/80: heave and sway within
 0.13 %, roll within 0.25 %, roll damping within 1e-4 absolute); twenty random
 Lewis forms against :mod:`sections.multipole`: within 0.27 % on every entry
@@ -100,7 +100,7 @@ integrals into the symmetric / antisymmetric systems (the split panels from
 one vectorised table row of the split-point values), and per symmetry class
 requested one real LU solve: the imaginary parts of the system and potential
 matrices are exactly rank one (the wave term of :math:`G` is separable,
-THEORY §4.1), so :math:`M=A+iuv^T` is solved by LAPACK dgetrf on :math:`A`
+docs/theory.md §4.1), so :math:`M=A+iuv^T` is solved by LAPACK dgetrf on :math:`A`
 (called by symbol, :mod:`sections._lapack`), written-out substitutions for
 the right-hand sides and :math:`u`, and Sherman–Morrison. :math:`A` is
 singular at isolated wave numbers (and ill-conditioned near them), so the
@@ -297,7 +297,7 @@ def _rankine(pf, normals, all_nodes, pa_idx, pb_idx, nb, nl):
     # RP[i, m, j] = int ln r - int ln r1 over panel j (m = 0) or its mirror (m = 1);
     # RD the normal derivative at body field points. Zero for lid rows and lid columns:
     # on z = 0, r = r1 exactly.
-    # Closed form of rankine_panel_integrals (THEORY §4.4) with s = (p - q)/e:
+    # Closed form of rankine_panel_integrals (docs/theory.md §4.4) with s = (p - q)/e:
     #   int ln r = Re(s0 ln s0 - s1 ln s1) - L,  d/dn = Re(nc/e (ln s0 - ln s1)),
     # where ln|s| = ln|p - q| and arg s0 - arg s1 = arg(p - qa) - arg(p - qb) (wrapped to
     # (-pi, pi]: both args lie in the same half plane). The logarithm and the angle are
@@ -518,7 +518,7 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
         Number of body panels on the half-section (>= 4, and at least one per
         corner-to-corner piece).
     lid : bool
-        Add interior lid panels for irregular-frequency removal (THEORY §4.8).
+        Add interior lid panels for irregular-frequency removal (docs/theory.md §4.8).
     waterline_clustering, bilge_clustering : float
         Clustering factors :math:`c_w, c_b` (>= 0).
     interpolation : {"auto", "pchip", "linear"}
@@ -593,7 +593,7 @@ CLASS_ALL = 7
 #   inner loops run over unsigned indices: then LLVM vectorises them (complex structs, and numba's
 #   negative-index wraparound on signed indices, keep such loops scalar);
 # * only the real parts of the panel integrals are assembled: the imaginary parts of the system and
-#   potential matrices are exactly rank one (the wave term of G is separable, THEORY §4.1), so each
+#   potential matrices are exactly rank one (the wave term of G is separable, docs/theory.md §4.1), so each
 #   class is solved by one real LU and Sherman-Morrison (_node_values, _rank_one_solve), with a
 #   residual guard and fallbacks; the complex matrices are formed only for the singular values or
 #   the last-resort complex LU;
@@ -625,7 +625,7 @@ def _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym
     Also (here rather than in helpers of their own: every numba function costs compile time, and
     these use the same exponentials and table):
 
-    * the rank-one imaginary parts (THEORY §4.1). Im G = 2 pi e^{K(z + zeta)} cos K(y - eta) is
+    * the rank-one imaginary parts (docs/theory.md §4.1). Im G = 2 pi e^{K(z + zeta)} cos K(y - eta) is
       separable, so the wave term of panel j at field point i is Z_ij = Ei_i H_j with
       H_j = (Fq[b_j] - Fq[a_j]) / conj(e_j); the mirror panel has H_j' = -conj(H_j), so the
       symmetric class sees H + H' = 2i Im H and the antisymmetric one H - H' = 2 Re H. With
@@ -756,7 +756,7 @@ def _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym
 def _assemble(K, normals, nb, n_pan, nh, er, ei, gr, gi, gpr, gpi, ivr, ivi, iir, iii, sgn, ca, cb, RP, RD, buf):
     """Real parts of P (and, for body rows i < nb, D) over every panel j (m = 0) and its mirror (m = 1)
     at every field point i, into ``buf[i]`` rows [P0r, P1r, D0r, D1r]; without the 1/(2 pi).
-    The imaginary parts are not formed: they are the rank-one wave term (THEORY §4.1, see
+    The imaginary parts are not formed: they are the rank-one wave term (docs/theory.md §4.1, see
     _rank_one_vectors). The entries of panels split at the field point's abscissa (side 0) are
     garbage here (see _split_entry). All rows in one call: a call per row with these many array
     arguments costs more than the row itself."""
@@ -1551,7 +1551,7 @@ class FrankSolution:
 
     @property
     def wave_amplitude_ratio(self):
-        """:math:`\\bar A_k=K|\\sum\\gamma\\int e^{iK\\bar p'}|` (THEORY §4.6), shape (n, 3).
+        """:math:`\\bar A_k=K|\\sum\\gamma\\int e^{iK\\bar p'}|` (docs/theory.md §4.6), shape (n, 3).
 
         The sum runs over the body *and the lid* panels of both halves (the lid
         sources radiate too; §4.6 writes it for the body alone), with the
@@ -1681,7 +1681,7 @@ def _probe_wavenumbers(K):
 
 def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, richardson=True,
                        dofs=DOFS, **panel_options):
-    """Number of body panels per half-section that meets ``tolerance`` (THEORY §4.6).
+    """Number of body panels per half-section that meets ``tolerance`` (docs/theory.md §4.6).
 
     The complex coefficients :math:`Z_{jk}=a_{jk}-\\frac{i}{\\omega}b_{jk}`
     converge like :math:`f_N=f+C/N+D/N^2`. Pilot solves at :math:`N=12, 24, 48`
@@ -1923,7 +1923,7 @@ class _Run:
 
 
 def irregular_wavenumbers(section, n_modes=4):
-    """Rectangle estimate of the first irregular wave numbers of a section [1/m] (THEORY §4.8).
+    """Rectangle estimate of the first irregular wave numbers of a section [1/m] (docs/theory.md §4.8).
 
     :math:`K_n=\\frac{n\\pi}{B}\\coth\\frac{n\\pi T_e}{B}` with the beam
     :math:`B` and the area-equivalent draught :math:`T_e=A/B` (exact for a
@@ -2015,7 +2015,7 @@ def frank_coefficients(section, omega, *, rho=1025.0, g=9.81, return_potentials=
 
 @register("frank")
 def frank_radiation(section, omega, *, rho, g, **options):
-    """``sections.radiation(..., method="frank")``: Frank close-fit panel method (THEORY §4).
+    """``sections.radiation(..., method="frank")``: Frank close-fit panel method (docs/theory.md §4).
 
     Parameters
     ----------
@@ -2105,7 +2105,7 @@ def frank_radiation(section, omega, *, rho, g, **options):
 
 
 def wave_excitation(section, omega, *, rho=1025.0, g=9.81, **options):
-    """Sectional wave excitation in beam seas (THEORY §4.7), per unit wave amplitude.
+    """Sectional wave excitation in beam seas (docs/theory.md §4.7), per unit wave amplitude.
 
     Incident wave travelling toward +y (from starboard, :math:`\\mu=90^\\circ`)
     with its crest at :math:`O` at :math:`t=0`:
@@ -2249,7 +2249,7 @@ class ContourPotentials:
 
 
 def radiation_potentials(section, omega, *, g=9.81, panels=None, **options):
-    """Radiation potentials per unit velocity on the section contour (THEORY §4.6, §5.8).
+    """Radiation potentials per unit velocity on the section contour (docs/theory.md §4.6, §5.8).
 
     :math:`\\hat\\varphi_k=\\sum_jP_{ij}\\gamma^{(k)}_j` at the body panel
     midpoints, for both halves of the contour (port panels are the mirror

@@ -12,7 +12,7 @@ the centreline to the still waterline:
   point; sections whose lowest point lies off the centreline, e.g. twin-skeg
   sterns, are not supported), and the contour does not cross itself.
 
-Symbols (THEORY.md §0): waterline half-breadth :math:`y_w`, beam
+Symbols (docs/theory.md §0): waterline half-breadth :math:`y_w`, beam
 :math:`B=2y_w`, draught :math:`T`, area :math:`A`, area coefficient
 :math:`\\sigma=A/(BT)`, :math:`H_0=y_w/T`.
 """
@@ -279,7 +279,7 @@ class Section:
 
     @property
     def depth(self) -> np.ndarray:
-        """Depths :math:`d=-z` [m] (THEORY.md §0), keel to waterline."""
+        """Depths :math:`d=-z` [m] (docs/theory.md §0), keel to waterline."""
         return -self._z
 
     @property
@@ -570,7 +570,7 @@ class Section:
 
     @classmethod
     def lewis_form(cls, beam: float, draft: float, area_coefficient: float, n: int = 41) -> "Section":
-        """Lewis form of given beam, draught and area coefficient (THEORY.md §1).
+        """Lewis form of given beam, draught and area coefficient (docs/theory.md §1).
 
         Points equally spaced in the mapping angle θ ∈ [0, π/2].
 

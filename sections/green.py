@@ -1,6 +1,6 @@
 """2-D deep-water free-surface Green function and its closed-form panel integrals.
 
-THEORY.md §4.1–4.4. Field point :math:`p=y+iz` and source point :math:`q`,
+docs/theory.md §4.1–4.4. Field point :math:`p=y+iz` and source point :math:`q`,
 both in :math:`z\\le0`, :math:`X=y-y'`, :math:`Y=z+z'`, :math:`r=|p-q|`,
 :math:`r_1=|p-\\bar q|`, :math:`K=\\omega^2/g`, time factor :math:`e^{+i\\omega t}`:
 
@@ -20,7 +20,7 @@ part from :math:`\\int e^u du=e^u`. The panel is first split at the field
 point's abscissa :math:`y'=y` so that :math:`u` does not cross the branch cut
 (the negative real axis, :math:`X=0`) on a sub-panel; a sub-panel lying on the
 cut (a vertical panel at :math:`X=0`) uses the one-sided values of the side
-:math:`X>0` consistently in the :math:`g`-part and in the wave part (THEORY §4.4).
+:math:`X>0` consistently in the :math:`g`-part and in the wave part (docs/theory.md §4.4).
 
 Two evaluations of :math:`g` are provided: the reference
 :func:`sections.special.exp_e1` (series / continued fraction / asymptotic,
@@ -34,7 +34,7 @@ the exact recursion :math:`g^{(n)}=g^{(n-1)}+(-1)^n(n-1)!/u^n` (from
 1e-5 <= |u| <= 1e3; a test);
 :func:`g_table_row` evaluates a whole row of arguments with the same
 operations, vectorised (~7-8 ns a value).
-This is THEORY §4.2's "Newman-style alternative" in its simplest form.
+This is docs/theory.md §4.2's "Newman-style alternative" in its simplest form.
 """
 from __future__ import annotations
 
@@ -352,7 +352,7 @@ def g_fast(u, log_u, eu, centres, coef, series, asym):
 # ---------------------------------------------------------------------------------------------
 @numba.njit(cache=True)
 def green(p, q, K):
-    """Free-surface Green function :math:`G(p,q)` (THEORY §4.1), numba kernel.
+    """Free-surface Green function :math:`G(p,q)` (docs/theory.md §4.1), numba kernel.
 
     Parameters
     ----------
@@ -394,7 +394,7 @@ def green_gradient(p, q, K):
     (complex, complex)
         :math:`\\partial G/\\partial y`, :math:`\\partial G/\\partial z` [1/m].
         Uses :math:`g'(u)=g(u)-1/u` and :math:`\\nabla\\,\\mathrm{Re}\\,h=\\overline{h'}`
-        for analytic :math:`h` (THEORY §4.1).
+        for analytic :math:`h` (docs/theory.md §4.1).
     """
     X = p.real - q.real
     Y = p.imag + q.imag
@@ -427,7 +427,7 @@ def _slog(s):
 
 @numba.njit(cache=True)
 def rankine_panel_integrals(p, nc, pa, pb, self_panel):
-    """:math:`\\int_S\\ln|p-p'|\\,dl'` and its normal derivative, closed form (THEORY §4.4).
+    """:math:`\\int_S\\ln|p-p'|\\,dl'` and its normal derivative, closed form (docs/theory.md §4.4).
 
     Parameters
     ----------
@@ -501,7 +501,7 @@ def _g_part_sub(p, nc, qa, qb, K, side):
 
 @numba.njit(cache=True)
 def panel_integrals(p, nc, pa, pb, K, self_panel):
-    """:math:`\\int_S G(p,p')\\,dl'` and :math:`\\partial_{n_p}\\int_SG\\,dl'`, closed form (THEORY §4.4).
+    """:math:`\\int_S G(p,p')\\,dl'` and :math:`\\partial_{n_p}\\int_SG\\,dl'`, closed form (docs/theory.md §4.4).
 
     The panel is split at :math:`y'=\\mathrm{Re}\\,p` when it straddles the
     field point's abscissa; a vertical panel at :math:`X=0` is evaluated with

@@ -1,6 +1,6 @@
 """Two-parameter Lewis conformal mapping and its admissible region.
 
-THEORY.md §1: :math:`w=M(\\chi+a_1\\chi^{-1}+a_3\\chi^{-3})`, with
+docs/theory.md §1: :math:`w=M(\\chi+a_1\\chi^{-1}+a_3\\chi^{-3})`, with
 
 .. math::
     r=\\frac{H_0-1}{H_0+1},\\quad
@@ -79,7 +79,7 @@ def admissible_range(half_breadth_draft_ratio):
 
 def coefficients(half_breadth_draft_ratio: float, area_coefficient: float, *, clip: bool = False,
                  margin: float = CLIP_MARGIN) -> LewisCoefficients:
-    """Lewis coefficients :math:`(a_1, a_3, M/T)` from :math:`(H_0, \\sigma)` (THEORY.md §1.2).
+    """Lewis coefficients :math:`(a_1, a_3, M/T)` from :math:`(H_0, \\sigma)` (docs/theory.md §1.2).
 
     Parameters
     ----------

@@ -1,6 +1,6 @@
 """Conformal mappings of the exterior of the unit circle onto ship sections.
 
-THEORY.md §2.1: with :math:`\\chi=i e^{\\alpha}e^{-i\\theta}` (:math:`\\alpha\\ge0`)
+docs/theory.md §2.1: with :math:`\\chi=i e^{\\alpha}e^{-i\\theta}` (:math:`\\alpha\\ge0`)
 and the physical plane :math:`w=y+i\\,d` (:math:`d=-z` the depth),
 
 .. math:: w=\\sum_{n=0}^{N}c_n\\,\\chi^{-(2n-1)},\\qquad c_n=M a_{2n-1},\\ a_{-1}=1.
@@ -110,7 +110,7 @@ class ConformalMap:
         """Largest :math:`|\\lambda|` among the roots of :math:`\\sum(2n-1)c_n\\lambda^{N-n}`.
 
         The map is one-to-one in the fluid iff this is :math:`\\le 1`
-        (THEORY.md §2.1, univalence test).
+        (docs/theory.md §2.1, univalence test).
         """
         return self._max_root_modulus
 

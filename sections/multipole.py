@@ -1,6 +1,6 @@
 """Ursell–Tasai multipole solution on a conformally mapped section.
 
-THEORY.md §3. On the mapping :math:`w=\\sum c_n\\chi^{-(2n-1)}` (see
+docs/theory.md §3. On the mapping :math:`w=\\sum c_n\\chi^{-(2n-1)}` (see
 :mod:`sections.mapping`) with :math:`q=i/\\chi`, :math:`\\xi=KM`, the
 potential of each symmetry class is a wave singularity at the origin plus
 wave-free multipoles that satisfy the free-surface condition exactly:
@@ -11,7 +11,7 @@ wave-free multipoles that satisfy the free-surface condition exactly:
     W^A_m = -i\\Big[q^{2m+1}+\\xi\\sum_n\\frac{(-1)^{n+1}(2n-1)a_{2n-1}}{2m+2n}q^{2m+2n}\\Big].
 
 The body condition is imposed on the stream function at Gauss–Legendre angles
-in :math:`(0,\\pi/2)` by least squares. Unlike THEORY §3.4 the unknown is
+in :math:`(0,\\pi/2)` by least squares. Unlike docs/theory.md §3.4 the unknown is
 the wave-singularity strength per unit velocity :math:`P=1/\\hat V` rather
 than :math:`\\hat V`: the problem stays well posed when a mode radiates no
 waves (roll of a circle about its centre), and :math:`P` has a closed form
@@ -26,16 +26,16 @@ Gauss–Legendre angles plus the waterline) until the rms misfit
 of the body condition, relative to the rms of the body function (its
 non-constant part for sway and roll), is at most ``tolerance``. The body
 condition is enforced exactly at the waterline (the classical treatment of
-THEORY §3.4): without it the misfit collects in the waterline corner and the
+docs/theory.md §3.4): without it the misfit collects in the waterline corner and the
 coefficients converge like :math:`N_m^{-2}`; with it like :math:`N_m^{-3}`.
 On the semicircle the misfit bounds the coefficient error (misfit 2e-4 ↔
 errors 1e-5 to 1.2e-4 over KR = 0.3–2; see the tests), so the default
 ``tolerance`` 2e-4 gives coefficients to about 2e-4 or better. The achieved misfit
 and :math:`N_m` are returned per frequency and mode.
 
-**Dofs and signs.** Results use the dataset convention (DESIGN.md): sway
+**Dofs and signs.** Results use the dataset convention (docs/conventions.md): sway
 +y, heave +z (up), roll right-handed about +x with :math:`n_4=yn_z-zn_y`,
-about the waterline centre. THEORY §3.4's roll turns +y toward +d (down),
+about the waterline centre. docs/theory.md §3.4's roll turns +y toward +d (down),
 the opposite sense, so the sway–roll couplings change sign on output.
 
 References
@@ -158,7 +158,7 @@ class _Precomputed:
             np.ascontiguousarray(np.sin((2 * m[None, :] + 1) * theta[:, None])),
             np.ascontiguousarray((coef_a[None] * np.sin(p_a[None] * th)).sum(-1)),
         )
-        # body functions (stream function per unit velocity, THEORY §3.4) and
+        # body functions (stream function per unit velocity, docs/theory.md §3.4) and
         # n_j dl/dtheta * weight. Heave here is +d (down); roll turns +y toward +d.
         self.heave_f = np.ascontiguousarray((-y)[None, :])
         self.heave_n = np.ascontiguousarray((dy * weights)[None, :])
@@ -294,16 +294,16 @@ def solve(mapping: ConformalMap, omega, *, g: float = 9.81, rho: float = 1025.0,
     if "Heave" in selected:
         fs, ps, rs, ns = _solve_adaptive(mapping, K, True, tolerance, min_multipoles, max_multipoles)
         complex_coef[:, 1, 1] = fs[:, 0, 0]
-        wave[:, 1] = -np.pi * K * ps[:, 0]  # heave up = -(heave down, THEORY §3.4)
+        wave[:, 1] = -np.pi * K * ps[:, 0]  # heave up = -(heave down, docs/theory.md §3.4)
         residual[:, 1], multipoles[:, 1] = rs[:, 0], ns[:, 0]
     if "Sway" in selected or "Roll" in selected:
         fa, pa, ra, na = _solve_adaptive(mapping, K, False, tolerance, min_multipoles, max_multipoles)
-        # THEORY's roll turns +y toward +d; n4 = y nz - z ny is the opposite sense
+        # docs/theory.md's roll turns +y toward +d; n4 = y nz - z ny is the opposite sense
         complex_coef[:, 0, 0] = fa[:, 0, 0]
         complex_coef[:, 0, 2] = -fa[:, 0, 1]
         complex_coef[:, 2, 0] = -fa[:, 1, 0]
         complex_coef[:, 2, 2] = fa[:, 1, 1]
-        # the dipole's far field is i times the source's (THEORY §3.3)
+        # the dipole's far field is i times the source's (docs/theory.md §3.3)
         wave[:, 0] = 1j * np.pi * K * pa[:, 0]
         wave[:, 2] = -1j * np.pi * K * pa[:, 1]
         residual[:, 0], residual[:, 2] = ra[:, 0], ra[:, 1]
@@ -390,7 +390,7 @@ def _antisymmetric_infinite(coefficients, n_multipoles):
     basis = np.hstack([-np.cos(p), -np.ones((theta.size, 1))])
     rhs = np.column_stack([d, -0.5 * (y**2 + d**2)])
     x = np.linalg.lstsq(sw * basis, sw * rhs, rcond=None)[0][:-1]
-    phi = np.sin(p) @ x  # (nt, 2): sway, roll (THEORY's sense, +y toward +d)
+    phi = np.sin(p) @ x  # (nt, 2): sway, roll (docs/theory.md's sense, +y toward +d)
     n2 = -dd * weights
     n4 = (y * dy + d * dd) * weights
     a22 = -2.0 * np.sum(phi[:, 0] * n2)
@@ -404,7 +404,7 @@ def _antisymmetric_infinite(coefficients, n_multipoles):
 def move_roll_axis(coefficients, height):
     """Refer sway–roll coefficients to a roll axis at height ``height`` above O.
 
-    THEORY.md §3.5, from :math:`n_4^R=n_4+z_Rn_2`:
+    docs/theory.md §3.5, from :math:`n_4^R=n_4+z_Rn_2`:
 
     .. math:: a^R_{44}=a_{44}+z_R(a_{24}+a_{42})+z_R^2a_{22},\\quad
               a^R_{24}=a_{24}+z_Ra_{22},\\quad a^R_{42}=a_{42}+z_Ra_{22},

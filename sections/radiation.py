@@ -62,7 +62,7 @@ def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
         good and the multipoles converge, else Frank (:func:`auto_route`; the
         choice is in the ``auto_choice`` attribute). ``"lewis"``: Lewis form of
         the section's :math:`B, T, \\sigma` with the Ursell–Tasai multipoles;
-        ``"conformal"``: N-term close-fit mapping of the offsets (THEORY §2.2)
+        ``"conformal"``: N-term close-fit mapping of the offsets (docs/theory.md §2.2)
         with the multipoles; ``"frank"``: Frank close-fit panels with
         irregular-frequency removal (:mod:`sections.frank`). Routes are
         registered in :data:`ROUTES`.
@@ -107,7 +107,7 @@ def _contour_deviation(mapping, section):
     """Largest distance of the offsets from the mapped contour, over max(y_w, T).
 
     A Lewis form matches B, T and A by construction but may misrepresent the
-    shape (bulbs, V forms); THEORY §5.10 asks to check the contour distance.
+    shape (bulbs, V forms); docs/theory.md §5.10 asks to check the contour distance.
     """
     from .geometry import polyline_distance
 
@@ -174,7 +174,7 @@ def _mapped_route(method):
                                                 "(+y side) relative to the motion")
         ds["boundary_residual"].attrs.update(long_name="relative rms misfit of the body condition")
         ds["energy_balance_error"].attrs.update(
-            long_name="(b_pressure - rho g^2 Abar^2/omega^3) / b, THEORY §3.5 energy check")
+            long_name="(b_pressure - rho g^2 Abar^2/omega^3) / b, docs/theory.md §3.5 energy check")
         return ds
 
     route.__name__ = f"{method}_route"
@@ -214,7 +214,7 @@ def auto_route(section, omega, *, rho, g, tolerance=None, dofs=None, frank_optio
        or whose contour strays more than :data:`AUTO_MAX_RELATIVE_DEVIATION`
        from the offsets (both relative to max(y_w, T)) goes to Frank — a map
        that misrepresents the shape gives wrong added mass however well the
-       multipoles converge (THEORY §5.10);
+       multipoles converge (docs/theory.md §5.10);
     3. the multipoles must reach ``tolerance`` (strict); a
        :class:`~sections.errors.ConvergenceError` goes to Frank;
     4. otherwise the conformal result stands: it has no irregular frequencies.

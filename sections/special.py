@@ -7,11 +7,11 @@ Green function is
 
 with :math:`E_1` the exponential integral on its principal branch. On the
 negative real axis (the cut) the value from the *upper* side is returned,
-:math:`E_1(-x + i0) = -\\mathrm{Ei}(x) - i\\pi` (THEORY.md §3.3, §4.2), which is
+:math:`E_1(-x + i0) = -\\mathrm{Ei}(x) - i\\pi` (docs/theory.md §3.3, §4.2), which is
 what the section solvers need under the keel, and what ``scipy.special.exp1``
 returns for ``complex(-x, +0.0)``.
 
-Evaluation regions (THEORY.md §4.2):
+Evaluation regions (docs/theory.md §4.2):
 
 * power series when :math:`|u|<2`, or when :math:`|u|+\\mathrm{Re}\\,u<8` and
   :math:`|u|\\le 40` (near the negative real axis, where the continued
@@ -167,7 +167,7 @@ def exp_e1_plus_log(u):
     """Return :math:`g(u)+\\ln u`, finite as :math:`u\\to0` (limit :math:`-\\gamma_E`).
 
     Used for panel integrals whose end points touch the free surface at the
-    field point's abscissa (THEORY.md §4.4).
+    field point's abscissa (docs/theory.md §4.4).
     """
     if abs(u) < 1e-300:
         return complex(-EULER_GAMMA, 0.0)

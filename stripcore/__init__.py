@@ -1,12 +1,12 @@
 """stripcore: strip-theory ship motions and loads (heave, pitch, shear, bending) in waves.
 
-A hull of sections plus masses in, RAOs and loads out (DESIGN.md):
+A hull of sections plus masses in, RAOs and loads out (docs/design.md):
 
 * :class:`Hull` — stations of :class:`sections.Section`, hydrostatics, masses;
   readers for long-format CSV, Series 60 tables and TOML case files;
 * :mod:`stripcore.hulls` — embedded Series 60, Wigley and KCS hulls;
 * :func:`rao` — heave, pitch, motions along the hull, vertical shear force and
-  bending moment (Fukuda/Watanabe strip theory, THEORY.md §5) as an
+  bending moment (Fukuda/Watanabe strip theory, docs/theory.md §5) as an
   :class:`xarray.Dataset`; :func:`nondimensional` for the customary forms;
 * :mod:`stripcore.io` — netCDF read/write (complex-safe, atomic), Capytaine export;
 * spectral analysis downstream: :mod:`stripcore.spectra` (wave spectra,

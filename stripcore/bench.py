@@ -1,4 +1,4 @@
-"""``stripcore bench``: wall time of the standard case (issue 4, DESIGN.md "Validation and benchmarks").
+"""``stripcore bench``: wall time of the standard case (issue 4, docs/design.md "Validation and benchmarks").
 
 Standard case: Series 60 Cb 0.70 (L = 121.92 m), 21 stations (denser toward
 the ends), 30 wave frequencies (λ/L 0.3–3), 7 headings (90°–180°), 3 speeds

@@ -148,7 +148,7 @@ def build_parser():
     from . import __version__
 
     p = argparse.ArgumentParser(prog="stripcore", description="Strip-theory heave, pitch, motions and vertical "
-                                "loads of ships in regular waves (Fukuda/Watanabe, THEORY.md §5).")
+                                "loads of ships in regular waves (Fukuda/Watanabe, docs/theory.md §5).")
     p.add_argument("--version", action="version", version=f"stripcore {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 

@@ -69,7 +69,7 @@ def add_stats_parser(subparsers):
 
     References
     ----------
-    Issue 6 item 7; DESIGN.md (degrees only at the edges). Options in SI units: --hs [m], --tp/--tz/--t1/--te [s], --duration [h], --station/--draft/--freeboard [m].
+    Issue 6 item 7; docs/design.md (degrees only at the edges). Options in SI units: --hs [m], --tp/--tz/--t1/--te [s], --duration [h], --station/--draft/--freeboard [m].
     """
     p = subparsers.add_parser("stats", help="short-term statistics of every response in a sea state",
                               description="Response spectra (wave and encounter frequency), significant values "
@@ -310,7 +310,7 @@ def main(argv=None):
 
     References
     ----------
-    DESIGN.md "Bad input" (one-line errors). Units: see add_stats_parser [m, s, h].
+    docs/design.md "Bad input" (one-line errors). Units: see add_stats_parser [m, s, h].
     """
     parser = build_parser()
     args = parser.parse_args(argv)

@@ -1,14 +1,14 @@
 """Sectional heave added mass and damping of every station: the one section-coefficient provider.
 
 The engine needs :math:`m'(x)=a_{33}` and :math:`N'(x)=b_{33}` at each station
-at the encounter frequencies :math:`|\\omega_e|` of a run (THEORY §5.1). They
+at the encounter frequencies :math:`|\\omega_e|` of a run (docs/theory.md §5.1). They
 depend on :math:`|\\omega_e|` only, so they are computed **once per station**
-before the speed/heading loop and reused (DESIGN.md):
+before the speed/heading loop and reused (docs/design.md):
 
 * ``frequencies="exact"``: at every distinct :math:`|\\omega_e|` of the run;
 * ``frequencies="table"``: on a table geometric in :math:`\\omega`, then a
   cubic spline (default) or a monotone cubic (PCHIP, ``interpolation="pchip"``)
-  in :math:`\\ln\\omega` (THEORY §5.10). The
+  in :math:`\\ln\\omega` (docs/theory.md §5.10). The
   interpolation error is **measured** at the midpoints of the table on three
   stations (quarter points and midship) and the table is refined until it is
   below ``table_tolerance`` (default 0.1 %) of each station's largest value;

@@ -1,6 +1,6 @@
 """Sectional wave excitation of Salvesen–Tuck–Faltinsen type: exact Froude–Krylov plus diffraction.
 
-THEORY §5.8. Instead of the relative-motion approximation (the wave pressure
+docs/theory.md §5.8. Instead of the relative-motion approximation (the wave pressure
 lumped at the Smith depth :math:`d^*` and the breadth factor :math:`C_e`,
 §5.2), the sectional vertical wave force is integrated over the contour
 :math:`C` of each station (both halves, normals into the fluid), per unit wave

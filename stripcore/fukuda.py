@@ -1,6 +1,6 @@
 """Heave–pitch strip theory of Fukuda/Watanabe type, ordinary and modified, with loads along the hull.
 
-THEORY.md §5. Time factor :math:`e^{+i\\omega_et}`; heave :math:`\\hat z` of G
+docs/theory.md §5. Time factor :math:`e^{+i\\omega_et}`; heave :math:`\\hat z` of G
 up, pitch :math:`\\hat\\theta` bow down; :math:`\\xi=x-x_G`; the wave phase is
 referred to midship (x from midship), :math:`\\zeta_a=1`.
 
@@ -19,7 +19,7 @@ The only x-derivative is the exact derivative :math:`U\\partial_x(\\tilde Mw)`;
 it is never formed: every integral of it is a boundary value,
 :math:`\\int_{x_A}^{x_1}\\partial_x P\\,dx=[P]_{x_A}^{x_1}` and
 :math:`\\int_{x_A}^{x_1}(x_1-x)\\partial_xP\\,dx=-(x_1-x_A)P_A+\\int_{x_A}^{x_1}P\\,dx`
-(integration by parts, §5.4, §5.7). This is THEORY's expanded form with
+(integration by parts, §5.4, §5.7). This is docs/theory.md's expanded form with
 :math:`m'_x` integrated by parts under §5.2's rule that the slow x-variation of
 :math:`e^{-kd^*}C_e` is neglected (identical when :math:`d^*` and
 :math:`C_e` are constant, as for the test hull TH-1). The transom (end) terms
@@ -46,7 +46,7 @@ table, which a test checks against this operator). The loads at a cut
           M(x_1)=\\int_{x_A}^{x_1}q\\,(x_1-x)\\,dx+\\int_{x_A}^{x_1}\\tau\\,dx,
 
 reported hogging positive: ``vertical_bending_moment`` :math:`=-M`,
-``vertical_shear_force`` :math:`=-Q` (DESIGN.md, THEORY §5.7). With the same
+``vertical_shear_force`` :math:`=-Q` (docs/design.md, docs/theory.md §5.7). With the same
 quadrature both vanish at :math:`x_F` to round-off (check 11).
 """
 from __future__ import annotations
@@ -125,7 +125,7 @@ class StripModel:
 
     @property
     def restoring_correction(self):
-        """:math:`\\rho g\\nabla(z_B-z_G)=-\\int\\tau_0dx` [N m/rad] (THEORY §5.10)."""
+        """:math:`\\rho g\\nabla(z_B-z_G)=-\\int\\tau_0dx` [N m/rad] (docs/theory.md §5.10)."""
         return -float(self.weights @ self.couple_density)
 
 
@@ -140,7 +140,7 @@ def _broadcast_cases(omega, k, omega_e, mu, U):
 
 
 def wave_factor(model, k, mu):
-    """:math:`\\zeta^*(x)/\\zeta_a=e^{-kd^*}C_e\\,e^{-ikx\\cos\\mu}` at the stations, shape (cases, n) (THEORY §5.2)."""
+    """:math:`\\zeta^*(x)/\\zeta_a=e^{-kd^*}C_e\\,e^{-ikx\\cos\\mu}` at the stations, shape (cases, n) (docs/theory.md §5.2)."""
     yw = model.half_breadth[None, :]
     smith = np.exp(-k * model.smith_depth[None, :])
     ce = np.sinc(k * yw * np.sin(mu) / np.pi)
@@ -162,7 +162,7 @@ def operator(model, a33, b33, omega, k, omega_e, mu, U, *, theory="ordinary", en
     end_terms : bool
     wave_loads : tuple of ndarray, optional
         ``(F_FK, F_D)``, shape (cases, n): sectional Froude–Krylov and
-        diffraction forces per unit wave amplitude (STF, THEORY §5.8;
+        diffraction forces per unit wave amplitude (STF, docs/theory.md §5.8;
         :func:`stripcore.excitation.stf_excitation`). They replace the
         relative-motion wave terms: the local wave load becomes
         :math:`F'_{FK}+F'_D` and the wave part of the flux
@@ -238,7 +238,7 @@ def solve2(Z, F):
 
 
 def loads(model, ops, X, U, cuts, *, end_terms=True):
-    """Shear force and bending moment at ``cuts`` (THEORY convention: upward Q, sagging-positive M).
+    """Shear force and bending moment at ``cuts`` (docs/theory.md convention: upward Q, sagging-positive M).
 
     Parameters
     ----------
@@ -287,7 +287,7 @@ def _by_parts(f, xi, w, n, ends):
 
 
 def coefficients(model, a33, b33, omega_e, U, *, theory="ordinary", end_terms=True):
-    """The heave–pitch coefficients of THEORY §5.4 (explicit table, integration by parts).
+    """The heave–pitch coefficients of docs/theory.md §5.4 (explicit table, integration by parts).
 
     Parameters
     ----------

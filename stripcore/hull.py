@@ -1,6 +1,6 @@
 """The hull: stations along x, each a :class:`sections.Section`, with hydrostatics and a mass distribution.
 
-Axes (DESIGN.md): origin at midship (half the length between perpendiculars),
+Axes (docs/conventions.md): origin at midship (half the length between perpendiculars),
 in the still waterline, on the centreline; x forward, z up. Offsets given from
 the aft perpendicular (AP) are converted on entry, :math:`x = x_{AP} - L/2`,
 and the hull's ``notes`` say so.
@@ -13,7 +13,7 @@ runs at the two ends of the hull.
 
 All integrals along x use the trapezoid rule on the stations
 (:mod:`stripcore.quadrature`), the same rule as the motion equations and the
-loads (THEORY.md §5.10).
+loads (docs/theory.md §5.10).
 """
 from __future__ import annotations
 
@@ -362,7 +362,7 @@ class Hull:
 
     @property
     def smith_depth(self) -> np.ndarray:
-        """Smith depth :math:`d^*=A/B=\\sigma T` at each station [m] (THEORY §5.2); 0 at zero-area ends."""
+        """Smith depth :math:`d^*=A/B=\\sigma T` at each station [m] (docs/theory.md §5.2); 0 at zero-area ends."""
         b = self.beam_at_station
         return np.divide(self.area, b, out=np.zeros_like(b), where=b > 0)
 

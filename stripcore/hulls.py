@@ -216,7 +216,7 @@ def kcs(*, n_stations=None, scale=1.0, rho=1025.0, g=9.81, **mass) -> Hull:
 
     The offsets run from x = -6 m (transom, aft of the AP) to 236.9 m (bulb)
     from the AP; they are converted to midship axes on entry. Note that the
-    Lewis route misrepresents the bulbous-bow sections (THEORY §5.10); prefer
+    Lewis route misrepresents the bulbous-bow sections (docs/theory.md §5.10); prefer
     ``section_method="conformal"`` or ``"frank"`` for this hull.
 
     Parameters
@@ -246,7 +246,7 @@ def kcs(*, n_stations=None, scale=1.0, rho=1025.0, g=9.81, **mass) -> Hull:
 
 
 def th1(n_stations=81, *, points=201, rho=1025.0, g=9.81) -> Hull:
-    r"""Test hull TH-1 of THEORY.md Appendix B (a regression hull, not a ship).
+    r"""Test hull TH-1 of docs/theory.md Appendix B (a regression hull, not a ship).
 
     L = 100 m on x in [-50, 50] m, :math:`B(x)=16\,(1-(2x/L)^2)` m, T = 6 m, Lewis
     sections with :math:`\sigma=0.85` (``points`` offsets each), equally spaced
@@ -258,8 +258,8 @@ def th1(n_stations=81, *, points=201, rho=1025.0, g=9.81) -> Hull:
     x = np.linspace(-0.5 * L, 0.5 * L, int(n_stations))
     B = 16.0 * (1.0 - (2.0 * x / L) ** 2)
     secs = [Section.lewis_form(b, T, 0.85, n=int(points)) if b > 1e-12 else None for b in B]
-    hull = Hull(x, secs, length=L, draft=T, rho=rho, g=g, name="TH-1", source="THEORY.md Appendix B",
-                notes=("THEORY Appendix B test hull: Lewis sigma 0.85, m_s = rho A, KG = KB",))
+    hull = Hull(x, secs, length=L, draft=T, rho=rho, g=g, name="TH-1", source="docs/theory.md Appendix B",
+                notes=("docs/theory.md Appendix B test hull: Lewis sigma 0.85, m_s = rho A, KG = KB",))
     return hull.with_mass(mass_per_length=rho * np.asarray(hull.area))
 
 

@@ -121,7 +121,7 @@ def read(path) -> xr.Dataset:
 def to_capytaine(ds: xr.Dataset) -> xr.Dataset:
     """Convert a result to Capytaine's time convention :math:`\\mathrm{Re}(X e^{-i\\omega t})`.
 
-    Every complex variable is complex-conjugated (THEORY §0); magnitudes are
+    Every complex variable is complex-conjugated (docs/theory.md §0); magnitudes are
     unchanged. The wave direction needs no change: Capytaine's
     :math:`\\beta=0` (waves towards +x) is our :math:`\\mu=0` (following seas),
     and heave (up) and pitch (right-handed about +y, bow down) have the same

@@ -1,6 +1,6 @@
 """Mass per unit length, centre of gravity and pitch gyradius of a hull.
 
-THEORY.md §5.6: the ship mass per unit length :math:`m_s(x)` must be
+docs/theory.md §5.6: the ship mass per unit length :math:`m_s(x)` must be
 consistent with the load model,
 
 .. math:: \\int m_s\\,dx=\\rho\\nabla,\\qquad \\int m_s\\,(x-x_G)\\,dx=0\\ (x_G=\\mathrm{LCB}),
@@ -28,7 +28,7 @@ ways to get there:
 The height of G above the baseline, ``kg``, defaults to KB, which makes the
 pitch restoring Fukuda's classical :math:`2\\rho g\\int y_wx^2dx`; otherwise
 the restoring gains :math:`\\rho g\\nabla(\\overline{KB}-\\overline{KG})`
-(THEORY.md §5.10).
+(docs/theory.md §5.10).
 """
 from __future__ import annotations
 
@@ -213,7 +213,7 @@ def mass_distribution(hull, *, mass_per_length=None, mass_x=None, lcg=None, pitc
         if abs(kyy - float(pitch_gyradius)) > GYRADIUS_TOLERANCE * L:
             raise MassError(f"pitch_gyradius {float(pitch_gyradius):.6g} m disagrees with the weight curve's "
                             f"{kyy:.6g} m (> {100 * GYRADIUS_TOLERANCE:g} % L); give one or the other "
-                            "(THEORY §5.6: never mix an independent k_yy with an unrelated m_s)",
+                            "(docs/theory.md §5.6: never mix an independent k_yy with an unrelated m_s)",
                             "gyradius-mismatch", file=file)
     m.setflags(write=False)
     return MassDistribution(m, mass, xg, float(kg), kyy, iyy, kind, corr)

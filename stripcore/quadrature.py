@@ -1,6 +1,6 @@
 """The one longitudinal quadrature of the engine: the trapezoid rule on the stations.
 
-THEORY.md §5.10 asks for the **same** quadrature for the coefficients, the
+docs/theory.md §5.10 asks for the **same** quadrature for the coefficients, the
 excitation, the mass data and the loads; with it the loads close to round-off
 at the bow (§5.7, check 11). Everything in :mod:`stripcore` integrates along
 the hull with the functions of this module.

@@ -1,4 +1,4 @@
-"""Orchestration: speeds × headings × frequencies -> the RAO Dataset of DESIGN.md (THEORY App. A.3).
+"""Orchestration: speeds × headings × frequencies -> the RAO Dataset of docs/design.md (docs/theory.md App. A.3).
 
 1. :math:`k=\\omega^2/g`, :math:`\\omega_e=\\omega-kU\\cos\\mu` for the whole grid.
 2. Section coefficients :math:`a_{33}, b_{33}` of every station at the needed
@@ -30,7 +30,7 @@ CONVENTIONS = (
     "bow down (right-handed about +y); vertical displacement at x = heave - (x - x_G) pitch. "
     "wave_direction mu = direction of propagation relative to +x: pi head seas, 0 following, "
     "pi/2 beam seas from starboard. Vertical bending moment positive hogging, about an axis in the still "
-    "waterline; vertical shear force = d(moment)/dx (THEORY 5.7: minus Q integrated from the stern). "
+    "waterline; vertical shear force = d(moment)/dx (docs/theory.md §5.7: minus Q integrated from the stern). "
     "relative_motion = vertical displacement minus the undisturbed wave elevation on the centreline. "
     "Capytaine's exp(-i omega t) convention: stripcore.io.to_capytaine (complex conjugate)."
 )
@@ -85,7 +85,7 @@ def _stf_reuses_coefficient_run(options):
 def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength_over_length=None,
         froude_number=None, x=None, section_method="lewis", theory="ordinary", end_terms=True,
         frequencies="auto", section_options=None, progress=None, excitation="relative_motion") -> xr.Dataset:
-    """Heave, pitch, motions and vertical loads of ``hull`` in regular waves (strip theory, THEORY §5).
+    """Heave, pitch, motions and vertical loads of ``hull`` in regular waves (strip theory, docs/theory.md §5).
 
     Parameters
     ----------
@@ -108,9 +108,9 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         ``"conformal"``, ``"frank"``, ``"auto"``) or a provider callable.
     theory : {"ordinary", "modified"}
         Ordinary (Korvin-Kroukovsky/Fukuda/Watanabe, Gerritsma–Beukelman) or
-        modified (Tasai/Söding) strip theory (THEORY §5.3, §5.8).
+        modified (Tasai/Söding) strip theory (docs/theory.md §5.3, §5.8).
     end_terms : bool, default True
-        Keep the transom end terms (STF) or drop them (KKJ) (THEORY §5.8).
+        Keep the transom end terms (STF) or drop them (KKJ) (docs/theory.md §5.8).
     frequencies : {"auto", "exact", "table"}
         How the section coefficients are evaluated over :math:`|\\omega_e|`
         (:mod:`stripcore.coefficients`).
@@ -121,9 +121,9 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
     excitation : {"relative_motion", "stf"}
         ``"relative_motion"`` (default): the wave force of the relative-motion
         hypothesis with the Smith factor and the breadth factor :math:`C_e`
-        (THEORY §5.2, §5.5). ``"stf"``: Salvesen–Tuck–Faltinsen's sectional
+        (docs/theory.md §5.2, §5.5). ``"stf"``: Salvesen–Tuck–Faltinsen's sectional
         Froude–Krylov and diffraction forces integrated over each station's
-        contour with the Frank heave potentials (THEORY §5.8,
+        contour with the Frank heave potentials (docs/theory.md §5.8,
         :mod:`stripcore.excitation`); needs ``section_method="frank"`` and
         ``theory="modified"`` (STF's coefficients: the ordinary form's speed
         terms do not match STF's speed term of the diffraction force). It
@@ -181,7 +181,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         # ordinary form leaves out of its radiation terms: mixed, the long-wave limit is lost (pitch/(k zeta)
         # 0.8 instead of 0 in beam seas at Fn 0.2)
         raise CaseError("excitation='stf' is Salvesen–Tuck–Faltinsen's and pairs with their coefficients, "
-                        "theory='modified' (THEORY §5.8)", "excitation")
+                        "theory='modified' (docs/theory.md §5.8)", "excitation")
     xo = np.asarray(hull.x, float) if x is None else _as_1d("x", x)
 
     k = omega ** 2 / g
@@ -238,9 +238,9 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
             "relative_motion": (dims4, disp - wave_at_x,
                                 {"units": "m/m", "long_name": "vertical motion relative to the undisturbed wave"}),
             "vertical_shear_force": (dims4, -Q, {"units": "N/m", "long_name": "vertical shear force, "
-                                                 "hogging-consistent sign (= -Q of THEORY 5.7)"}),
+                                                 "hogging-consistent sign (= -Q of docs/theory.md §5.7)"}),
             "vertical_bending_moment": (dims4, -M, {"units": "N m/m", "long_name": "vertical bending moment, "
-                                                    "hogging positive (= -M of THEORY 5.7)"}),
+                                                    "hogging positive (= -M of docs/theory.md §5.7)"}),
             "load_closure": (dims3, res["closure"].reshape(shape),
                              {"units": "1", "long_name": "max(|Q(x_F)|/max|Q|, |M(x_F)|/max|M|), ~1e-14 expected"}),
             "low_encounter_frequency": (dims3, np.abs(WE) * np.sqrt(L / g) < LOW_ENCOUNTER_THRESHOLD,
@@ -293,7 +293,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
 
 
 def nondimensional(ds: xr.Dataset) -> xr.Dataset:
-    """Customary non-dimensional amplitudes (THEORY §6).
+    """Customary non-dimensional amplitudes (docs/theory.md §6).
 
     Returns a Dataset of real magnitudes: ``heave`` :math:`|\\hat z|/\\zeta_a`,
     ``pitch`` :math:`|\\hat\\theta|/(k\\zeta_a)`, ``vertical_shear_force``

@@ -141,7 +141,7 @@ def encounter_frequency_deep(omega, alpha):
 
     References
     ----------
-    DESIGN.md conventions; Price & Bishop (1974) §8.4.
+    docs/conventions.md conventions; Price & Bishop (1974) §8.4.
     """
     w = np.asarray(omega, float)
     return w - alpha * w * w
@@ -176,7 +176,7 @@ def check_rao_dataset(ds):
 
     References
     ----------
-    DESIGN.md "Public face" (RAO Dataset schema) and "Bad input".
+    docs/conventions.md "Dataset schema" (RAO Dataset schema) and "Bad input".
     """
     if not isinstance(ds, (xr.Dataset, xr.DataArray)):
         raise SpectralInputError(f"expected an xarray RAO Dataset, got {type(ds).__name__}", "not-a-dataset")
@@ -199,7 +199,7 @@ def check_rao_dataset(ds):
     if np.any(~np.isfinite(mu)):
         raise SpectralInputError("wave_direction must be finite [rad]", "wave-direction")
     if np.nanmax(np.abs(mu)) > 2 * np.pi + 1e-9:
-        raise SpectralInputError("wave_direction exceeds 2 pi: it must be in radians (DESIGN.md)", "wave-direction")
+        raise SpectralInputError("wave_direction exceeds 2 pi: it must be in radians (docs/conventions.md)", "wave-direction")
     g = float(ds.attrs.get("g", DEFAULT_G))
     if "encounter_omega" in ds.coords:
         WE = ds.encounter_omega.transpose("forward_speed", "wave_direction", "omega").values
@@ -217,7 +217,7 @@ def sorted_by_omega(ds):
 
     References
     ----------
-    DESIGN.md "Public face" (RAO Dataset schema); omega in [rad/s].
+    docs/conventions.md "Dataset schema" (RAO Dataset schema); omega in [rad/s].
     """
     w = np.asarray(ds.omega, float)
     return ds if np.all(np.diff(w) > 0) else ds.sortby("omega")
@@ -228,7 +228,7 @@ def response_variables(ds):
 
     References
     ----------
-    DESIGN.md "Public face" (complex RAO variables [unit/m] on omega).
+    docs/conventions.md "Dataset schema" (complex RAO variables [unit/m] on omega).
     """
     out = []
     for name, v in ds.data_vars.items():
@@ -243,7 +243,7 @@ def with_relative_velocity(ds):
     """Return ``ds`` with ``relative_velocity`` :math:`=i\\omega_e\\,r` [(m/s)/m] if absent.
 
     From ``relative_motion`` r and the signed ``encounter_omega`` (time
-    convention :math:`e^{+i\\omega_et}`, DESIGN.md). Unchanged if already
+    convention :math:`e^{+i\\omega_et}`, docs/design.md). Unchanged if already
     present or if there is no relative motion.
     """
     if "relative_velocity" in ds or "relative_motion" not in ds:
@@ -431,7 +431,7 @@ def response_spectra(ds, spectrum, variables=None, *, edges=None, n_bins=None):
     Parameters
     ----------
     ds : xarray.Dataset
-        RAO Dataset (DESIGN.md "Public face"): dims (forward_speed, wave_direction, omega[, x]).
+        RAO Dataset (docs/conventions.md "Dataset schema"): dims (forward_speed, wave_direction, omega[, x]).
         ``relative_velocity`` is added (:func:`with_relative_velocity`) when
         ``relative_motion`` is present.
     spectrum : xarray.DataArray or callable

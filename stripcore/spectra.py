@@ -20,7 +20,7 @@ each normalised so that :math:`m_0=\\int_0^\\infty S\\,d\\omega=H_s^2/16`:
 * characteristic-period conversions :func:`period_ratio` and :func:`convert_period`
   (:math:`T_p, T_1, T_z, T_e`), exact for each spectrum.
 
-Directions follow DESIGN.md: ``wave_direction`` :math:`\\mu` is the direction
+Directions follow docs/conventions.md: ``wave_direction`` :math:`\\mu` is the direction
 of *propagation* relative to the ship's +x axis [rad]; :math:`\\pi` head seas.
 Pure functions take and return numpy arrays; :func:`wave_spectrum` and
 :func:`directional_spreading` assemble :class:`xarray.DataArray` objects with units.
@@ -63,7 +63,7 @@ class SpectralInputError(ValueError):
 
     References
     ----------
-    DESIGN.md "Bad input" (ValueError subclass naming the argument and the rule).
+    docs/design.md "Bad input" (ValueError subclass naming the argument and the rule).
     """
 
     def __init__(self, message: str, rule: str = "spectral-input"):

@@ -1,11 +1,11 @@
-"""Incident-wave kinematics for strip theory (THEORY.md §5.1–5.2).
+"""Incident-wave kinematics for strip theory (docs/theory.md §5.1–5.2).
 
 Deep water throughout (``depth=None``); a finite depth uses the linear
 dispersion relation :math:`\\omega^2=gk\\tanh kh` for the wave number (the
 Smith factor and the section coefficients stay deep-water, which is the
 strip-theory approximation for moderate depths).
 
-Conventions (DESIGN.md): ``wave_direction`` :math:`\\mu` is the direction of
+Conventions (docs/conventions.md): ``wave_direction`` :math:`\\mu` is the direction of
 propagation relative to the ship's +x axis [rad]; :math:`\\mu=\\pi` head seas,
 0 following, :math:`\\pi/2` beam seas from starboard.
 """
@@ -39,7 +39,7 @@ def wavenumber(omega, g=9.81, depth=None):
 
 
 def encounter_frequency(omega, wave_direction, forward_speed, g=9.81, depth=None):
-    """Signed encounter frequency :math:`\\omega_e=\\omega-kU\\cos\\mu` [rad/s] (THEORY §5.1).
+    """Signed encounter frequency :math:`\\omega_e=\\omega-kU\\cos\\mu` [rad/s] (docs/theory.md §5.1).
 
     Broadcasts its arguments. :math:`\\omega_e` may be zero or negative in
     following and quartering seas; the engine keeps the sign (exact, the
@@ -51,12 +51,12 @@ def encounter_frequency(omega, wave_direction, forward_speed, g=9.81, depth=None
 
 
 def smith_factor(k, smith_depth):
-    """Smith correction :math:`e^{-kd^*}` with :math:`d^*=A/B=\\sigma T` [m] (THEORY §5.2)."""
+    """Smith correction :math:`e^{-kd^*}` with :math:`d^*=A/B=\\sigma T` [m] (docs/theory.md §5.2)."""
     return np.exp(-np.asarray(k, float) * np.asarray(smith_depth, float))
 
 
 def breadth_factor(k, half_breadth, wave_direction):
-    """Oblique-wave breadth factor :math:`C_e=\\sin(ky_w\\sin\\mu)/(ky_w\\sin\\mu)` (THEORY §5.2).
+    """Oblique-wave breadth factor :math:`C_e=\\sin(ky_w\\sin\\mu)/(ky_w\\sin\\mu)` (docs/theory.md §5.2).
 
     The waterline average of :math:`\\cos(ky\\sin\\mu)` over :math:`-y_w\\le y\\le y_w`;
     :math:`C_e=1` when :math:`\\sin\\mu=0` or :math:`y_w=0`. Exact for the heave

@@ -22,7 +22,7 @@ the ship's heading; beam seas from starboard (:math:`\\mu=\\pi/2`) from :math:`\
 References
 ----------
 wavespectra documentation, https://wavespectra.readthedocs.io (conventions: "dir" coming-from,
-nautical; "efth" m²/Hz/deg). DESIGN.md (stripcore conventions).
+nautical; "efth" m²/Hz/deg). docs/conventions.md (stripcore conventions).
 """
 from __future__ import annotations
 

@@ -1,8 +1,8 @@
-"""Reference tables of THEORY.md §3.7, shared by the 2-D tests.
+"""Reference tables of docs/theory.md §3.7, shared by the 2-D tests.
 
 These are the converged values of two independent reference implementations
 (Ursell–Tasai with 24–30 multipoles and Richardson-extrapolated Frank), printed
-to four decimals in THEORY.md §3.7 and copied here digit for digit.
+to four decimals in docs/theory.md §3.7 and copied here digit for digit.
 """
 import numpy as np
 

@@ -1,4 +1,4 @@
-"""Tests of sections.conformal: the N-term close-fit conformal mapping (THEORY §2).
+"""Tests of sections.conformal: the N-term close-fit conformal mapping (docs/theory.md §2).
 
 Every test names its source of truth in its docstring. Distances from offsets
 to a fitted contour are recomputed here by dense sampling of the contour
@@ -63,10 +63,10 @@ def is_simple_quadrant_curve(y, d, tol):
 def assert_good_map(m, section, *, rms_limit, max_limit, area_limit):
     """Checks, against the section itself, that a returned map is not garbage."""
     size = max(section.half_breadth, section.draft)
-    # beam and draught exact to round-off (THEORY §2.1 identities)
+    # beam and draught exact to round-off (docs/theory.md §2.1 identities)
     assert m.half_breadth == pytest.approx(section.half_breadth, rel=1e-12, abs=1e-14 * size)
     assert m.draft == pytest.approx(section.draft, rel=1e-12, abs=1e-14 * size)
-    # univalence: root test (THEORY §2.1) and an independent look at the traced contour
+    # univalence: root test (docs/theory.md §2.1) and an independent look at the traced contour
     assert m.is_univalent()
     assert m.max_root_modulus() <= 1.0
     y, d = dense_contour(m, 721)
@@ -114,14 +114,14 @@ def kcs_station(index, draft=10.8):
                                    name=f"KCS station {index} (x = {x:g} m from AP)")
 
 
-# --------------------------------------------------------------------------- THEORY §2.2 table
-#: THEORY.md §2.2 rounded-rectangle table (rms offset error per N); an independent
+# --------------------------------------------------------------------------- docs/theory.md §2.2 table
+#: docs/theory.md §2.2 rounded-rectangle table (rms offset error per N); an independent
 #: implementation, 30 offsets of unknown spacing: compared loosely.
 THEORY_RMS = {2: 7.7e-3, 3: 4.8e-3, 4: 2.3e-3, 6: 1.7e-3, 8: 8.0e-4, 10: 3.1e-4}
 
 
 def test_rounded_rectangle_convergence_table():
-    """Rounded rectangle y_w=1, T=0.8, bilge radius 0.2, 30 offsets: THEORY §2.2 table and §7 check 2.
+    """Rounded rectangle y_w=1, T=0.8, bilge radius 0.2, 30 offsets: docs/theory.md §2.2 table and §7 check 2.
 
     rms error falls with N and agrees with the table within ±40 % (it depends
     on the offset spacing); the area is within 0.1 % of the exact area
@@ -143,7 +143,7 @@ def test_rounded_rectangle_convergence_table():
 
 
 def test_both_starts_reach_the_same_fit_on_a_smooth_section():
-    """Uniqueness of the least-squares fixed point on a smooth section (THEORY §2.2 step 1: either start)."""
+    """Uniqueness of the least-squares fixed point on a smooth section (docs/theory.md §2.2 step 1: either start)."""
     sec = Section.rectangle(2.0, 0.8, n=30, bilge_radius=0.2)
     a = fit(sec, 8, start="lewis")
     b = fit(sec, 8, start="arc-length")
@@ -153,7 +153,7 @@ def test_both_starts_reach_the_same_fit_on_a_smooth_section():
 
 # --------------------------------------------------------------------------- Lewis round trip
 def test_lewis_form_round_trip_test_vector():
-    """Fit to the Lewis form H0 = 1.6, σ = 0.92 recovers THEORY §1.2's test vector.
+    """Fit to the Lewis form H0 = 1.6, σ = 0.92 recovers docs/theory.md §1.2's test vector.
 
     a1 = 0.211898, a3 = -0.081775, M/T = 1.415776 (6 digits) with N = 2, and
     with N = 6 and 10 the same plus higher terms ~ 0: the Lewis form is an
@@ -176,7 +176,7 @@ def test_lewis_form_round_trip_test_vector():
 @pytest.mark.parametrize("beam, draft, sigma", [(2.0, 1.0, 0.6), (0.4, 1.0, 0.55), (3.0, 1.0, 0.9),
                                                 (1.0, 1.0, np.pi / 4)])
 def test_lewis_forms_recovered(beam, draft, sigma):
-    """Fit to Lewis forms reproduces sections.lewis.coefficients (closed form, THEORY §1.2) with higher terms ~ 0."""
+    """Fit to Lewis forms reproduces sections.lewis.coefficients (closed form, docs/theory.md §1.2) with higher terms ~ 0."""
     from sections.lewis import coefficients
 
     sec = Section.lewis_form(beam, draft, sigma, n=41)
@@ -189,7 +189,7 @@ def test_lewis_forms_recovered(beam, draft, sigma):
 
 
 def test_semicircle_is_the_identity_map():
-    """A semicircle of radius R maps with c0 = R and all other coefficients 0 (THEORY §1.2, semicircle)."""
+    """A semicircle of radius R maps with c0 = R and all other coefficients 0 (docs/theory.md §1.2, semicircle)."""
     sec = Section.semicircle(2.5, n=25)
     m = fit(sec, 10)
     assert m.scale == pytest.approx(2.5, rel=1e-12)
@@ -205,7 +205,7 @@ def test_semicircle_is_the_identity_map():
 ])
 @pytest.mark.parametrize("n_terms", [3, 6, 10])
 def test_beam_draught_exact_and_univalent(factory, n_terms):
-    """y_w and T equal the section's to round-off (constraints of THEORY §2.2) and the map is univalent (§2.1).
+    """y_w and T equal the section's to round-off (constraints of docs/theory.md §2.2) and the map is univalent (§2.1).
 
     Either a good map comes back or MappingFitError with a documented reason.
     """
@@ -300,7 +300,7 @@ def test_residual_threshold_rejects_a_poor_fit():
 
 
 def test_sparse_section_is_resampled_and_recorded():
-    """Fewer than 2N+4 offsets -> pchip resampling to at least 2N+4, recorded in info (THEORY §2.2 input)."""
+    """Fewer than 2N+4 offsets -> pchip resampling to at least 2N+4, recorded in info (docs/theory.md §2.2 input)."""
     theta = np.linspace(0, np.pi / 2, 6)
     sec = Section(np.sin(theta), -0.8 * np.cos(theta), name="sparse ellipse")
     m = fit(sec, 8)
@@ -312,7 +312,7 @@ def test_sparse_section_is_resampled_and_recorded():
 
 
 def test_area_weight_reduces_area_error():
-    """The weighted linearised area row (THEORY §2.2 step 2, option) drives the map area to the section area."""
+    """The weighted linearised area row (docs/theory.md §2.2 step 2, option) drives the map area to the section area."""
     sec = Section.rectangle(2.0, 0.8, n=30, bilge_radius=0.2)
     plain = fit(sec, 4)
     weighted = fit(sec, 4, area_weight=10.0)
@@ -337,7 +337,7 @@ def test_fit_best_rule_and_attempt_record():
 
 
 def test_invalid_arguments():
-    """Bad arguments raise TypeError/ValueError, not a numerical failure (DESIGN.md, Bad input)."""
+    """Bad arguments raise TypeError/ValueError, not a numerical failure (docs/design.md Bad input)."""
     sec = Section.semicircle(1.0)
     with pytest.raises(TypeError):
         fit(np.zeros((3, 2)), 4)
@@ -382,7 +382,7 @@ def smooth_sections(draw):
 def test_property_returned_maps_are_univalent_and_exact(sec, n_terms, start):
     """Any map fit() returns is univalent with exact y_w, T and small residual; otherwise a documented error.
 
-    Truth: THEORY §2.1 (univalence test, identities) and the offsets.
+    Truth: docs/theory.md §2.1 (univalence test, identities) and the offsets.
     """
     try:
         m = fit(sec, n_terms, start=start)

@@ -1,6 +1,6 @@
 """Two independent 2-D methods on the same shapes: Frank panels vs Ursell–Tasai multipoles.
 
-Truth: each method checks the other (THEORY §7 check 3). They share nothing but
+Truth: each method checks the other (docs/theory.md §7 check 3). They share nothing but
 the geometry: Frank panels the offsets traced from the map (sections.frank), the
 multipoles work on the map itself (sections.multipole). Agreement within 0.5 %
 on heave, sway, roll and the sway–roll coupling is the issue's criterion.
@@ -43,7 +43,7 @@ def _compare(mapping, kyw, n_offsets=121, section=None):
 
 
 def test_lewis_test_vector():
-    """H0 = 1.6, sigma = 0.92 at K y_w = 0.25, 0.5, 1, 1.5 (THEORY §3.7): within 0.5 %."""
+    """H0 = 1.6, sigma = 0.92 at K y_w = 0.25, 0.5, 1, 1.5 (docs/theory.md §3.7): within 0.5 %."""
     assert _compare(lewis_map(1.6, 1.0, 0.92), [0.25, 0.5, 1.0, 1.5]) < 5e-3
 
 
@@ -71,9 +71,9 @@ def test_twenty_random_lewis_forms(index):
 
 
 def test_rounded_rectangle_ten_term_map():
-    """THEORY §2.2: Ursell–Tasai on the 10-term map of the rounded rectangle (y_w = 1, T = 0.8,
+    """docs/theory.md §2.2: Ursell–Tasai on the 10-term map of the rounded rectangle (y_w = 1, T = 0.8,
     bilge radius 0.2, 30 offsets) and Frank on the exact rounded rectangle agree within 0.5 % at
-    omega^2 y_w/g = 0.5 and 1 (THEORY: 0.3 %; the difference includes the fit's own error)."""
+    omega^2 y_w/g = 0.5 and 1 (docs/theory.md: 0.3 %; the difference includes the fit's own error)."""
     mapping = fit(sections.Section.rectangle(2.0, 0.8, n=30, bilge_radius=0.2), 10)
     exact = sections.Section.rectangle(2.0, 0.8, n=201, bilge_radius=0.2)
     assert _compare(mapping, [0.5, 1.0], section=exact) < 5e-3

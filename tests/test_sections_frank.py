@@ -1,7 +1,7 @@
 """Tests of the Frank close-fit panel method (sections.frank, method="frank").
 
 Each test names its source of truth in its docstring: the converged
-semicircle and Lewis tables of THEORY.md §3.7, analytic limits (§3.7, §7.4),
+semicircle and Lewis tables of docs/theory.md §3.7, analytic limits (§3.7, §7.4),
 conservation laws (energy §7.5, reciprocity §7.6, Haskind §7.7), the
 explicit irregular frequencies of a rectangle (§4.8), the Ursell (1949)
 heave computation and Vugts' (1968) figures in validation/ (SOURCE.md there).
@@ -23,7 +23,7 @@ from reference_tables import SEMICIRCLE as SEMICIRCLE_TABLE
 RHO, G = 1025.0, 9.81
 DATA = Path(__file__).parents[1] / "validation" / "section2d_semicircle_ursell_vugts"
 
-# THEORY.md §3.7 semicircle table, with the converged nu33(2.0) = 0.12075
+# docs/theory.md §3.7 semicircle table, with the converged nu33(2.0) = 0.12075
 SEMICIRCLE = SEMICIRCLE_TABLE.copy()
 SEMICIRCLE[-1, 2] = SEMICIRCLE_NU33_CONVERGED[2.0]
 
@@ -44,7 +44,7 @@ def semicircle_default():
 
 
 def test_semicircle_table_default_accuracy(semicircle_default):
-    """Semicircle heave and sway within 0.5 % of THEORY §3.7 (Ursell–Tasai/extrapolated Frank) at the
+    """Semicircle heave and sway within 0.5 % of docs/theory.md §3.7 (Ursell–Tasai/extrapolated Frank) at the
     default setting (panels='auto', tolerance 1e-3, Richardson N/2N, lid on)."""
     sec, omega, ds = semicircle_default
     A = sec.area
@@ -78,7 +78,7 @@ def test_schema_matches_radiation_dataset(semicircle_default):
 
 
 def test_semicircle_roll_about_O_vanishes(semicircle_default):
-    """Roll of a semicircle about O is identically zero (normals pass through O; THEORY §3.7)."""
+    """Roll of a semicircle about O is identically zero (normals pass through O; docs/theory.md §3.7)."""
     sec, omega, ds = semicircle_default
     scale = RHO * sec.area * sec.half_breadth**2
     # 1e-5: the PCHIP interpolant of the 65 offsets is a circle only to about that accuracy
@@ -88,7 +88,7 @@ def test_semicircle_roll_about_O_vanishes(semicircle_default):
 
 
 def test_semicircle_infinite_frequency_limits(semicircle_default):
-    """mu33(inf) = 1 and mu22(inf) = 4/pi^2 (THEORY §3.7, exact)."""
+    """mu33(inf) = 1 and mu22(inf) = 4/pi^2 (docs/theory.md §3.7, exact)."""
     sec, omega, ds = semicircle_default
     a = ds.added_mass_infinite_frequency / (RHO * sec.area)
     assert float(a.sel(influenced_dof="Heave", radiating_dof="Heave")) == pytest.approx(1.0, rel=1e-3)
@@ -96,7 +96,7 @@ def test_semicircle_infinite_frequency_limits(semicircle_default):
 
 
 def test_first_order_convergence():
-    """Flat panels converge like O(1/N) (THEORY §4.6): plain mu33(KR=1) errors halve when N doubles
+    """Flat panels converge like O(1/N) (docs/theory.md §4.6): plain mu33(KR=1) errors halve when N doubles
     and 2 f_2N - f_N recovers the table value (0.6050) to 4 digits."""
     sec = _semicircle()
     f = {}
@@ -121,7 +121,7 @@ def _second_difference_ok(x, y, c=5.0):
 
 def test_semicircle_no_irregular_frequencies_with_lid():
     """With the lid, no trace of the semicircle's irregular frequencies (heave KR ~ 1.82, sway ~ 3.25,
-    THEORY §4.8): smooth coefficients (bounded second differences) and b >= 0 up to KR = 6; the minimum
+    docs/theory.md §4.8): smooth coefficients (bounded second differences) and b >= 0 up to KR = 6; the minimum
     singular value has no dip. Without the lid the heave dip is there (the test is sensitive)."""
     sec = _semicircle()
     KR = np.linspace(0.2, 6.0, 117)
@@ -145,7 +145,7 @@ def test_semicircle_no_irregular_frequencies_with_lid():
 
 
 def test_rectangle_irregular_frequencies():
-    """Rectangle B/T = 2 (THEORY §4.8, explicit interior eigenvalues): without the lid the minimum singular
+    """Rectangle B/T = 2 (docs/theory.md §4.8, explicit interior eigenvalues): without the lid the minimum singular
     value dips at omega^2 B/2g = 1.7127 (symmetric/heave) and 3.1533 (antisymmetric/sway); with the lid
     the coefficients are smooth (bounded second differences) and damping >= 0 over [0.05, 6]; without
     the lid the same smoothness test fails (it is sensitive)."""
@@ -177,7 +177,7 @@ def test_rectangle_irregular_frequencies():
 
 @pytest.mark.parametrize("name", ["semicircle", "lewis", "rectangle-bilge", "wedge"])
 def test_energy_pressure_vs_far_field(name):
-    """Damping from the pressure equals rho g^2 A^2/omega^3 from the radiated waves (THEORY §7.5), 1 %."""
+    """Damping from the pressure equals rho g^2 A^2/omega^3 from the radiated waves (docs/theory.md §7.5), 1 %."""
     sec = {"semicircle": _semicircle(), "lewis": Section.lewis_form(3.2, 1.0, 0.92),
            "rectangle-bilge": Section.rectangle(20.0, 8.0, bilge_radius=2.0), "wedge": Section.wedge(2.0, 1.2)}[name]
     omega = np.sqrt(G * np.array([0.1, 0.5, 1.0, 2.0]) * 2 / sec.beam)
@@ -192,7 +192,7 @@ def test_energy_pressure_vs_far_field(name):
 
 @pytest.mark.parametrize("name", ["lewis", "rectangle-bilge", "chine"])
 def test_reciprocity(name):
-    """a24 = a42 and b24 = b42 (THEORY §7.6) at the default accuracy, 0.3 % (the collocation operator is
+    """a24 = a42 and b24 = b42 (docs/theory.md §7.6) at the default accuracy, 0.3 % (the collocation operator is
     not exactly symmetric; the asymmetry falls with N: 0.5 %, 0.25 %, 0.07 % at N = 16, 24, 48)."""
     sec = {"lewis": Section.lewis_form(3.2, 1.0, 0.92), "rectangle-bilge": Section.rectangle(20.0, 8.0, bilge_radius=2.0),
            "chine": Section([0.0, 0.8, 1.0, 1.1], [-1.0, -0.7, -0.3, 0.0])}[name]
@@ -208,7 +208,7 @@ def test_reciprocity(name):
 @pytest.mark.parametrize("name", ["semicircle", "lewis", "rectangle-bilge"])
 def test_haskind_vs_direct_diffraction(name):
     """Diffraction force by Haskind (radiation potentials) equals the direct diffraction solve within
-    0.3 % of its magnitude (THEORY §4.7, §7.7), and |F_FK + F_D| = rho g A_j/K from the far field (2-D Haskind), 1 %."""
+    0.3 % of its magnitude (docs/theory.md §4.7, §7.7), and |F_FK + F_D| = rho g A_j/K from the far field (2-D Haskind), 1 %."""
     sec = {"semicircle": _semicircle(), "lewis": Section.lewis_form(3.2, 1.0, 0.92),
            "rectangle-bilge": Section.rectangle(20.0, 8.0, bilge_radius=2.0)}[name]
     omega = np.sqrt(G * np.array([0.1, 0.5, 1.0, 1.5]) * 2 / sec.beam)
@@ -225,7 +225,7 @@ def test_haskind_vs_direct_diffraction(name):
 
 
 def test_heave_excitation_long_wave_limit():
-    """|F3| -> rho g B zeta_a as K -> 0 (THEORY §7.4): the deviation shrinks with K and is < 0.1 %
+    """|F3| -> rho g B zeta_a as K -> 0 (docs/theory.md §7.4): the deviation shrinks with K and is < 0.1 %
     at KB/2 = 1e-4."""
     for sec in (_semicircle(), Section.rectangle(2.0, 1.0, bilge_radius=0.2), Section.lewis_form(3.2, 1.0, 0.92)):
         kb = np.array([1e-3, 1e-4, 1e-5])
@@ -236,7 +236,7 @@ def test_heave_excitation_long_wave_limit():
 
 
 def test_lewis_test_vector():
-    """Lewis form H0 = 1.6, sigma = 0.92 (THEORY §3.7 table, roll about O): within 0.5 %, or one unit
+    """Lewis form H0 = 1.6, sigma = 0.92 (docs/theory.md §3.7 table, roll about O): within 0.5 %, or one unit
     of the table's last digit (1e-4) for the small roll damping values (the table reads 0.0137 at 1.0
     where Ursell–Tasai, sections.multipole, gives 0.01376: it is not rounded to half a unit)."""
     sec = Section.lewis_form(3.2, 1.0, 0.92, n=81)
@@ -403,7 +403,7 @@ def ship_sections(draw):
 @given(ship_sections(), st.booleans())
 def test_fuzz_random_sections(yz, lid):
     """Random sections with bulbs, skegs, chines, flat bottoms and tumblehome: results finite, damping >= 0
-    or the frequency flagged, and no exception other than the documented ValueErrors (DESIGN 'Bad input')."""
+    or the frequency flagged, and no exception other than the documented ValueErrors (docs/design.md 'Bad input')."""
     y, z = yz
     try:
         sec = Section(y, z)
@@ -420,7 +420,7 @@ def test_fuzz_random_sections(yz, lid):
 
 
 def test_radiation_potentials_integrate_to_the_coefficients():
-    """The contour potentials (both halves) reproduce a - i b/omega = -rho sum phi n_j L (THEORY §0, §4.6)
+    """The contour potentials (both halves) reproduce a - i b/omega = -rho sum phi n_j L (docs/theory.md §0, §4.6)
     of the same panelling, and have the symmetry of their mode (heave even, sway and roll odd)."""
     sec = Section.lewis_form(3.2, 1.0, 0.92)
     omega = np.sqrt(G * np.array([0.3, 1.2]) * 2 / sec.beam)
@@ -444,7 +444,7 @@ def test_radiation_potentials_integrate_to_the_coefficients():
 def test_dofs_subset_equals_full_solve(dofs):
     """dofs= solves only the symmetry classes asked for (Heave: symmetric; Sway, Roll: antisymmetric) and
     returns only those dofs; the entries equal the full solve's on the same panelling to 1e-12 (the
-    classes are independent systems, THEORY §4.5), diagnostics included."""
+    classes are independent systems, docs/theory.md §4.5), diagnostics included."""
     sec = Section.rectangle(20.0, 8.0, n=81, bilge_radius=2.0)
     omega = np.sqrt(G * np.array([0.05, 0.5, 1.7, 3.0]) * 2 / sec.beam)
     full = sections.radiation(sec, omega, method="frank", panels=20)
@@ -536,7 +536,7 @@ def test_pinned_fixed_panelling_values(case):
 def test_round_off_on_a_wall_does_not_change_the_solution():
     """Wall nodes one ulp off the wall's abscissa (y = 10 -+ 2e-15 m, what a spline through the
     offsets returns) give the solution of the exact wall, to round-off. Truth: the Green function
-    and its panel integrals are continuous in the abscissa difference X (THEORY §4.3). Regression:
+    and its panel integrals are continuous in the abscissa difference X (docs/theory.md §4.3). Regression:
     a panel from a node on a field point's vertical to one an ulp inside was given the X > 0
     representation while its inner node carried the X < 0 branch of ln u and E1 (the sway
     diffraction force of the rectangle was off by 1-70 %); nodes within 1e-10 (relative)
@@ -588,7 +588,7 @@ def _independent_system_matrices(pm, K):
 
 @pytest.mark.parametrize("lid", [True, False])
 def test_system_matrices_have_rank_one_imaginary_part(lid):
-    # THEORY §4.1: Im G = 2 pi e^{K(z + zeta)} cos K(y - eta) is separable, so the imaginary part of
+    # docs/theory.md §4.1: Im G = 2 pi e^{K(z + zeta)} cos K(y - eta) is separable, so the imaginary part of
     # both system matrices (body and lid rows, split panels included) is an outer product; the kernel
     # relies on it (real LU + Sherman-Morrison) and must reproduce the complex matrices.
     sec = Section.rectangle(2.0, 1.0, bilge_radius=0.2)

@@ -1,8 +1,8 @@
 """Tests of sections.green: the free-surface Green function and its closed-form panel integrals.
 
 Sources of truth: scipy.special.exp1 (for g = e^u E1(u)), adaptive/Gauss
-quadrature of the integrand (for the closed forms of THEORY §4.4), the
-defining properties of G in THEORY §4.1 (symmetry, free-surface condition,
+quadrature of the integrand (for the closed forms of docs/theory.md §4.4), the
+defining properties of G in docs/theory.md §4.1 (symmetry, free-surface condition,
 outgoing far field, K -> infinity limit), finite differences (gradient).
 """
 from __future__ import annotations
@@ -81,7 +81,7 @@ def test_g_fast_lower_side_of_cut_is_conjugate():
 
 
 def test_green_symmetric():
-    """G(p, q) = G(q, p) (THEORY §4.1)."""
+    """G(p, q) = G(q, p) (docs/theory.md §4.1)."""
     rng = np.random.default_rng(1)
     for _ in range(200):
         p = complex(rng.uniform(-3, 3), -rng.uniform(0, 2))
@@ -91,7 +91,7 @@ def test_green_symmetric():
 
 
 def test_green_free_surface_condition():
-    """K G - dG/dz = 0 on z = 0 away from the source (THEORY §4.1)."""
+    """K G - dG/dz = 0 on z = 0 away from the source (docs/theory.md §4.1)."""
     rng = np.random.default_rng(2)
     for _ in range(200):
         K = 10 ** rng.uniform(-2, 1)
@@ -137,7 +137,7 @@ def test_green_infinite_frequency_limit():
 
 @pytest.mark.parametrize("case", ["random", "waterline", "lid", "vertical-on-cut", "straddle"])
 def test_panel_integrals_match_quadrature(case):
-    """Closed-form panel integrals vs 200-point Gauss quadrature of G and dG/dn (THEORY §4.4: 1e-8)."""
+    """Closed-form panel integrals vs 200-point Gauss quadrature of G and dG/dn (docs/theory.md §4.4: 1e-8)."""
     rng = np.random.default_rng(["random", "waterline", "lid", "vertical-on-cut", "straddle"].index(case) + 10)
     for _ in range(60):
         K = 10 ** rng.uniform(-1.5, 1.2)
@@ -181,7 +181,7 @@ def test_panel_integrals_match_quadrature(case):
 
 def test_self_panel_values_are_the_fluid_side_limits():
     """Self panel: the closed form equals the limit of the off-panel value from the fluid side
-    (potential continuous, derivative with the +pi jump of the source layer, THEORY §4.3-4.4)."""
+    (potential continuous, derivative with the +pi jump of the source layer, docs/theory.md §4.3-4.4)."""
     K = 0.8
     for pa, pb in ((complex(0.2, -1.0), complex(0.6, -0.8)), (complex(1.0, -0.5), complex(1.0, -0.1)),
                    (complex(0.9, -0.2), complex(1.0, 0.0))):
@@ -196,7 +196,7 @@ def test_self_panel_values_are_the_fluid_side_limits():
 
 
 def test_rankine_self_panel_closed_form():
-    """Self-panel Rankine potential L(ln(L/2) - 1) (THEORY §4.4) vs scipy quad of ln|s - L/2|."""
+    """Self-panel Rankine potential L(ln(L/2) - 1) (docs/theory.md §4.4) vs scipy quad of ln|s - L/2|."""
     from scipy.integrate import quad
     L = 0.37
     ref = 2 * quad(lambda s: np.log(s), 0, L / 2)[0]
@@ -206,7 +206,7 @@ def test_rankine_self_panel_closed_form():
 
 
 def test_panel_integrals_py_func_matches_compiled():
-    """The numba kernel and its pure-Python version agree (DESIGN: test kernels through .py_func)."""
+    """The numba kernel and its pure-Python version agree (docs/design.md "Numerics": test kernels through .py_func)."""
     args = (complex(0.4, -0.3), complex(0.0, -1.0), complex(0.1, -0.9), complex(0.7, -0.2), 1.3, False)
     a = G.panel_integrals(*args)
     b = G.panel_integrals.py_func(*args)

@@ -1,4 +1,4 @@
-"""Tests of sections.lewis (THEORY.md §1).
+"""Tests of sections.lewis (docs/theory.md §1).
 
 Truths: the §1.2 test vector (H0 = 1.6, sigma = 0.92); the semicircle
 (a1 = a3 = 0, M = R); the identities of §1.1 for y_w, T, A; the analytic range
@@ -14,7 +14,7 @@ from sections.lewis import admissible_range, coefficients, lewis_map, section_le
 
 
 def test_theory_test_vector():
-    """H0 = 1.6, sigma = 0.92 -> a1 = 0.211898, a3 = -0.081775, M/T = 1.415776 (THEORY §1.2)."""
+    """H0 = 1.6, sigma = 0.92 -> a1 = 0.211898, a3 = -0.081775, M/T = 1.415776 (docs/theory.md §1.2)."""
     lc = coefficients(1.6, 0.92)
     assert lc.a1 == pytest.approx(0.211898, abs=5e-7)
     assert lc.a3 == pytest.approx(-0.081775, abs=5e-7)
@@ -45,7 +45,7 @@ def test_round_trip_reproduces_half_breadth_draft_area(h0, frac):
 @pytest.mark.parametrize("h0", [0.3, 0.8, 1.0, 1.6, 3.0])
 def test_range_limits(h0):
     """At sigma_max the double root gives the bilge cusp a3 = -1/3; at sigma_min the map is
-    tangent at the waterline or keel, |a1| + 3 a3 = 1 (THEORY §1.3). Both are on the edge of
+    tangent at the waterline or keel, |a1| + 3 a3 = 1 (docs/theory.md §1.3). Both are on the edge of
     univalence: max |lambda| = 1."""
     smin, smax = admissible_range(h0)
     top = coefficients(h0, smax)
@@ -83,7 +83,7 @@ def test_clip_records_what_it_did():
 
 def test_fine_v_section_is_out_of_range():
     """A V-shaped fore-body section (triangle, sigma = 0.5) with H0 = 0.2 lies below
-    sigma_min = 3 pi/32 (2 - 0.2) = 0.530 and is not a Lewis form, as THEORY §1.3 warns;
+    sigma_min = 3 pi/32 (2 - 0.2) = 0.530 and is not a Lewis form, as docs/theory.md §1.3 warns;
     with H0 = 0.4 (sigma_min = 0.471) it is."""
     tri = Section.wedge(0.4, 1.0)  # H0 = 0.2, sigma = 0.5
     with pytest.raises(LewisRangeError):

@@ -3,7 +3,7 @@
 Truths, named per test: Ursell's (1949) semicircle heave solution as computed in
 validation/section2d_semicircle_ursell_vugts (6 multipoles; damping biased high
 above Ka = 1, see its SOURCE.md); the converged semicircle and Lewis tables of
-THEORY.md §3.7; exact limits (mu33(inf) = 1, mu22(inf) = 4/pi^2, roll of a circle
+docs/theory.md §3.7; exact limits (mu33(inf) = 1, mu22(inf) = 4/pi^2, roll of a circle
 about its centre = 0); the energy relation b = rho g^2 Abar^2 / omega^3; the
 Kramers–Kronig relation; reciprocity a24 = a42.
 """
@@ -22,7 +22,7 @@ RHO = 1025.0
 CIRCLE = lewis_map(1.0, 1.0, np.pi / 4)  # exact semicircle of radius 1: c = [1, 0, 0]
 AREA = np.pi / 2
 
-THEORY_SEMICIRCLE = SEMICIRCLE  # THEORY §3.7 (tests/reference_tables.py)
+THEORY_SEMICIRCLE = SEMICIRCLE  # docs/theory.md §3.7 (tests/reference_tables.py)
 THEORY_LEWIS = LEWIS_TEST_VECTOR
 
 
@@ -56,7 +56,7 @@ def test_semicircle_heave_against_ursell_file(validation_dir):
 
 
 def test_semicircle_heave_and_sway_against_theory_table():
-    """THEORY §3.7 semicircle: heave within 0.2 %, sway within 0.3 %; converged damping
+    """docs/theory.md §3.7 semicircle: heave within 0.2 %, sway within 0.3 %; converged damping
     nu33(2.0) = 0.12075 and nu33(2.5) = 0.07287 (60-multipole and extrapolated Frank)."""
     kr = THEORY_SEMICIRCLE[:, 0]
     om = _omega(kr)
@@ -77,7 +77,7 @@ def test_semicircle_heave_and_sway_against_theory_table():
 
 
 def test_semicircle_roll_about_centre_vanishes():
-    """A circle rolling about its centre displaces no water: a44 = b44 = a24 = 0 (THEORY §3.7)."""
+    """A circle rolling about its centre displaces no water: a44 = b44 = a24 = 0 (docs/theory.md §3.7)."""
     om = _omega([0.1, 0.5, 1.0, 2.0])
     res = solve(CIRCLE, om)
     ref = RHO * AREA
@@ -88,7 +88,7 @@ def test_semicircle_roll_about_centre_vanishes():
 
 
 def test_infinite_frequency_limits():
-    """Semicircle: mu33(inf) = 1 and mu22(inf) = 4/pi^2 (THEORY §3.7), to 1e-4; and the
+    """Semicircle: mu33(inf) = 1 and mu22(inf) = 4/pi^2 (docs/theory.md §3.7), to 1e-4; and the
     finite-frequency heave added mass approaches mu33(inf) at large KR."""
     a_inf = infinite_frequency_added_mass(CIRCLE, rho=RHO) / (RHO * AREA)
     assert a_inf[1, 1] == pytest.approx(1.0, abs=1e-4)
@@ -99,7 +99,7 @@ def test_infinite_frequency_limits():
 
 
 def test_lewis_test_vector_table():
-    """THEORY §3.7 Lewis form H0 = 1.6, sigma = 0.92 (roll about O with n4): every
+    """docs/theory.md §3.7 Lewis form H0 = 1.6, sigma = 0.92 (roll about O with n4): every
     coefficient within 0.3 % (plus the table's rounding)."""
     m = lewis_map(1.6, 1.0, 0.92)
     kyw = THEORY_LEWIS[:, 0]
@@ -114,7 +114,7 @@ def test_lewis_test_vector_table():
 
 
 def test_reciprocity_sway_roll():
-    """a24 = a42 and b24 = b42 (THEORY §7 check 6) on a Lewis form."""
+    """a24 = a42 and b24 = b42 (docs/theory.md §7 check 6) on a Lewis form."""
     m = lewis_map(1.3, 1.0, 0.85)
     res = solve(m, _omega(np.linspace(0.1, 2.0, 12)), tolerance=5e-5)
     scale_a = np.abs(res.added_mass[:, 0, 2]).max()
@@ -133,7 +133,7 @@ def _energy_error(res, om):
 @pytest.mark.parametrize("h0, sigma", [(1.0, np.pi / 4), (1.6, 0.92), (0.5, 0.7), (2.5, 0.98), (1.2, 0.6)])
 def test_energy_relation(h0, sigma):
     """Damping from the pressure integral equals rho g^2 Abar^2/omega^3 (two-sided radiation,
-    THEORY §3.5) within 0.5 %, heave, sway and (where it radiates) roll."""
+    docs/theory.md §3.5) within 0.5 %, heave, sway and (where it radiates) roll."""
     m = lewis_map(h0, 1.0, sigma)
     om = _omega(np.linspace(0.05, 2.5, 15), h0)
     res = solve(m, om)
@@ -144,7 +144,7 @@ def test_energy_relation(h0, sigma):
 
 def test_kramers_kronig_semicircle_heave():
     """a(w) = a(inf) + (2/pi) PV int_0^inf b(w')/(w'^2 - w^2) dw' with a(inf) = rho pi R^2/2
-    reproduces mu33 = 0.8782, 0.6448, 0.6050, 0.7265 at KR = 0.25, 0.5, 1, 2 (THEORY §7 check 8)
+    reproduces mu33 = 0.8782, 0.6448, 0.6050, 0.7265 at KR = 0.25, 0.5, 1, 2 (docs/theory.md §7 check 8)
     within 0.5 %."""
     # b on a Gauss-Legendre grid in omega up to KR = 40, plus a power-law tail
     w_max = _omega(40.0)
@@ -189,7 +189,7 @@ def test_tolerance_controls_the_error():
 
 
 def test_unreachable_tolerance_raises():
-    """strict=True fails loudly instead of returning an unconverged answer (DESIGN Numerics)."""
+    """strict=True fails loudly instead of returning an unconverged answer (docs/design.md Numerics)."""
     with pytest.raises(ConvergenceError, match="misfit"):
         solve(CIRCLE, _omega([2.0]), tolerance=1e-9, max_multipoles=12)
     res = solve(CIRCLE, _omega([2.0]), tolerance=1e-9, max_multipoles=12, strict=False)

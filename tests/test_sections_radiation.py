@@ -1,6 +1,6 @@
-"""Tests of sections.radiation: the Dataset contract of DESIGN.md and input validation.
+"""Tests of sections.radiation: the Dataset contract of docs/design.md and input validation.
 
-Truths: the schema in DESIGN.md ("Public face"); dimensional analysis (Froude
+Truths: the schema in docs/conventions.md ("Dataset schema"); dimensional analysis (Froude
 scaling of a section: a ~ rho L^2, b ~ rho L^2 omega at fixed K L); the
 netCDF format (a Dataset must survive a file round trip).
 """
@@ -100,7 +100,7 @@ def test_lewis_out_of_range_raises_or_clips_and_records():
 
 
 def test_lewis_records_how_far_the_form_is_from_the_offsets():
-    """THEORY §5.10: the Lewis form keeps B, T, A but may miss the shape; the route says by how
+    """docs/theory.md §5.10: the Lewis form keeps B, T, A but may miss the shape; the route says by how
     much. A box (sigma = 1) is far from its Lewis form; a Lewis form's own offsets are on it."""
     box = sections.radiation(Section.rectangle(10.0, 4.0), 1.0, method="lewis")
     own = sections.radiation(Section.lewis_form(10.0, 4.0, 0.9, n=201), 1.0, method="lewis")

@@ -16,7 +16,7 @@ def _reference(u):
 
 
 def test_matches_scipy_over_the_half_plane_used():
-    """1e-12 (relative to max(|g|, 1)) for 1e-5 <= |u| <= 1e3, Re u <= 0 (THEORY §4.2)."""
+    """1e-12 (relative to max(|g|, 1)) for 1e-5 <= |u| <= 1e3, Re u <= 0 (docs/theory.md §4.2)."""
     rng = np.random.default_rng(1)
     r = 10 ** rng.uniform(-5, 3, 40000)
     ang = rng.uniform(np.pi / 2, 3 * np.pi / 2, r.size)
@@ -46,7 +46,7 @@ def test_region_boundaries_are_seamless():
 
 
 def test_upper_side_of_the_cut():
-    """E1(-x + i0) = -Ei(x) - i pi (THEORY §3.3 branch rule), for +0 and -0 imaginary parts."""
+    """E1(-x + i0) = -Ei(x) - i pi (docs/theory.md §3.3 branch rule), for +0 and -0 imaginary parts."""
     for x in (0.3, 2.0, 7.5, 30.0):
         expected = np.exp(-x) * (-sp.expi(x) - 1j * np.pi)
         assert abs(exp_e1(complex(-x, 0.0)) - expected) < 1e-12 * abs(expected)
@@ -58,7 +58,7 @@ def test_conjugate_symmetry_off_the_cut():
 
 
 def test_log_removed_limit():
-    """g(u) + ln u -> -gamma_E as u -> 0 (THEORY §4.4) and is continuous with g + ln u."""
+    """g(u) + ln u -> -gamma_E as u -> 0 (docs/theory.md §4.4) and is continuous with g + ln u."""
     assert abs(exp_e1_plus_log(complex(0.0, 0.0)) + EULER_GAMMA) == 0.0
     for u in (complex(-1e-8, 1e-8), complex(0.0, 1e-10)):
         # the next term of the expansion is -u ln u

@@ -1,6 +1,6 @@
 """The section-coefficient provider (stripcore.coefficients).
 
-Sources of truth: sections.radiation itself (exact mode must equal direct calls), DESIGN.md data flow
+Sources of truth: sections.radiation itself (exact mode must equal direct calls), docs/design.md data flow
 (zero-area stations are hull ends with zero coefficients; Lewis out of range -> clipped and recorded).
 """
 import numpy as np

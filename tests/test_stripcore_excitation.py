@@ -1,8 +1,8 @@
 """STF sectional excitation (stripcore.excitation) and rao(..., excitation="stf").
 
 Sources of truth (named per test): closed-form Froude–Krylov force of a flat-bottomed wall-sided section
-and the identity int phi_3 n_z dl = -(a33 - i b33/omega)/rho (THEORY §5.8: with e^{kz} constant on the
-bottom the STF forces equal the relative-motion bracket with d* = T); THEORY §7 checks 10 (long waves)
+and the identity int phi_3 n_z dl = -(a33 - i b33/omega)/rho (docs/theory.md §5.8: with e^{kz} constant on the
+bottom the STF forces equal the relative-motion bracket with d* = T); docs/theory.md §7 checks 10 (long waves)
 and 11 (load closure); the ShipX/VERES S175 run (code to code: VERES is an STF code).
 """
 import numpy as np
@@ -21,7 +21,7 @@ RHO, G = 1025.0, 9.81
 def test_wall_sided_box_equals_relative_motion_with_draught_as_smith_depth():
     """Rectangle sections (sharp corners): F_FK = 2 rho g y_w e^{-kT} C_e exactly (the sides have n_z = 0,
     e^{kz} = e^{-kT} on the bottom), and in head seas at zero speed F_D = (-omega^2 a33 + i omega b33) e^{-kT},
-    the relative-motion bracket with the Smith depth sigma T = T (THEORY §5.2, §5.8)."""
+    the relative-motion bracket with the Smith depth sigma T = T (docs/theory.md §5.2, §5.8)."""
     B, T = 16.0, 6.0
     secs = [sections.Section.rectangle(B, T), sections.Section.rectangle(0.8 * B, T)]
     x = np.array([-10.0, 10.0])
@@ -52,7 +52,7 @@ def s60():
 
 @pytest.mark.parametrize("theory", ["modified"])
 def test_stf_long_waves_and_load_closure(s60, theory):
-    """THEORY §7 checks 10 and 11 with the STF excitation: lambda/L = 20 gives heave -> 1 and
+    """docs/theory.md §7 checks 10 and 11 with the STF excitation: lambda/L = 20 gives heave -> 1 and
     pitch/(k zeta) -> |cos mu| (2 % at Fn 0.2), and |Q|, |M| at the bow <= 1e-8 of their maxima in
     every case (the excitation enters the same conservation-form operator)."""
     mus = np.radians([90.0, 135.0, 180.0])
@@ -141,7 +141,7 @@ def test_stf_needs_frank_and_a_known_name(s60):
 def test_operator_wave_loads_replace_the_relative_motion_terms(s60):
     """Passing the relative-motion forces themselves as wave_loads (F_FK = 2 rho g y_w zeta*,
     F_D = (-omega omega_e m' + i omega N') zeta*) reproduces the modified theory exactly: its wave flux is
-    -F_D/(i omega_e) (THEORY §5.3 rule m' -> m' - i N'/omega_e)."""
+    -F_D/(i omega_e) (docs/theory.md §5.3 rule m' -> m' - i N'/omega_e)."""
     model = fukuda.StripModel.from_hull(s60)
     om = np.array([0.4, 0.6, 0.8])[:, None]
     k = om ** 2 / G

@@ -1,8 +1,8 @@
 """Strip-theory equations (stripcore.fukuda) and their checks.
 
-Sources of truth (named per test): THEORY.md §7 checks 6 (zero-speed symmetry), 10 (long waves),
+Sources of truth (named per test): docs/theory.md §7 checks 6 (zero-speed symmetry), 10 (long waves),
 11 (load closure), 12 (ordinary = modified at V = 0); the explicit coefficient table of §5.4
-against the load operator; THEORY Appendix B (test hull TH-1 regression table, 1.5 %).
+against the load operator; docs/theory.md Appendix B (test hull TH-1 regression table, 1.5 %).
 """
 import numpy as np
 import pytest
@@ -42,7 +42,7 @@ def s60_grid(s60):
 @pytest.mark.parametrize("theory", ["ordinary", "modified"])
 @pytest.mark.parametrize("end_terms", [True, False])
 def test_load_closure_every_case(s60_grid, theory, end_terms):
-    """THEORY §7 check 11: |Q(x_F)|, |M(x_F)| <= 1e-8 of their maxima, every speed, heading, frequency."""
+    """docs/theory.md §7 check 11: |Q(x_F)|, |M(x_F)| <= 1e-8 of their maxima, every speed, heading, frequency."""
     hull, (W, K, WE, MU, U), a, b = s60_grid
     model = fukuda.StripModel.from_hull(hull)
     WE = np.where(np.abs(WE) < 1e-3, 1e-3, WE)
@@ -55,7 +55,7 @@ def test_load_closure_every_case(s60_grid, theory, end_terms):
 
 
 def test_closure_with_kg_above_kb_and_user_weights(s60):
-    """THEORY §5.10 + check 11: with KG != KB the rho g V (KB - KG) couple keeps the closure exact."""
+    """docs/theory.md §5.10 + check 11: with KG != KB the rho g V (KB - KG) couple keeps the closure exact."""
     w = 1.05 * RHO * np.asarray(s60.area) * (1 + 0.1 * np.cos(np.pi * s60.x / s60.length))
     w *= RHO * s60.volume / (s60.weights @ w)
     hull = s60.with_mass(mass_per_length=w, kg=s60.draft, mass_rtol=0.02)
@@ -66,7 +66,7 @@ def test_closure_with_kg_above_kb_and_user_weights(s60):
 
 
 def test_operator_equals_explicit_coefficient_table(s60_grid):
-    """THEORY §5.4/§5.6: the free-end operator gives exactly the explicit coefficient table (both theories)."""
+    """docs/theory.md §5.4/§5.6: the free-end operator gives exactly the explicit coefficient table (both theories)."""
     hull, (W, K, WE, MU, U), a, b = s60_grid
     model = fukuda.StripModel.from_hull(hull)
     WE = np.where(np.abs(WE) < 1e-3, 1e-3, WE)
@@ -81,7 +81,7 @@ def test_operator_equals_explicit_coefficient_table(s60_grid):
 
 
 def test_zero_speed_symmetry_and_theories_coincide(s60_grid):
-    """THEORY §7 check 6 (d = D, e = E at V = 0) and check 12 (ordinary = modified at V = 0)."""
+    """docs/theory.md §7 check 6 (d = D, e = E at V = 0) and check 12 (ordinary = modified at V = 0)."""
     hull, (W, K, WE, MU, U), a, b = s60_grid
     model = fukuda.StripModel.from_hull(hull)
     z = U == 0
@@ -98,7 +98,7 @@ def test_zero_speed_symmetry_and_theories_coincide(s60_grid):
 
 
 def test_fore_aft_symmetric_hull_damping_coupling_antisymmetric():
-    """THEORY §7 check 6: fore-aft symmetric hull, ordinary theory, e = -E at any speed (with V > 0)."""
+    """docs/theory.md §7 check 6: fore-aft symmetric hull, ordinary theory, e = -E at any speed (with V > 0)."""
     hull = stripcore.hulls.wigley("I", n_stations=21)
     model = fukuda.StripModel.from_hull(hull)
     om = np.array([4.0, 5.0, 6.0])
@@ -115,7 +115,7 @@ def test_fore_aft_symmetric_hull_damping_coupling_antisymmetric():
 
 @pytest.mark.parametrize("theory", ["ordinary", "modified"])
 def test_long_wave_limits(s60, theory):
-    """THEORY §7 check 10 / §5.9: lambda/L = 20, headings 90-180 deg, Fn 0-0.3: heave -> 1,
+    """docs/theory.md §7 check 10 / §5.9: lambda/L = 20, headings 90-180 deg, Fn 0-0.3: heave -> 1,
     pitch/(k zeta) -> |cos mu|, shear and moment -> 0 (and keep falling as lambda grows: lambda/L = 160)."""
     mus = np.radians([90, 120, 135, 150, 180])
     ds = stripcore.rao(s60, wavelength_over_length=[20.0, 160.0], wave_direction=mus,
@@ -133,7 +133,7 @@ def test_long_wave_limits(s60, theory):
     assert np.all(m[..., 1] < 0.6 * m[..., 0]) and np.all(q[..., 1] < 0.6 * q[..., 0])
 
 
-# --------------------------------------------------------------------------- TH-1 (THEORY Appendix B)
+# --------------------------------------------------------------------------- TH-1 (docs/theory.md Appendix B)
 TH1 = np.array([
     [3.00, 0, 1.447, 0.9091, 0.9383, 0.01213, 0.00360], [2.00, 0, 1.772, 0.7958, 0.8602, 0.02356, 0.00697],
     [1.50, 0, 2.047, 0.6496, 0.7568, 0.03541, 0.01042], [1.25, 0, 2.242, 0.5185, 0.6610, 0.04370, 0.01278],
@@ -155,7 +155,7 @@ def th1_hull():
 
 
 def test_th1_regression_table():
-    """THEORY Appendix B: TH-1 (ordinary theory, head seas, Lewis + Ursell-Tasai) within 1.5 %."""
+    """docs/theory.md Appendix B: TH-1 (ordinary theory, head seas, Lewis + Ursell-Tasai) within 1.5 %."""
     hull = th1_hull()
     emb = stripcore.hulls.th1()
     assert emb.volume == pytest.approx(hull.volume, rel=1e-14) and np.array_equal(emb.x, hull.x)
@@ -176,7 +176,7 @@ def test_th1_regression_table():
 
 
 def test_timman_newman_modified_not_ordinary():
-    """THEORY §5.8 / check 6: fore-aft symmetric hull with pointed ends, the speed parts of the heave-pitch
+    """docs/theory.md §5.8 / check 6: fore-aft symmetric hull with pointed ends, the speed parts of the heave-pitch
     coupling impedances are equal and opposite for the modified set; the ordinary set lacks the
     (V/omega_e^2) int N' terms and breaks it."""
     hull = stripcore.hulls.wigley("I", n_stations=41)
@@ -196,7 +196,7 @@ def test_timman_newman_modified_not_ordinary():
 
 @pytest.mark.parametrize("theory", ["ordinary", "modified"])
 def test_blunt_ends_closure_and_end_term_option(theory):
-    """THEORY §5.8/§5.7: with blunt ends (box barge, m' != 0 at x_A and x_F) the end terms matter; the loads
+    """docs/theory.md §5.8/§5.7: with blunt ends (box barge, m' != 0 at x_A and x_F) the end terms matter; the loads
     close to round-off both with them (STF) and without them (KKJ), and the two options differ at speed only."""
     x = np.linspace(-50, 50, 21)
     hull = stripcore.Hull.from_sections(x, [sections.Section.rectangle(16.0, 6.0) for _ in x], length=100.0)

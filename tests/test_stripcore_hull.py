@@ -2,7 +2,7 @@
 
 Sources of truth: closed-form hydrostatics of a rectangular box barge (V = LBT, KB = T/2,
 BM_L = L^2/(12 T), all coefficients 1, S = L(B + 2T)); exactness of the trapezoid rule for
-piecewise-linear integrands; DESIGN.md axes (AP -> midship conversion).
+piecewise-linear integrands; docs/conventions.md axes (AP -> midship conversion).
 """
 import numpy as np
 import pytest
@@ -44,7 +44,7 @@ def test_bm_l_trapezoid_value():
 
 
 def test_ap_origin_converted_and_noted():
-    """DESIGN.md: offsets from the AP are converted to midship axes on entry, and the hull says so."""
+    """docs/conventions.md: offsets from the AP are converted to midship axes on entry, and the hull says so."""
     L = 100.0
     x = np.linspace(0, L, 11)
     secs = [sections.Section.rectangle(16.0, 5.0) for _ in x]
@@ -89,7 +89,7 @@ def test_resample_keeps_volume_and_clusters():
 
 
 def test_bad_hull_inputs_name_station():
-    """DESIGN.md 'Bad input': unsorted, duplicated, interior zero-area stations raise OffsetsError naming the station."""
+    """docs/design.md 'Bad input': unsorted, duplicated, interior zero-area stations raise OffsetsError naming the station."""
     s = sections.Section.rectangle(10.0, 4.0)
     with pytest.raises(OffsetsError, match=r"station 2 .*unsorted-x"):
         stripcore.Hull.from_sections([0.0, 2.0, 1.0, 3.0], [s, s, s, s], length=3.0)

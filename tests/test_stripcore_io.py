@@ -1,7 +1,7 @@
 """netCDF I/O (stripcore.io).
 
-Sources of truth: DESIGN.md 'Public face' (complex-safe netCDF round trip) and 'Bad input' (a write never
-leaves a half-written file); THEORY §0 (Capytaine's exp(-i omega t) = complex conjugate).
+Sources of truth: docs/conventions.md 'Dataset schema' (complex-safe netCDF round trip) and 'Bad input' (a write never
+leaves a half-written file); docs/theory.md §0 (Capytaine's exp(-i omega t) = complex conjugate).
 """
 import os
 import signal
@@ -90,7 +90,7 @@ io.write(ds, {str(target)!r})
 
 
 def test_capytaine_convention(ds):
-    """THEORY §0: exp(-i omega t) amplitudes are the complex conjugates; magnitudes unchanged."""
+    """docs/theory.md §0: exp(-i omega t) amplitudes are the complex conjugates; magnitudes unchanged."""
     c = io.to_capytaine(ds)
     np.testing.assert_array_equal(c.heave.values, np.conj(ds.heave.values))
     np.testing.assert_array_equal(np.abs(c.vertical_bending_moment.values), np.abs(ds.vertical_bending_moment.values))

@@ -171,14 +171,14 @@ def test_package_data_declared_for_the_tables():
     ([[np.nan, 0.5], [0.5, 0.0]], "not finite"),
 ])
 def test_bad_scatter_is_a_clear_error(cells, match):
-    """Source of truth: DESIGN.md "Bad input" and issue 6 (a scatter diagram that does not sum to one)."""
+    """Source of truth: docs/design.md "Bad input" and issue 6 (a scatter diagram that does not sum to one)."""
     with pytest.raises(SpectralInputError, match=match) as e:
         lt.ScatterDiagram([1.0, 2.0], [5.0, 7.0], cells)
     assert isinstance(e.value, ValueError)
 
 
 def test_bad_scatter_files(tmp_path):
-    """Source of truth: DESIGN.md "Bad input": messages name the file and the row."""
+    """Source of truth: docs/design.md "Bad input": messages name the file and the row."""
     (tmp_path / "a.csv").write_text("Hs\\Tz,6,8\n1,10,20\n3,30\n")
     with pytest.raises(SpectralInputError, match="row 3"):
         lt.read_scatter(tmp_path / "a.csv")
@@ -189,7 +189,7 @@ def test_bad_scatter_files(tmp_path):
 
 
 def test_bad_operational_profile():
-    """Source of truth: DESIGN.md "Bad input": weights must be a probability table."""
+    """Source of truth: docs/design.md "Bad input": weights must be a probability table."""
     with pytest.raises(SpectralInputError, match="sum to"):
         lt.OperationalProfile([5.0], [np.pi, 2.6], [[0.5, 0.6]])
     with pytest.raises(SpectralInputError, match="shape"):

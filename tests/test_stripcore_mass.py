@@ -1,6 +1,6 @@
 """Mass distributions (stripcore.mass).
 
-Sources of truth: THEORY §5.6 (int m_s = rho V, int m_s xi = 0, int m_s xi^2 = I_yy with the one
+Sources of truth: docs/theory.md §5.6 (int m_s = rho V, int m_s xi = 0, int m_s xi^2 = I_yy with the one
 quadrature), §5.10 (pitch restoring gains rho g V (KB - KG)), issue 4 item 3 (default k_yy = 0.25 L,
 default KG = KB, total mass and LCG checked against the displacement and LCB).
 """
@@ -18,7 +18,7 @@ def hull():
 
 
 def test_standard_distribution_consistent(hull):
-    """THEORY §5.6 with the trapezoid rule: mass = rho V, LCG = LCB, k_yy = 0.25 L, KG = KB, m_s >= 0."""
+    """docs/theory.md §5.6 with the trapezoid rule: mass = rho V, LCG = LCB, k_yy = 0.25 L, KG = KB, m_s >= 0."""
     m = hull.mass
     w, x = hull.weights, hull.x
     assert m.kind == "standard"
@@ -56,7 +56,7 @@ def test_user_curve_corrected_exactly_and_gyradius_checked(hull):
 
 
 def test_kg_enters_pitch_restoring(hull):
-    """THEORY §5.10: C = 2 rho g int y_w xi^2 + rho g V (KB - KG); GM_L = KB + BM_L - KG."""
+    """docs/theory.md §5.10: C = 2 rho g int y_w xi^2 + rho g V (KB - KG); GM_L = KB + BM_L - KG."""
     kg = hull.draft
     h = hull.with_mass(kg=kg)
     model = fukuda.StripModel.from_hull(h)

@@ -1,8 +1,8 @@
 """rao() orchestration and the result Dataset (stripcore.rao, stripcore.coefficients).
 
-Sources of truth: DESIGN.md 'Public face' (dims, variables, coords, conventions) and 'Data flow'
+Sources of truth: docs/conventions.md 'Dataset schema' (dims, variables, coords, conventions) and 'Data flow'
 (section coefficients once per station, never inside the heading/speed loop); issue 4 (table
-interpolation error <= 0.1 %, bad headings/speeds rejected); DESIGN.md motion conventions
+interpolation error <= 0.1 %, bad headings/speeds rejected); docs/conventions.md motion conventions
 (vertical displacement = heave - (x - x_G) pitch; hogging positive: a wave crest amidships in
 long head waves hogs the hull).
 """
@@ -27,7 +27,7 @@ def ds(hull):
 
 
 def test_dataset_structure(ds, hull):
-    """DESIGN.md: dims (forward_speed, wave_direction, omega[, x]), variables, coords and attributes."""
+    """docs/conventions.md: dims (forward_speed, wave_direction, omega[, x]), variables, coords and attributes."""
     assert dict(ds.sizes) == {"forward_speed": 2, "wave_direction": 5, "omega": 5, "x": 9}
     for v in ("heave", "pitch"):
         assert ds[v].dims == ("forward_speed", "wave_direction", "omega") and np.iscomplexobj(ds[v])
@@ -48,7 +48,7 @@ def test_dataset_structure(ds, hull):
 
 
 def test_motion_kinematics(ds, hull):
-    """DESIGN.md: displacement = heave - (x - x_G) pitch; acceleration = -omega_e^2 displacement."""
+    """docs/conventions.md: displacement = heave - (x - x_G) pitch; acceleration = -omega_e^2 displacement."""
     xg = hull.mass.lcg
     x = ds.x.values
     disp = ds.heave.values[..., None] - (x - xg) * ds.pitch.values[..., None]
@@ -63,24 +63,24 @@ def test_motion_kinematics(ds, hull):
 
 
 def test_hogging_positive_with_crest_amidships(hull):
-    """DESIGN.md sign: long head waves, V = 0, crest amidships at t = 0 -> hogging, VBM(0) real part > 0."""
+    """docs/conventions.md sign: long head waves, V = 0, crest amidships at t = 0 -> hogging, VBM(0) real part > 0."""
     r = stripcore.rao(hull, wavelength_over_length=[1.5, 2.0, 3.0], wave_direction=np.pi, x=[0.0])
     m = r.vertical_bending_moment.values[0, 0, :, 0]
     assert np.all(m.real > 0) and np.all(np.abs(np.angle(m)) < np.radians(30))
 
 
 def test_nondimensional(ds):
-    """THEORY §6: heave/zeta, pitch/(k zeta), Q/(rho g B L), M/(rho g B L^2)."""
+    """docs/theory.md §6: heave/zeta, pitch/(k zeta), Q/(rho g B L), M/(rho g B L^2)."""
     nd = stripcore.nondimensional(ds)
     rho, g, B, L = (ds.attrs[k] for k in ("rho", "g", "beam", "length"))
     np.testing.assert_allclose(nd.pitch, np.abs(ds.pitch) / ds.wavenumber)
     np.testing.assert_allclose(nd.vertical_bending_moment, np.abs(ds.vertical_bending_moment) / (rho * g * B * L * L))
     peak = nd.vertical_bending_moment.sel(x=0.0, method="nearest").isel(forward_speed=0, wave_direction=-1).max()
-    assert 0.005 < float(peak) < 0.04          # THEORY §6: 0.01-0.03 typical near lambda/L = 1
+    assert 0.005 < float(peak) < 0.04          # docs/theory.md §6: 0.01-0.03 typical near lambda/L = 1
 
 
 def test_section_solves_once_per_station(hull):
-    """DESIGN.md data flow: the provider is called once per immersed station, whatever the speeds/headings."""
+    """docs/design.md data flow: the provider is called once per immersed station, whatever the speeds/headings."""
     calls = []
 
     def provider(section, omega):
@@ -134,7 +134,7 @@ def test_bad_requests_rejected(hull):
 
 
 def test_following_seas_zero_encounter_frequency_flagged(hull):
-    """THEORY §5.1: omega_e -> 0 in following seas is flagged, results stay finite (no silent NaN)."""
+    """docs/theory.md §5.1: omega_e -> 0 in following seas is flagged, results stay finite (no silent NaN)."""
     U = 5.0
     om0 = 9.81 / U                                   # omega_e = omega - omega^2 U / g = 0
     r = stripcore.rao(hull, omega=[0.5 * om0, om0, 1.3 * om0], wave_direction=0.0, forward_speed=U)

@@ -1,6 +1,6 @@
 """Offsets readers (stripcore.readers) and their error messages.
 
-Source of truth: DESIGN.md 'Bad input' and issue 4 'Done when': every damaged offsets file gives a
+Source of truth: docs/design.md 'Bad input' and issue 4 'Done when': every damaged offsets file gives a
 ValueError subclass naming the file, the station and the point (and the rule); a good file reads back
 exactly (write_offsets_csv -> read_offsets_csv reproduces the hull's volume to round-off).
 """
@@ -158,7 +158,7 @@ def test_masses_not_matching_displacement(tmp_path):
 
 
 def test_lcg_not_matching_lcb_and_negative_mass():
-    """THEORY §5.6: LCG must equal LCB (within 0.5 % L) and weights must be >= 0, else MassError."""
+    """docs/theory.md §5.6: LCG must equal LCB (within 0.5 % L) and weights must be >= 0, else MassError."""
     h = stripcore.hulls.series60(0.7)
     with pytest.raises(MassError, match="lcg-mismatch"):
         h.with_mass(lcg=h.lcb + 0.02 * h.length)

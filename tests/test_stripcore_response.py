@@ -3,7 +3,7 @@
 Sources of truth are named in each test: the change of variables
 S_e(w_e) dw_e = S(w) dw (St. Denis & Pierson 1953; Price & Bishop 1974 §8.4),
 the point-wise Jacobian formula with folded branches, and the RAO Dataset
-schema of DESIGN.md ("Public face").
+schema of docs/conventions.md ("Dataset schema").
 """
 import numpy as np
 import pytest
@@ -16,7 +16,7 @@ G = 9.81
 
 
 def synthetic_rao(omega=None, mu=None, U=None, x=None, g=G, L=100.0, descending=False):
-    """An RAO Dataset with exactly the schema of stripcore.rao (DESIGN.md), built from closed forms.
+    """An RAO Dataset with exactly the schema of stripcore.rao (docs/design.md), built from closed forms.
 
     Heave and pitch are damped oscillators in the encounter frequency, the
     motions at x follow from them, relative_motion = displacement - wave, loads
@@ -171,7 +171,7 @@ def test_response_spectrum_is_H2_S(ds, sea, spec):
 
 
 def test_relative_velocity_spectrum(ds, spec):
-    """Source of truth: relative velocity = i w_e r for x(t) = Re(X e^{i w_e t}) (DESIGN.md), so its
+    """Source of truth: relative velocity = i w_e r for x(t) = Re(X e^{i w_e t}) (docs/conventions.md), so its
     spectrum is w_e^2 times the relative-motion spectrum and its m0 equals the relative-motion m2."""
     ratio = spec.relative_velocity / spec.relative_motion
     np.testing.assert_allclose(ratio.transpose(*spec.relative_velocity.dims).values,
@@ -227,7 +227,7 @@ def test_short_crested_is_weighted_sum(spec):
 
 @pytest.mark.slow
 def test_real_engine_dataset_schema():
-    """Source of truth: the RAO Dataset of stripcore.rao (DESIGN.md "Public face"): the spectral
+    """Source of truth: the RAO Dataset of stripcore.rao (docs/conventions.md "Dataset schema"): the spectral
     chain must run on it unchanged and conserve the variance. (Marked slow: ~7 s warm, much more
     when the section kernels have to be recompiled; deselect with -m "not slow".)"""
     import stripcore
@@ -247,7 +247,7 @@ def test_real_engine_dataset_schema():
 
 # ------------------------------------------------------------------ bad input
 def test_missing_omega_is_a_clear_error(ds, sea):
-    """Source of truth: DESIGN.md "Bad input": a ValueError subclass naming the missing dimension."""
+    """Source of truth: docs/design.md "Bad input": a ValueError subclass naming the missing dimension."""
     bad = ds.isel(omega=0)
     with pytest.raises(SpectralInputError, match="no 'omega' dimension"):
         response.response_spectra(bad, sea)
@@ -255,7 +255,7 @@ def test_missing_omega_is_a_clear_error(ds, sea):
 
 
 def test_missing_forward_speed_and_degree_headings(ds, sea):
-    """Source of truth: DESIGN.md conventions (dims; radians inside): clear ValueErrors."""
+    """Source of truth: docs/conventions.md conventions (dims; radians inside): clear ValueErrors."""
     with pytest.raises(SpectralInputError, match="forward_speed"):
         response.response_spectra(ds.isel(forward_speed=0), sea)
     deg = ds.assign_coords(wave_direction=np.degrees(ds.wave_direction.values))
@@ -272,6 +272,6 @@ def test_finite_depth_encounter_is_rejected(ds, sea):
 
 
 def test_unknown_variable(ds, sea):
-    """Source of truth: DESIGN.md "Bad input"."""
+    """Source of truth: docs/design.md "Bad input"."""
     with pytest.raises(SpectralInputError, match="no variable 'roll'"):
         response.response_spectra(ds, sea, ["roll"])

@@ -88,7 +88,7 @@ def test_slamming_rate_against_monte_carlo():
 
 
 def test_slamming_bad_input(spec):
-    """Source of truth: DESIGN.md "Bad input": ValueError subclasses naming the rule."""
+    """Source of truth: docs/design.md "Bad input": ValueError subclasses naming the rule."""
     with pytest.raises(SpectralInputError, match="not an output position"):
         slamming.slamming_statistics(spec, 12.3, 2.0, 3.0, length=100.0)
     with pytest.raises(SpectralInputError, match="draft"):

@@ -192,7 +192,7 @@ def test_wave_spectrum_dataarray_has_units_and_periods():
     (lambda: spectra.convert_period(10, "tp", "tq"), "period must be"),
 ])
 def test_bad_input_is_a_clear_value_error(call, match):
-    """Source of truth: DESIGN.md "Bad input" (ValueError subclass naming the argument and rule)."""
+    """Source of truth: docs/design.md "Bad input" (ValueError subclass naming the argument and rule)."""
     with pytest.raises(SpectralInputError, match=match) as e:
         call()
     assert isinstance(e.value, ValueError) and e.value.rule

@@ -154,7 +154,7 @@ def test_most_probable_largest_duration_and_bandwidth_correction():
 
 
 def test_statistics_bad_input():
-    """Source of truth: DESIGN.md "Bad input": ValueError subclasses with the argument named."""
+    """Source of truth: docs/design.md "Bad input": ValueError subclasses with the argument named."""
     with pytest.raises(SpectralInputError, match="exactly one"):
         st.most_probable_largest(1.0)
     with pytest.raises(SpectralInputError, match="m2"):
@@ -197,7 +197,7 @@ def test_cli_stats_prints_and_writes(rao_file, tmp_path, capsys):
 
 
 def test_cli_stats_bad_input_is_one_line(rao_file, capsys):
-    """Source of truth: DESIGN.md "Bad input" (one-line message, exit status 2, no traceback)."""
+    """Source of truth: docs/design.md "Bad input" (one-line message, exit status 2, no traceback)."""
     from stripcore import cli_spectral
     rc = cli_spectral.main(["stats", str(rao_file), "--hs", "-5", "--tp", "10", "-o", ""])
     err = capsys.readouterr().err

@@ -1,6 +1,6 @@
 """Wave kinematics (stripcore.waves) and the oblique-wave breadth factor.
 
-Sources of truth: THEORY §5.1-5.2 (omega_e = omega - k U cos mu, Smith factor exp(-k sigma T),
+Sources of truth: docs/theory.md §5.1-5.2 (omega_e = omega - k U cos mu, Smith factor exp(-k sigma T),
 Ce = sin(k y_w sin mu)/(k y_w sin mu)); the Froude-Krylov force on a wall-sided box in closed form /
 by direct quadrature of the incident-wave pressure; beam-sea symmetry (pitch = 0 for a fore-aft
 symmetric hull at zero speed).
@@ -17,7 +17,7 @@ G = 9.81
 
 
 def test_wavenumber_and_encounter_frequency_signs():
-    """THEORY §5.1: deep water k = omega^2/g; head seas omega_e = omega + kU; following seas can be < 0."""
+    """docs/theory.md §5.1: deep water k = omega^2/g; head seas omega_e = omega + kU; following seas can be < 0."""
     om = np.array([0.3, 0.6, 1.0])
     k = waves.wavenumber(om)
     np.testing.assert_allclose(k, om ** 2 / G, rtol=1e-15)
@@ -34,7 +34,7 @@ def test_wavenumber_and_encounter_frequency_signs():
 @pytest.mark.parametrize("mu_deg", [90, 120, 150, 180])
 def test_breadth_and_smith_factor_vs_box_froude_krylov(mu_deg):
     """Wall-sided box B x T: direct quadrature of rho g e^{kz} e^{-iky sin mu} over the bottom equals
-    rho g B exp(-k d*) Ce with d* = sigma T = T (exact for wall-sided sections, THEORY §5.2)."""
+    rho g B exp(-k d*) Ce with d* = sigma T = T (exact for wall-sided sections, docs/theory.md §5.2)."""
     B, T, mu = 16.0, 6.0, np.radians(mu_deg)
     sec = sections.Section.rectangle(B, T)
     d_star = sec.area / sec.beam

@@ -7,7 +7,7 @@ Issue 5: heave/ζ and pitch/(kζ) within 0.1 (absolute) of the measurements for
 
 * Salvesen–Tuck–Faltinsen's complete strip theory — modified (STF) coefficients
   with the STF excitation (exact Froude–Krylov and diffraction from the contour
-  potentials, THEORY §5.8, recommended there for bulbous sections and transom
+  potentials, docs/theory.md §5.8, recommended there for bulbous sections and transom
   sterns at speed): meets the threshold at all four curves (heave at Fn 0.28,
   λ/L 0.846: 0.256 against 0.356, |dev| 0.0997 — a margin of 3e-4, inside the
   ±0.019 that the ±0.5 % digitisation of f_e is worth there; converged in the

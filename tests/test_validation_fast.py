@@ -17,7 +17,7 @@ def test_semicircle_all_routes_within_half_percent_of_ursell():
 
 
 def test_routes_agree_on_a_lewis_form():
-    """Lewis form H0 1.6, sigma 0.92 (THEORY §3.7 test vector): lewis and conformal within 0.5 % of Frank."""
+    """Lewis form H0 1.6, sigma 0.92 (docs/theory.md §3.7 test vector): lewis and conformal within 0.5 % of Frank."""
     c = sections2d.compare_routes()
     assert c.passed, c.summary()
 
@@ -86,9 +86,9 @@ def test_s175_head_seas_zero_speed_vs_veres():
 
 def test_s175_at_speed_modified_theory_vs_veres():
     """ShipX/VERES 4.02.3 S175 run at Fn 0.248 (validation/s175_shipx_mss), head and bow seas: VERES is an
-    STF code and STF's coefficients are the modified (Tasai/Söding) form (THEORY §5.8), so with
+    STF code and STF's coefficients are the modified (Tasai/Söding) form (docs/theory.md §5.8), so with
     theory='modified' heave/zeta and pitch/(k zeta) agree within 7 % of the VERES peak for
-    0.4 <= lambda/L <= 3 (measured 3.3-5.8 %; the ordinary form is 10-11 % off in pitch; THEORY §5.10
+    0.4 <= lambda/L <= 3 (measured 3.3-5.8 %; the ordinary form is 10-11 % off in pitch; docs/theory.md §5.10
     reports about 2 % for an independent implementation with close-fit sections)."""
     c = s175.compare(headings=(("head", 0.0), ("bow", 30.0)), speeds=(0.248,), section_method="conformal",
                      theory="modified")
@@ -99,7 +99,7 @@ def test_s175_at_speed_modified_theory_vs_veres():
 
 def test_s175_beam_seas_stf_excitation_vs_veres():
     """ShipX/VERES 4.02.3 S175 run, beam seas, Fn 0 and 0.248: with the STF excitation (exact
-    Froude–Krylov + diffraction from the Frank potentials, THEORY §5.8, as VERES computes it) heave/zeta
+    Froude–Krylov + diffraction from the Frank potentials, docs/theory.md §5.8, as VERES computes it) heave/zeta
     is within 6 % of the VERES peak for 0.4 <= lambda/L <= 3 (measured 3.6 %, 3.0 %); the relative-motion
     excitation with the Smith factor is 22-23 % low at the beam-sea heave peak."""
     c = s175.compare(headings=(("beam", 90.0),), speeds=(0.0, 0.248), section_method="frank", theory="modified",

@@ -18,7 +18,7 @@ modified). Investigated one input or option at a time
 (:mod:`validation.dtmb5512_sensitivity` reproduces the numbers); none is an
 input or engine error that explains it:
 
-* transom end terms (THEORY §5.8 keeps them for a transom stern at speed, the
+* transom end terms (docs/theory.md §5.8 keeps them for a transom stern at speed, the
   engine's default): the first station, x = -1.52 m, is dry, so m'(x_A) = 0 and
   the end terms vanish here; starting at the last wet station (-1.51 m,
   transom immersion 0.004 m; -1.50 m, 0.013 m) changes this point by <= 0.001;
@@ -26,7 +26,7 @@ input or engine error that explains it:
   displacement, heave change <= 0.004; the dome itself (x 1.2-1.52 m) is part 0
   and is included;
 * KG ± 0.02 m: ± 0.001; 25 or 80 stations: <= 0.003; Frank and auto identical;
-  Lewis 0.103 (Lewis misrepresents the dome sections, THEORY §5.10); the
+  Lewis 0.103 (Lewis misrepresents the dome sections, docs/theory.md §5.10); the
   conformal route fails on the dome stations; STF excitation (exact
   Froude–Krylov and 2-D diffraction, §5.8) 0.107 (0.101 with modified);
   k_yy 0.25 L 0.102, 0.24 L 0.089 (an unverified input: report only);

@@ -9,7 +9,7 @@ test suite; run it with::
     python -m validation.dtmb5512_sensitivity              # strip-theory variants (~1 min)
     python -m validation.dtmb5512_sensitivity --capytaine  # plus the 3-D Capytaine checks
 
-Variants (THEORY.md sections in brackets):
+Variants (docs/theory.md sections in brackets):
 
 * transom (§5.8): the hull of :func:`validation.dtmb5512.hull` starts at the dry
   station x = -1.52 m, so m'(x_A) = 0 and the end terms vanish although
@@ -27,7 +27,7 @@ Variants (THEORY.md sections in brackets):
 * excitation (§5.2, §5.8): without the Smith factor (not a valid option, shown
   for scale), and the STF excitation (exact Froude–Krylov integral plus the
   2-D diffraction force from the Frank heave potential) in place of the
-  relative-motion approximation that THEORY warns is poor for bulbous sections;
+  relative-motion approximation that docs/theory.md warns is poor for bulbous sections;
 * ``--capytaine``: Capytaine 3-D at zero speed and with its forward-speed
   approximation (zero-speed Green function at ω_e, m-terms, ρU∂φ/∂x in the
   pressure) on a panel mesh of the same stations.
@@ -115,7 +115,7 @@ def build_hull(*, x_aft=None, dome_loop=False, draft=dtmb5512.DRAFT, kyy_over_le
 
 @contextlib.contextmanager
 def _without_smith_factor():
-    """Temporarily drop e^{-kd*} from the effective wave (THEORY §5.2) -- for scale only, not a valid option."""
+    """Temporarily drop e^{-kd*} from the effective wave (docs/theory.md §5.2) -- for scale only, not a valid option."""
     import stripcore.fukuda as fk
 
     original = fk.wave_factor
@@ -145,7 +145,7 @@ def strip_heave_pitch(h, omega, froude_number, *, section_method="frank", theory
 
 
 def stf_heave_pitch(h, omega, froude_number, *, theory="ordinary", end_terms=True):
-    """Head-sea heave and pitch with the STF excitation of THEORY §5.8 (Frank sections).
+    """Head-sea heave and pitch with the STF excitation of docs/theory.md §5.8 (Frank sections).
 
     :math:`F'_{FK}=-\\rho g\\,e^{ikx}\\int_Ce^{kz}n_z\\,dl`,
     :math:`F'_D=\\rho\\omega\\omega_e\\,e^{ikx}\\int_C\\hat\\varphi_3n_ze^{kz}\\,dl`

@@ -47,7 +47,7 @@ def registry(*, fast=False):
             ("dtmb5512_stf", lambda: _renamed(dtmb5512.compare(theory="modified", excitation="stf"), "dtmb5512_stf")),
             ("pdstrip_series60_motions_ordinary",
              lambda: _renamed(pdstrip_series60.compare_motions(theory="ordinary"), "pdstrip_series60_motions_ordinary")),
-            # VERES is an STF code, and STF's coefficients are the modified form (THEORY §5.8):
+            # VERES is an STF code, and STF's coefficients are the modified form (docs/theory.md §5.8):
             # the like-for-like comparison is the modified one; the ordinary form is shown beside it
             ("s175", lambda: s175.compare(theory="modified")),
             ("s175_ordinary", lambda: _renamed(s175.compare(theory="ordinary"), "s175_ordinary")),
