@@ -14,8 +14,11 @@ import numpy as np
 from .geometry import Section
 from .mapping import ConformalMap
 
-#: name -> route function; filled by the route modules below.
+#: name -> route function returning the radiation Dataset; filled by the route modules below.
 ROUTES: dict = {}
+#: name -> solver returning a :class:`sections.solution.SectionSolution`:
+#: ``solver(section, omega, *, rho, g, **options)``; filled with :func:`register_solver`.
+SOLVERS: dict = {}
 
 DEFAULT_RHO = 1025.0
 DEFAULT_G = 9.81
@@ -25,6 +28,14 @@ def register(name):
     """Decorator registering a route function under ``name``."""
     def deco(fn):
         ROUTES[name] = fn
+        return fn
+    return deco
+
+
+def register_solver(name):
+    """Decorator registering an array-level solver (returns a SectionSolution) under ``name``."""
+    def deco(fn):
+        SOLVERS[name] = fn
         return fn
     return deco
 
@@ -262,4 +273,4 @@ def auto_route(section, omega, *, rho, g, tolerance=None, dofs=None, frank_optio
 ROUTES["auto"] = auto_route
 
 
-__all__ = ["radiation", "ROUTES", "register", "validate_omega", "DEFAULT_RHO", "DEFAULT_G"]
+__all__ = ["radiation", "ROUTES", "SOLVERS", "register", "register_solver", "validate_omega", "DEFAULT_RHO", "DEFAULT_G"]
