@@ -67,15 +67,19 @@ def _clean_attrs(attrs):
     return out
 
 
-def radiation_dataset(omega, added_mass, radiation_damping, wave_amplitude_ratio, *, rho, g,
-                      method, section=None, added_mass_infinite_frequency=None,
+def radiation_dataset(omega, added_mass=None, radiation_damping=None, wave_amplitude_ratio=None, *, rho=None,
+                      g=None, method=None, section=None, added_mass_infinite_frequency=None,
                       diagnostics=None, attrs=None, dofs=DOFS) -> xr.Dataset:
     """Build the radiation Dataset of one section.
 
+    Called with a :class:`sections.solution.SectionSolution` alone,
+    ``radiation_dataset(solution)``, it takes every field from it; otherwise
+    from the arrays and keywords below.
+
     Parameters
     ----------
-    omega : ndarray, shape (n,)
-        Radian frequencies [rad/s].
+    omega : ndarray, shape (n,), or SectionSolution
+        Radian frequencies [rad/s], or a whole solution.
     added_mass, radiation_damping : ndarray, shape (n, nd, nd)
         :math:`a_{jk}`, :math:`b_{jk}` with j = influenced, k = radiating dof,
         in the order of ``dofs``, SI per unit length.
@@ -103,6 +107,14 @@ def radiation_dataset(omega, added_mass, radiation_damping, wave_amplitude_ratio
         Dims ``(omega, influenced_dof, radiating_dof)``; coordinate
         ``wavenumber`` :math:`K=\\omega^2/g` along ``omega``.
     """
+    from .solution import SectionSolution
+
+    if isinstance(omega, SectionSolution):
+        sol = omega
+        return radiation_dataset(sol.omega, sol.added_mass, sol.damping, sol.wave_amplitude_ratio, rho=sol.rho,
+                                 g=sol.g, method=sol.method, section=sol.section,
+                                 added_mass_infinite_frequency=sol.added_mass_infinite_frequency,
+                                 diagnostics=sol.diagnostics, attrs=sol.attrs, dofs=sol.dofs)
     omega = np.asarray(omega, dtype=float)
     coords = {
         "omega": ("omega", omega, {"units": "rad/s", "long_name": "radian frequency"}),
