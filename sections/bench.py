@@ -9,7 +9,7 @@ Prints the median wall time per (section, frequency) of the standard cases:
 * **10-term conformal heave+sway+roll** — the same sections, each fitted with a
   10-term close-fit map (fit time reported separately, it is paid once per
   section), all three modes.
-* **Frank** — :func:`sections.frank.benchmark`: the per-frequency kernel at 24
+* **Frank** — :func:`frank_benchmark`: the per-frequency kernel at 24
   and 48 panels per half-section, with and without the lid (radiation in
   heave, sway, roll and beam-sea diffraction, one panelling; and heave
   alone, the strip-theory case), the batched throughput, and the default
@@ -31,6 +31,9 @@ import numpy as np
 
 from . import conformal, multipole
 from .errors import InvalidSectionError
+from .frank import CLASS_ALL, CLASS_SYMMETRIC, frank_radiation, panelling
+from .frank._kernel import _kernel_args, _solve_all
+from .geometry import Section
 from .lewis import admissible_range, lewis_map
 
 
@@ -95,22 +98,109 @@ def run(repeats: int = 5, sections_count: int = 20, include_frank: bool = True):
     rows.append(("10-term conformal heave+sway+roll", _median_per_frequency(all_modes, fits, repeats),
                  f"fit once per section: median {np.median(fit_times) * 1e3:.1f} ms"))
     if include_frank:
-        try:
-            from . import frank
-        except ImportError:  # the panel route is optional here
-            frank = None
-        if frank is not None:
-            for row in frank.benchmark(repeat=repeats):
-                if row["lid"] == "auto":
-                    case = f"Frank default route ({row['panels']} panels, Richardson, lid)"
-                    note = "rectangle 20x8 m, bilge 2 m; automatic panel count, whole call"
-                else:
-                    case = (f"Frank {row['panels']} panels, {'lid' if row['lid'] else 'no lid'}"
-                            f"{', heave only' if row.get('dofs') == 'heave' else ''}")
-                    note = (f"{row['lid_panels']} lid panels; setup {row['setup_ms']:.1f} ms once; "
-                            f"{row['frequencies_per_second']:.0f} freq/s batched")
-                rows.append((case, row["us_per_frequency"] * 1e-6, note))
+        for row in frank_benchmark(repeat=repeats):
+            if row["lid"] == "auto":
+                case = f"Frank default route ({row['panels']} panels, Richardson, lid)"
+                note = "rectangle 20x8 m, bilge 2 m; automatic panel count, whole call"
+            else:
+                case = (f"Frank {row['panels']} panels, {'lid' if row['lid'] else 'no lid'}"
+                        f"{', heave only' if row.get('dofs') == 'heave' else ''}")
+                note = (f"{row['lid_panels']} lid panels; setup {row['setup_ms']:.1f} ms once; "
+                        f"{row['frequencies_per_second']:.0f} freq/s batched")
+            rows.append((case, row["us_per_frequency"] * 1e-6, note))
     return rows
+
+
+def frank_benchmark(panels=(24, 48), lid=(True, False), n_frequencies=40, repeat=5, section=None,
+                    default_route=True, route_dofs=None, heave_only=True):
+    """Time the per-frequency work of the Frank solver (``sections.frank.benchmark``).
+
+    One panelling per case (frequency-independent parts excluded from the
+    per-frequency time, reported separately), then ``n_frequencies`` wave
+    numbers :math:`KB/2\\in[0.05, 3]` solved in one batch; the median over
+    ``repeat`` batches divided by ``n_frequencies`` is the time per
+    section-frequency (one core; radiation in heave, sway, roll plus the
+    beam-sea diffraction, no Richardson pair).
+
+    Parameters
+    ----------
+    panels : sequence of int
+        Body panels per half-section.
+    lid : sequence of bool
+        With / without the interior lid.
+    n_frequencies, repeat : int
+    section : Section, optional
+        Default: a rectangle B = 20 m, T = 8 m with a 2 m bilge radius.
+    default_route : bool
+        Also time ``sections.radiation(section, omega, method="frank")`` with
+        its defaults (automatic panel count, Richardson pair, lid), whole call
+        divided by ``n_frequencies`` (row with ``panels`` = the fine count and
+        ``lid`` = "auto").
+    route_dofs : sequence of str, optional
+        ``dofs`` of the timed default-route call (default all; ``("Heave",)``
+        times the strip-theory case).
+    heave_only : bool
+        Also time every (panels, lid) case for heave radiation alone (the
+        symmetric class without diffraction: what strip theory of vertical
+        motions solves), rows with ``dofs`` = "heave".
+
+    Returns
+    -------
+    list of dict
+        Keys ``panels``, ``lid``, ``lid_panels``, ``dofs`` ("all": heave,
+        sway, roll and diffraction; "heave"; the default-route row: the
+        ``route_dofs``), ``us_per_frequency`` (median),
+        ``us_per_frequency_min``, ``setup_ms`` (panelling and
+        frequency-independent parts), ``frequencies_per_second``.
+    """
+    sec = section if section is not None else Section.rectangle(20.0, 8.0, n=81, bilge_radius=2.0)
+    K = np.linspace(0.05, 3.0, int(n_frequencies)) * 2.0 / sec.beam
+    rows = []
+    for n in panels:
+        for with_lid in lid:
+            t0 = time.perf_counter()
+            pm = panelling(sec, n, lid=with_lid)
+            setup = time.perf_counter() - t0
+            args = _kernel_args(pm)
+            for dofs, classes in (("all", CLASS_ALL), ("heave", CLASS_SYMMETRIC))[:2 if heave_only else 1]:
+                _solve_all(K[:2], *args, False, classes)        # compile / load cache
+                times = []
+                for _ in range(int(repeat)):
+                    t0 = time.perf_counter()
+                    _solve_all(K, *args, False, classes)
+                    times.append((time.perf_counter() - t0) / K.size)
+                med = float(np.median(times)) * 1e6
+                rows.append({"panels": int(pm.n_body), "lid": bool(with_lid), "lid_panels": int(pm.n_lid),
+                             "dofs": dofs, "us_per_frequency": med,
+                             "us_per_frequency_min": float(np.min(times)) * 1e6,
+                             "setup_ms": setup * 1e3, "frequencies_per_second": 1e6 / med})
+    if default_route:
+        g = 9.81
+        omega = np.sqrt(g * K)
+        frank_radiation(sec, omega[:2], rho=1025.0, g=g, dofs=route_dofs)
+        times = []
+        for _ in range(max(1, int(repeat) // 2)):
+            t0 = time.perf_counter()
+            ds = frank_radiation(sec, omega, rho=1025.0, g=g, dofs=route_dofs)
+            times.append((time.perf_counter() - t0) / K.size)
+        med = float(np.median(times)) * 1e6
+        rows.append({"panels": int(ds.attrs["panels"]), "lid": "auto", "lid_panels": int(ds.attrs["lid_panels"]),
+                     "dofs": "all" if route_dofs is None else ",".join(d.lower() for d in route_dofs),
+                     "us_per_frequency": med, "us_per_frequency_min": float(np.min(times)) * 1e6,
+                     "setup_ms": float("nan"), "frequencies_per_second": 1e6 / med})
+    return rows
+
+
+def print_frank_benchmark(rows=None):
+    """Print :func:`frank_benchmark` rows as a table (``sections.frank.print_benchmark``)."""
+    rows = frank_benchmark() if rows is None else rows
+    print("Frank close-fit (sections.frank): time per section-frequency, one core")
+    print(f"{'panels/half':>11} {'lid':>5} {'lid panels':>10} {'dofs':>6} {'median us':>10} {'min us':>8} "
+          f"{'setup ms':>9} {'freq/s':>9}")
+    for r in rows:
+        print(f"{r['panels']:>11d} {str(r['lid']):>5} {r['lid_panels']:>10d} {r.get('dofs', 'all'):>6} "
+              f"{r['us_per_frequency']:>10.1f} "
+              f"{r['us_per_frequency_min']:>8.1f} {r['setup_ms']:>9.2f} {r['frequencies_per_second']:>9.0f}")
 
 
 def main(argv=None):

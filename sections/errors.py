@@ -51,3 +51,15 @@ class MappingFitError(RuntimeError):
 
 class ConvergenceError(RuntimeError):
     """A series truncation or iterative solve did not reach its tolerance."""
+
+
+class FrankInputError(ValueError):
+    """Invalid option of the Frank route (panel count, clustering, tolerance...)."""
+
+
+class FrankSolveError(ValueError):
+    """The panel system of a section could not be solved (singular matrix, non-finite result).
+
+    Raised instead of a LAPACK/numba traceback or a silent NaN; it points to a
+    degenerate panelling (try other ``panels`` or clustering) and names the section.
+    """

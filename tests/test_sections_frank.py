@@ -15,6 +15,7 @@ import pytest
 
 import sections
 from sections import Section, frank
+from sections.frank import _kernel, _linalg
 from sections.errors import InvalidSectionError
 
 from reference_tables import LEWIS_TEST_VECTOR, SEMICIRCLE_NU33_CONVERGED
@@ -594,7 +595,7 @@ def test_system_matrices_have_rank_one_imaginary_part(lid):
     sec = Section.rectangle(2.0, 1.0, bilge_radius=0.2)
     pm = frank.panelling(sec, 10, lid=lid)
     Ks = np.array([0.05, 1.3, 4.0])
-    M = frank._solve_all(Ks, *frank._kernel_args(pm), True, frank.CLASS_ALL)[1]
+    M = _kernel._solve_all(Ks, *_kernel._kernel_args(pm), True, frank.CLASS_ALL)[1]
     M = M.reshape(Ks.size, 2, pm.n_panels, pm.n_panels)     # the kernel stacks the classes per K
     for q, K in enumerate(Ks):
         for c, A in enumerate(_independent_system_matrices(pm, K)):
@@ -605,10 +606,10 @@ def test_system_matrices_have_rank_one_imaginary_part(lid):
 
 def _bisect_singular_real_part(pm, c, a, b):
     """K in [a, b] where det Re M_c changes sign (M_c the class-c system matrix), to round-off."""
-    args = frank._kernel_args(pm)
+    args = _kernel._kernel_args(pm)
 
     def det(K):
-        return np.linalg.det(frank._solve_all(np.array([K]), *args, True, frank.CLASS_ALL)[1][c].real)
+        return np.linalg.det(_kernel._solve_all(np.array([K]), *args, True, frank.CLASS_ALL)[1][c].real)
 
     fa = det(a)
     assert np.sign(fa) != np.sign(det(b))
@@ -640,7 +641,7 @@ def test_forced_fallback_paths_equal_the_complex_lu():
             assert (s.solve_path == first).all()
             _assert_same_solution(s, ref, 1e-11)
     # a residual tolerance nothing meets: every class falls through to the complex LU
-    out = frank._solve_all(K, *frank._kernel_args(pm), False, frank.CLASS_ALL, 0, 0.0)
+    out = _kernel._solve_all(K, *_kernel._kernel_args(pm), False, frank.CLASS_ALL, 0, 0.0)
     assert (out[-1] == 2).all()          # the solve paths
     np.testing.assert_allclose(out[0], ref.Z, rtol=0, atol=1e-12 * np.abs(ref.Z).max())
 
@@ -660,7 +661,7 @@ def test_guard_catches_a_singular_real_part(c, bracket):
 
 
 def test_real_lapack_wrappers():
-    from sections._lapack import lu_factor_real, lu_solve_real, work_arrays
+    from sections.frank._linalg import lu_factor_real, lu_solve_real, work_arrays
 
     rng = np.random.default_rng(3)
     n = 9
@@ -693,11 +694,11 @@ def test_wave_numbers_outside_the_table_range(lid):
 
 
 def test_small_unblocked_lu_equals_lapack_dgetrf():
-    """frank._small_getrf (systems up to SMALL_LU unknowns) gives LAPACK dgetrf's factors and pivots
-    (truth: LAPACK through sections._lapack) on random matrices, and dgetrf's info on a singular one."""
+    """_linalg._small_getrf (systems up to SMALL_LU unknowns) gives LAPACK dgetrf's factors and pivots
+    (truth: LAPACK through sections.frank._linalg) on random matrices, and dgetrf's info on a singular one."""
     import numba
 
-    from sections._lapack import _dgetrf
+    from sections.frank._linalg import _dgetrf
 
     @numba.njit
     def lapack(a, ipiv, ints):
@@ -709,7 +710,7 @@ def test_small_unblocked_lu_equals_lapack_dgetrf():
     for n in (1, 2, 7, 30, frank.SMALL_LU):
         a = rng.normal(size=(n, n))
         out = []
-        for f in (lapack, frank._small_getrf):
+        for f in (lapack, _linalg._small_getrf):
             m, piv, ints = a.copy(), np.zeros(n, np.int32), np.zeros(4, np.int32)
             f(m, piv, ints)
             out.append((m, piv, ints[2]))
@@ -718,7 +719,7 @@ def test_small_unblocked_lu_equals_lapack_dgetrf():
         assert out[0][2] == out[1][2] == 0
     a = rng.normal(size=(6, 6))
     a[:, 3] = 0.0                       # C column 3 = Fortran row 3: singular
-    for f in (lapack, frank._small_getrf):
+    for f in (lapack, _linalg._small_getrf):
         piv, ints = np.zeros(6, np.int32), np.zeros(4, np.int32)
         f(a.copy(), piv, ints)
         assert ints[2] > 0
@@ -762,3 +763,49 @@ def test_frank_coefficients_keeps_the_potentials_of_both_panellings():
             assert np.abs(pot.potential - ref).max() <= 1e-12 * np.abs(ref).max()
     _, _, pots = frank.frank_coefficients(sec, omega, richardson=False, return_potentials=True)
     assert len(pots) == 1
+
+
+@pytest.mark.parametrize("dofs", [("Heave",), ("Sway", "Roll"), ("Roll",)])
+def test_solve_frank_arrays_equal_the_radiation_dataset(dofs):
+    """solve_frank with a dofs subset gives the entries of sections.radiation(method="frank") solved for all
+    dofs on the same panelling (truth: the full solve through the Dataset route; the symmetry classes are
+    independent systems, docs/theory.md §4.5), to 1e-12 of each variable's largest value, with the same
+    diagnostics and attributes; with infinite_frequency=False and far_field=False those outputs are absent
+    and the coefficients are unchanged bit for bit."""
+    sec = Section.lewis_form(12.0, 5.0, 0.85)
+    omega = np.sqrt(G * np.array([0.1, 0.6, 1.3, 2.4]) * 2 / sec.beam)
+    full = sections.radiation(sec, omega, method="frank", panels=18, singular_values=True)
+    sol = frank.solve_frank(sec, omega, rho=RHO, g=G, dofs=dofs, panels=18, singular_values=True)
+    assert sections.radiation.__module__ == "sections.radiation"
+    from sections.radiation import SOLVERS
+    assert SOLVERS["frank"] is frank.solve_frank
+    assert sol.method == "frank" and sol.dofs == dofs and sol.section is not None and sol.potentials is None
+    sub = full.sel(influenced_dof=list(dofs), radiating_dof=list(dofs))
+    for name, x in (("added_mass", sol.added_mass), ("radiation_damping", sol.damping),
+                    ("wave_amplitude_ratio", sol.wave_amplitude_ratio),
+                    ("added_mass_infinite_frequency", sol.added_mass_infinite_frequency),
+                    ("radiation_damping_far_field", sol.diagnostics["radiation_damping_far_field"][1])):
+        y = sub[name].values
+        assert x.shape == y.shape, name
+        assert np.abs(x - y).max() <= 1e-12 * np.abs(y).max(), name
+    assert (sol.diagnostics["flag"][1] == full.flag.values).all()
+    dims, sv = sol.diagnostics["min_singular_value"]
+    assert dims == ("omega", "symmetry_class")
+    solved = 0 if dofs == ("Heave",) else 1           # the class of the subset; the other is nan
+    assert np.abs(sv[:, solved] - full.min_singular_value.values[:, solved]).max() <= 1e-10 * sv[:, solved].max()
+    assert np.isnan(sv[:, 1 - solved]).all()
+    for key in ("panels", "panels_coarse", "lid_panels", "tolerance", "richardson", "flag_meaning"):
+        assert sol.attrs[key] == full.attrs[key], key
+    lean = frank.solve_frank(sec, omega, rho=RHO, g=G, dofs=dofs, panels=18, infinite_frequency=False,
+                             far_field=False)
+    assert lean.wave_amplitude_ratio is None and lean.added_mass_infinite_frequency is None
+    assert lean.diagnostics == {}
+    np.testing.assert_array_equal(lean.added_mass, sol.added_mass)
+    np.testing.assert_array_equal(lean.damping, sol.damping)
+    a, b = frank.frank_coefficients(sec, omega, rho=RHO, g=G, dofs=dofs, panels=18)
+    np.testing.assert_array_equal(a, lean.added_mass)
+    np.testing.assert_array_equal(b, lean.damping)
+    with pytest.raises(frank.FrankInputError):
+        sections.radiation(sec, omega, method="frank", far_field=False)
+    with pytest.raises(frank.FrankInputError):
+        frank.solve_frank(sec, omega, rho=-1.0)
