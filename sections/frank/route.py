@@ -16,9 +16,6 @@ from ..solution import SectionSolution
 from .accuracy import DEFAULT_TOLERANCE, _as_section, _check_options, _Run, choose_panel_count
 from .solution import _MIRROR_PARITY, _contour_geometry, _mirror_potentials
 
-#: Options of :func:`solve_frank` beyond those of the Dataset route :func:`frank_radiation`.
-SOLVE_OPTIONS = ("infinite_frequency", "far_field", "potentials")
-
 
 def irregular_wavenumbers(section, n_modes=4):
     """Rectangle estimate of the first irregular wave numbers of a section [1/m] (docs/theory.md §4.8).
@@ -146,8 +143,8 @@ def frank_radiation(section, omega, *, rho, g, **options):
     tolerance : float, default 2e-3
         Target relative error of the added mass and damping of the requested
         dofs (heave, sway, roll, sway–roll) for ``panels="auto"``; see
-        :func:`choose_panel_count` and the module notes on the measured
-        accuracy and cost of this default.
+        :func:`choose_panel_count` and the notes of :mod:`sections.frank` on the measured
+        accuracy of this default.
     irregular_frequency_removal : bool, default True
         Interior lid with the zero-vertical-velocity condition (§4.8).
         (``lid=`` is an alias.)
