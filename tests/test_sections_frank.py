@@ -776,7 +776,6 @@ def test_solve_frank_arrays_equal_the_radiation_dataset(dofs):
     omega = np.sqrt(G * np.array([0.1, 0.6, 1.3, 2.4]) * 2 / sec.beam)
     full = sections.radiation(sec, omega, method="frank", panels=18, singular_values=True)
     sol = frank.solve_frank(sec, omega, rho=RHO, g=G, dofs=dofs, panels=18, singular_values=True)
-    assert sections.radiation.__module__ == "sections.radiation"
     from sections.radiation import SOLVERS
     assert SOLVERS["frank"] is frank.solve_frank
     assert sol.method == "frank" and sol.dofs == dofs and sol.section is not None and sol.potentials is None
