@@ -26,7 +26,7 @@ switches the lid off (for study; results are then wrong near the interior
 eigenfrequencies, and the output flags frequencies within 2 % of the
 rectangle estimate of the first ones).
 
-**Panelling** (:mod:`sections.frank.panelling`): the nodes follow an
+**Panelling** (:mod:`sections.frank.panels`): the nodes follow an
 N-independent arc-length density clustered toward the waterline, the bilge
 and the corners, with every corner a node, on a PCHIP interpolant of smooth
 offsets or on the offset polygon.
@@ -81,7 +81,7 @@ from ._kernel import CLASS_ALL, CLASS_ANTISYMMETRIC, CLASS_DIFFRACTION, CLASS_SY
 from ._linalg import SMALL_LU
 from .accuracy import (DEFAULT_TOLERANCE, MAX_PANELS, MIN_PANELS, PART_FLOOR, PILOT_PANELS,
                        ROLL_TOLERANCE_FACTOR, choose_panel_count)
-from .panelling import LID_GROWTH, Panelling, panelling
+from .panels import LID_GROWTH, Panelling, panelling
 from .route import (frank_coefficients, frank_radiation, irregular_wavenumbers, near_irregular_frequency,
                     radiation_potentials, solve_frank, wave_excitation)
 from .solution import ContourPotentials, FrankSolution, solve_panelling

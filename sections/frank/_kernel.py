@@ -3,7 +3,7 @@
 docs/theory.md §4.3–4.6, A.2. Everything that does not depend on frequency (geometry, the Rankine
 logarithms of :func:`_rankine`, the logarithms of the Green-function arguments, the branch sides,
 the panel splits and the logarithms at the split points) is computed once per panelling
-(:class:`sections.frank.panelling.Panelling`); the split real/imaginary copies, side and cut signs
+(:class:`sections.frank.panels.Panelling`); the split real/imaginary copies, side and cut signs
 and the work arrays once per batch of frequencies (:func:`_solve_all`). Per frequency the work is
 one tabulated :math:`g(u)` per (field point, node) pair (:func:`sections.green.g_table_row`), the
 node and field-point exponentials (separable :math:`e^{u}=e^{-iKp}e^{iK\bar q}`, the mirror nodes by

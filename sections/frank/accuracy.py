@@ -19,7 +19,7 @@ from ..geometry import Section
 from ..mapping import ConformalMap
 from ..radiation import validate_omega
 from ._kernel import CLASS_ANTISYMMETRIC, CLASS_DIFFRACTION, CLASS_SYMMETRIC
-from .panelling import _dense_contour, _node_arclengths, panelling
+from .panels import _dense_contour, _node_arclengths, panelling
 from .solution import ContourPotentials, solve_panelling
 
 #: Default relative tolerance of the coefficients (normalised, see :func:`choose_panel_count`).

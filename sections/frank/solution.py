@@ -14,7 +14,7 @@ from ..errors import FrankInputError, FrankSolveError
 from ..green import TWO_PI
 from ._kernel import (CLASS_ALL, CLASS_ANTISYMMETRIC, CLASS_SYMMETRIC, COL_DIFFRACTION_A, COL_DIFFRACTION_S,
                       COL_HEAVE, COL_ROLL, COL_SWAY, _kernel_args, _solve_all)
-from .panelling import Panelling
+from .panels import Panelling
 
 
 def _infinite_frequency(pf, normals, lengths, RP, RD, nb, classes=CLASS_ALL):
