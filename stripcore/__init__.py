@@ -1,28 +1,38 @@
 """stripcore: strip-theory ship motions and loads (heave, pitch, shear, bending) in waves.
 
-A hull of sections plus masses in, RAOs and loads out (docs/design.md):
+A hull of sections plus masses in, RAOs and loads out, then spectral
+statistics (docs/design.md). The packages follow the pipeline:
 
-* :class:`Hull` — stations of :class:`sections.Section`, hydrostatics, masses;
-  readers for long-format CSV, Series 60 tables and TOML case files;
-* :mod:`stripcore.hulls` — embedded Series 60, Wigley and KCS hulls;
-* :func:`rao` — heave, pitch, motions along the hull, vertical shear force and
+* :mod:`stripcore.hull` — :class:`Hull` (stations of :class:`sections.Section`,
+  hydrostatics, masses), offsets readers (long-format CSV, Series 60 tables)
+  and the embedded Series 60, Wigley and KCS hulls;
+* :mod:`stripcore.strip` — section coefficients, wave excitation and
+  :func:`rao`: heave, pitch, motions along the hull, vertical shear force and
   bending moment (Fukuda/Watanabe strip theory, docs/theory.md §5) as an
   :class:`xarray.Dataset`; :func:`nondimensional` for the customary forms;
-* :mod:`stripcore.io` — netCDF read/write (complex-safe, atomic), Capytaine export;
-* spectral analysis downstream: :mod:`stripcore.spectra` (wave spectra,
-  spreading), :mod:`stripcore.response` (response spectra, encounter
-  frequency, short-crested seas), :mod:`stripcore.statistics` (short-term
-  statistics), :mod:`stripcore.slamming` (Ochi's emergence, slamming, deck
-  wetness), :mod:`stripcore.longterm` (scatter diagrams, long-term extremes);
-* ``stripcore`` command line (``stripcore --help``).
-"""
-from sections._version import __version__
+* :mod:`stripcore.spectral` — wave spectra and spreading, response spectra,
+  short-term statistics, Ochi's slamming and deck wetness, scatter diagrams
+  and long-term extremes;
+* :mod:`stripcore.io` — netCDF read/write (complex-safe, atomic), Capytaine
+  export, TOML case files, :func:`~stripcore.io.load_hull`;
+* :mod:`stripcore.cli` — the ``stripcore`` command line (``stripcore --help``);
+* :mod:`stripcore.errors` — every error class.
 
-from . import fukuda, hulls, io, longterm, response, slamming, spectra, statistics, waves
-from .errors import CaseError, HullInputError, MassError, OffsetsError
-from .hull import Hull, Hydrostatics
-from .mass import MassDistribution
-from .rao import nondimensional, rao
+The flat module paths (``stripcore.hulls``, ``stripcore.spectra``,
+``stripcore.readers``, ...) are the same modules under their old names
+(:mod:`stripcore._aliases`).
+"""
+import sys
+
+from ._version import __version__
+
+from . import _aliases, cli, hull, io, spectral, strip
+from .errors import CaseError, HullInputError, MassError, OffsetsError, RaoInputError, SpectralInputError
+from .hull import Hull, Hydrostatics, MassDistribution
+from .strip import nondimensional, rao
+
+_aliases.register(sys.modules[__name__])
 
 __all__ = ["__version__", "Hull", "Hydrostatics", "MassDistribution", "rao", "nondimensional", "hulls", "io",
-           "waves", "fukuda", "spectra", "response", "statistics", "slamming", "longterm", "HullInputError", "OffsetsError", "MassError", "CaseError"]
+           "waves", "fukuda", "spectra", "response", "statistics", "slamming", "longterm", "HullInputError",
+           "OffsetsError", "MassError", "CaseError", "RaoInputError", "SpectralInputError"]

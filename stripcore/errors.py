@@ -1,4 +1,11 @@
-"""Exceptions of the strip-theory engine.
+"""Exceptions of the strip-theory engine: every error class of :mod:`stripcore`.
+
+* :class:`HullInputError` and its subclasses :class:`OffsetsError` (offsets
+  files and arrays), :class:`MassError` (mass distributions) and
+  :class:`CaseError` (run requests and case files), with :class:`RaoInputError`
+  (the arguments of :func:`stripcore.rao`) under :class:`CaseError`;
+* :class:`SpectralInputError` (sea states, spectra, RAO Datasets handed to the
+  spectral modules, scatter diagrams).
 
 Every error about user input is a :class:`ValueError` subclass whose message
 names the file (if any), the station and the point concerned and the rule that
@@ -71,4 +78,54 @@ class CaseError(HullInputError):
     """A bad run request: headings, speeds, frequencies, cuts, options or case file."""
 
 
-__all__ = ["HullInputError", "OffsetsError", "MassError", "CaseError"]
+class RaoInputError(CaseError):
+    """A bad argument of :func:`stripcore.rao`: frequencies, headings, speeds, positions, theory or excitation."""
+
+
+class SpectralInputError(ValueError):
+    """Bad input to the spectral-analysis modules (sea state, spectrum, RAO Dataset, scatter diagram).
+
+    Parameters
+    ----------
+    message : str
+        What is wrong, naming the argument and the value.
+    rule : str
+        Short machine-readable rule name (``"negative-hs"``, ``"period-not-positive"``, ...).
+
+    References
+    ----------
+    docs/design.md "Bad input" (ValueError subclass naming the argument and the rule).
+    """
+
+    def __init__(self, message: str, rule: str = "spectral-input"):
+        self.rule = rule
+        self.detail = message
+        super().__init__(f"{message} [rule: {rule}]")
+
+
+def wrap_section_error(err, *, file, station, x, point_offset=0, line_of_point=None) -> OffsetsError:
+    """The :class:`OffsetsError` naming file and station for a :class:`sections.InvalidSectionError` ``err``.
+
+    Parameters
+    ----------
+    err : sections.InvalidSectionError
+        The error of the section (its ``index`` is the point, its ``rule`` the rule broken).
+    file, station, x
+        Input file name, station label and station position [m] for the message.
+    point_offset : int, default 0
+        Added to the section's point index (points the section dropped before it).
+    line_of_point : sequence of int, optional
+        Line number of each point in the file.
+    """
+    point = None if err.index is None else int(err.index) + point_offset
+    line = None
+    if line_of_point is not None and point is not None and 0 <= point < len(line_of_point):
+        line = line_of_point[point]
+    msg = str(err)
+    if "]" in msg and "[rule:" in msg:
+        msg = msg[: msg.rfind("[rule:")].strip()
+    return OffsetsError(msg, err.rule, file=file, station=station, point=point, line=line, x=x)
+
+
+__all__ = ["HullInputError", "OffsetsError", "MassError", "CaseError", "RaoInputError", "SpectralInputError",
+           "wrap_section_error"]

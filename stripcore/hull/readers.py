@@ -1,4 +1,4 @@
-"""Offsets readers: long-format CSV, Series 60 fractional table, TOML case file.
+"""Hull readers: the long-format offsets CSV, and :func:`read_hull`, which recognises the format of a file.
 
 Every reader validates its input and raises :class:`~stripcore.errors.OffsetsError`
 (a ``ValueError``) naming the file, the station, the point (and line) and the rule.
@@ -23,21 +23,12 @@ Columns (case-insensitive, any order, extra columns ignored): ``station``
 (``station_index, x_from_AP_m, y_half_breadth_m, z_above_baseline_m``) are
 accepted; ``x_from_AP_m`` implies ``x_origin = AP``.
 
-Series 60 fractional table
---------------------------
-Todd's layout (``validation/series60_todd1963_offsets``): header
-``station,wl_0.000(Tan),wl_0.075,...,sectional_area_ratio``; rows = stations
-(0 = FP ... 20 = AP); values = half-breadth as a fraction of the waterline's
-maximum half-breadth; last row ``max_halfbreadth_frac_of_B2`` = those maxima as
-fractions of B/2. Needs ``length``, ``beam`` and ``draft``. x = (10 - station)/20 L
-(midship axes). The Tan column is the flat of bottom at the baseline.
-Sections are rebuilt with a shape-preserving cubic through the offsets
-(closer to the faired bilge than straight lines).
+Series 60 fractional tables are read by :mod:`stripcore.hull.series60`; :func:`read_hull`
+recognises them by their header.
 """
 from __future__ import annotations
 
 import csv
-import io
 import os
 import re
 
@@ -45,8 +36,10 @@ import numpy as np
 
 from sections import InvalidSectionError, Section, ZeroAreaSectionError
 
-from .errors import OffsetsError
-from .hull import Hull, WaterlineOffsets, _section_from_levels, wrap_section_error
+from ..errors import OffsetsError, wrap_section_error
+from .hull import Hull
+from .offsets import WaterlineOffsets
+from .series60 import read_series60_table
 
 _ALIASES = {
     "station": ("station", "station_index", "station_label"),
@@ -321,140 +314,6 @@ def _station_section(y, z, draft, *, file, label, x, lines=None, smooth=False):
     return sec
 
 
-# --------------------------------------------------------------------------- Series 60 table
-def read_series60_table(path, *, length, beam, draft, n_stations=None, rho=1025.0, g=9.81, name=None,
-                        smooth=True, **mass):
-    """Read a Series 60 fractional offsets table (Todd 1963 layout, module docstring).
-
-    Parameters
-    ----------
-    path : str, path-like or file-like
-    length, beam, draft : float
-        L between perpendiculars, B and T [m].
-    n_stations : int, optional
-        Resample to this many stations (denser toward the ends); default the
-        table's own stations (0, 0.5, 1, 1.5, 2, 3, ..., 18, 18.5, 19, 19.5, 20).
-    smooth : bool, default True
-        Shape-preserving cubic through the offsets of each section (bilge).
-    **mass
-        Mass options.
-    """
-    t = _parse_series60_table(path, length=length, beam=beam, draft=draft, name=name, smooth=smooth)
-    hull = _series60_table_hull(t, length=length, draft=draft, rho=rho, g=g, name=name or "series60",
-                                smooth=smooth, mass=mass)
-    if n_stations is not None:
-        hull = hull.resample(int(n_stations))
-    return hull
-
-
-def _series60_table_hull(t, *, length, draft, rho, g, name, smooth, mass):
-    """Hull at the table's own stations from :func:`_parse_series60_table`'s result ``t`` (each station
-    checked, errors naming it)."""
-    x, y, z, labs, file = t["x"], t["y"], t["z"], t["labels"], t["file"]
-    secs = []
-    for i in range(x.size):
-        try:
-            secs.append(_section_from_levels(y[i], z, draft, name=f"station {labs[i]}", smooth=smooth))
-        except InvalidSectionError as err:
-            raise wrap_section_error(err, file=file, station=labs[i], x=x[i]) from None
-    return Hull(x, secs, length=length, draft=draft, mass=mass, rho=rho, g=g, name=name, source=t["source"],
-                notes=t["notes"], offsets=t["grid"], file=file, labels=labs)
-
-
-def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
-    """The offsets of a Series 60 fractional table (:func:`read_series60_table`) without its sections.
-
-    Returns a dict: ``x`` (aft to forward, midship axes) [m], ``z`` (waterline heights) [m], ``y``
-    (half-breadths, station x level) [m], ``labels`` (station labels, aft to forward), ``file``,
-    ``source`` (the path), ``notes`` and ``grid`` (:class:`WaterlineOffsets`).
-    """
-    source = str(getattr(path, "name", path))
-    file = os.path.basename(source)
-    if hasattr(path, "read"):
-        text = path.read()
-    else:
-        try:
-            with open(path) as fh:
-                text = fh.read()
-        except OSError as e:
-            raise OffsetsError(f"cannot read the file: {e.strerror}", "unreadable", file=file) from None
-    for key, v in (("length", length), ("beam", beam), ("draft", draft)):
-        if v is None or not (np.isfinite(v) and v > 0):
-            raise OffsetsError(f"{key} must be a positive number for a fractional table, got {v!r}",
-                               "missing-parameter", file=file)
-    rows = [(i + 1, r) for i, r in enumerate(csv.reader(io.StringIO(text)))
-            if r and not r[0].lstrip().startswith("#")]
-    if not rows:
-        raise OffsetsError("the file is empty", "empty-file", file=file, line=1)
-    hline, header = rows[0]
-    wl_cols = [j for j, c in enumerate(header) if c.strip().lower().startswith("wl_")]
-    if header[0].strip().lower() != "station" or not wl_cols:
-        raise OffsetsError(f"wrong columns for a Series 60 table: {header}", "wrong-columns", file=file,
-                           line=hline)
-    levels = []
-    for j in wl_cols:
-        m = re.match(r"wl_([0-9.]+)", header[j].strip().lower())
-        levels.append(float(m.group(1)))
-    levels = np.asarray(levels)
-    labels, fr, lines, maxrow = [], [], [], None
-    for lineno, r in rows[1:]:
-        lab = r[0].strip()
-        vals = []
-        for p, j in enumerate(wl_cols):
-            s = r[j].strip() if j < len(r) else ""
-            try:
-                v = float(s)
-            except ValueError:
-                raise OffsetsError(f"half-breadth fraction {s!r} at waterline {levels[p]:g} T is not a number",
-                                   "not-a-number", file=file, station=lab, point=p, line=lineno) from None
-            if not np.isfinite(v):
-                raise OffsetsError(f"value {s} is not finite", "not-finite", file=file, station=lab, point=p,
-                                   line=lineno)
-            if v < 0:
-                raise OffsetsError(f"half-breadth fraction {v:g} is negative", "negative-half-breadth", file=file,
-                                   station=lab, point=p, line=lineno)
-            vals.append(v)
-        if lab.lower().startswith("max"):
-            maxrow = np.asarray(vals)
-            continue
-        labels.append(lab)
-        fr.append(vals)
-        lines.append(lineno)
-    if maxrow is None:
-        raise OffsetsError("no 'max_halfbreadth_frac_of_B2' row", "wrong-columns", file=file)
-    try:
-        st = np.asarray([float(s) for s in labels])
-    except ValueError:
-        bad = next(s for s in labels if not _isfloat(s))
-        raise OffsetsError(f"station label {bad!r} is not a number", "not-a-number", file=file, station=bad)
-    order_ok = np.all(np.diff(st) > 0)
-    if not order_ok:
-        i = int(np.argmax(np.diff(st) <= 0)) + 1
-        rule = "duplicated-station" if st[i] == st[i - 1] else "unsorted-x"
-        raise OffsetsError(f"station numbers must increase from FP (0) to AP (20); {st[i]:g} follows "
-                           f"{st[i - 1]:g}", rule, file=file, station=labels[i], line=lines[i], point=0)
-    y = np.asarray(fr) * maxrow[None, :] * (0.5 * beam)
-    # reverse to aft -> forward, x midship axes
-    x = (10.0 - st[::-1]) / 20.0 * length
-    y = y[::-1]
-    labs = labels[::-1]
-
-    z = levels * draft
-    grid = WaterlineOffsets(x, z, y, draft, smooth=smooth, name=name or file)
-    notes = [f"Series 60 fractional table {file}: x = (10 - station)/20 L (station 0 = FP, 20 = AP)",
-             "sections: shape-preserving cubic through the offsets" if smooth else "sections: straight lines"]
-    return {"x": x, "y": y, "z": z, "labels": labs, "file": file, "source": source, "notes": notes,
-            "grid": grid}
-
-
-def _isfloat(s):
-    try:
-        float(s)
-        return True
-    except ValueError:
-        return False
-
-
 def write_offsets_csv(hull, path, *, x_origin="midship"):
     """Write ``hull`` as a long-format offsets CSV (module docstring; z above the baseline).
 
@@ -477,19 +336,30 @@ def write_offsets_csv(hull, path, *, x_origin="midship"):
     return path
 
 
-def read_hull(path, **options):
-    """Read a hull from ``path``, recognising the format from the content.
+#: Readers chosen by the file suffix before the content is looked at: suffix (lower case) -> function
+#: ``reader(path, **options) -> Hull``. :mod:`stripcore.io.case` registers ``".toml"`` (the hull of a case
+#: file) with :func:`register_suffix`, so that this package imports nothing of :mod:`stripcore.io`.
+SUFFIX_READERS = {}
 
-    ``.toml`` -> case file (:func:`stripcore.case.read_case`, its hull);
-    a CSV whose header starts ``station,wl_`` -> Series 60 table
-    (:func:`read_series60_table`); any other CSV -> long format
+
+def register_suffix(suffix: str, reader) -> None:
+    """Let :func:`read_hull` hand files ending in ``suffix`` (e.g. ``".toml"``) to ``reader(path, **options)``."""
+    SUFFIX_READERS[suffix.lower()] = reader
+
+
+def read_hull(path, **options):
+    """Read a hull from ``path``, recognising the format from the suffix and the content.
+
+    A suffix in :data:`SUFFIX_READERS` -> its reader (``.toml``: a case file, its hull,
+    :func:`stripcore.io.case.read_case`); a CSV whose header starts ``station,wl_`` ->
+    Series 60 table (:func:`read_series60_table`); any other CSV -> long format
     (:func:`read_offsets_csv`).
     """
     p = str(path)
     file = os.path.basename(p)
-    if p.lower().endswith(".toml"):
-        from .case import read_case
-        return read_case(path).hull
+    suffix = os.path.splitext(p)[1].lower()
+    if suffix in SUFFIX_READERS:
+        return SUFFIX_READERS[suffix](path, **options)
     try:
         with open(p) as fh:
             head = [ln for ln in fh.read(65536).splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
@@ -500,4 +370,5 @@ def read_hull(path, **options):
     return read_offsets_csv(p, **options)
 
 
-__all__ = ["read_offsets_csv", "read_series60_table", "read_hull", "write_offsets_csv"]
+__all__ = ["read_offsets_csv", "read_series60_table", "read_hull", "write_offsets_csv", "register_suffix",
+           "SUFFIX_READERS"]

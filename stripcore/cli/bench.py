@@ -1,4 +1,4 @@
-"""``stripcore bench``: wall time of the standard case (issue 4, docs/design.md "Validation and benchmarks").
+"""``stripcore bench``: wall time of the standard case (docs/design.md "Validation and benchmarks").
 
 Standard case: Series 60 Cb 0.70 (L = 121.92 m), 21 stations (denser toward
 the ends), 30 wave frequencies (λ/L 0.3–3), 7 headings (90°–180°), 3 speeds
@@ -26,6 +26,9 @@ import time
 
 import numpy as np
 
+from ..hull.embedded import series60
+from ..strip.rao import rao
+
 STANDARD = dict(block_coefficient=0.70, n_stations=21, n_omega=30, headings_deg=np.arange(90, 181, 15).tolist(),
                 froude=[0.0, 0.15, 0.25], n_cuts=21)
 
@@ -38,15 +41,13 @@ def available_method(preferred="frank"):
 
 def standard_case(method=None):
     """Run the standard case once; returns ``(dataset, seconds, section_seconds, method)``."""
-    import stripcore
-
     method = method or available_method()
     opts = {"lid": True} if method == "frank" else {}
     t0 = time.perf_counter()
-    hull = stripcore.hulls.series60(STANDARD["block_coefficient"], n_stations=STANDARD["n_stations"])
+    hull = series60(STANDARD["block_coefficient"], n_stations=STANDARD["n_stations"])
     L = hull.length
     cuts = np.linspace(hull.x[0], hull.x[-1], STANDARD["n_cuts"])
-    ds = stripcore.rao(hull, wavelength_over_length=np.linspace(0.3, 3.0, STANDARD["n_omega"]),
+    ds = rao(hull, wavelength_over_length=np.linspace(0.3, 3.0, STANDARD["n_omega"]),
                        wave_direction=np.radians(STANDARD["headings_deg"]), froude_number=STANDARD["froude"],
                        x=cuts, section_method=method, section_options=opts)
     dt = time.perf_counter() - t0
@@ -61,7 +62,6 @@ ONE_CORE = {"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THRE
 
 def _child(method, repeat=0):
     t0 = time.perf_counter()
-    import stripcore  # noqa: F401  (import time is part of cold)
     ds, dt, sec, m = standard_case(method)
     out = {"total": time.perf_counter() - t0, "run": dt, "section": sec, "method": m,
            "closure": float(ds.attrs["max_load_closure"])}
@@ -81,7 +81,7 @@ def _child(method, repeat=0):
 
 def _spawn(method, cache_dir, repeat=0):
     env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir, **ONE_CORE)
-    code = f"from stripcore.bench import _child; _child({method!r}, {int(repeat)})"
+    code = f"from stripcore.cli.bench import _child; _child({method!r}, {int(repeat)})"
     t0 = time.perf_counter()
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
     res = json.loads(out.stdout.strip().splitlines()[-1])

@@ -38,13 +38,16 @@ Unknown keys are errors (they are usually typos).
 """
 from __future__ import annotations
 
+import csv
 import os
 import tomllib
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import CaseError, HullInputError
+from ..errors import CaseError, HullInputError, MassError
+from ..hull import embedded
+from ..hull.readers import read_hull, register_suffix
 
 _KEYS = {
     "": {"title", "hull", "mass", "run", "output"},
@@ -195,9 +198,6 @@ def read_case(path) -> Case:
 
 
 def _build_hull(h, m, mass, base, file):
-    from . import hulls
-    from .readers import read_hull
-
     opts = {}
     for k in ("length", "beam", "draft", "rho", "g"):
         if k in h:
@@ -215,16 +215,16 @@ def _build_hull(h, m, mass, base, file):
             for k in ("block_coefficient",):
                 if k in h:
                     opts[k] = float(h[k])
-            make = hulls.series60
+            make = embedded.series60
         elif kind == "wigley":
             if "variant" in h:
                 opts["variant"] = str(h["variant"])
-            make = hulls.wigley
+            make = embedded.wigley
         elif kind == "kcs":
             opts.pop("length", None)
             if "scale" in h:
                 opts["scale"] = float(h["scale"])
-            make = hulls.kcs
+            make = embedded.kcs
         else:
             raise CaseError(f"unknown embedded hull {kind!r}; choose series60, wigley or kcs", "case-value",
                             file=file)
@@ -253,10 +253,6 @@ def read_weight_file(path):
 
     Returns ``(x, mass_per_length)``; errors name the file, point and line.
     """
-    import csv
-
-    from .errors import MassError
-
     file = os.path.basename(path)
     try:
         with open(path, newline="") as fh:
@@ -279,4 +275,14 @@ def read_weight_file(path):
     return np.asarray(xs), np.asarray(ws)
 
 
-__all__ = ["Case", "read_case", "read_weight_file"]
+def load_hull(path, **options):
+    """The hull of any hull file: a TOML case file (its hull; ``options`` unused) or an offsets file
+    (long-format CSV or Series 60 table, :func:`stripcore.hull.readers.read_hull` with ``options``)."""
+    if os.fspath(path).lower().endswith(".toml"):
+        return read_case(path).hull
+    return read_hull(path, **options)
+
+
+register_suffix(".toml", lambda path, **options: read_case(path).hull)
+
+__all__ = ["Case", "read_case", "read_weight_file", "load_hull"]

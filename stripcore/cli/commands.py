@@ -1,17 +1,4 @@
-"""The ``stripcore`` command line.
-
-::
-
-    stripcore rao                 # embedded Series 60 Cb 0.70, Fn 0.2, headings 90-180 deg, lambda/L 0.3-3
-    stripcore rao case.toml       # a case file (see stripcore.case)
-    stripcore hull info [HULL]    # hydrostatics of an embedded hull, offsets file or case file
-    stripcore bench               # timings of the standard case
-    stripcore stats rao.nc ...    # response spectra and statistics (stripcore.cli_spectral)
-    stripcore longterm rao.nc ... # long-term extremes (stripcore.cli_spectral)
-
-Input errors are printed as one line naming the file, station, point and rule
-(exit status 2), never as a traceback.
-"""
+"""The ``stripcore rao``, ``stripcore hull info`` and ``stripcore bench`` commands and their parsers."""
 from __future__ import annotations
 
 import argparse
@@ -19,6 +6,12 @@ import os
 import sys
 
 import numpy as np
+
+from ..hull import embedded
+from ..io import netcdf
+from ..io.case import Case, load_hull, read_case
+from ..strip.rao import rao
+from .bench import main as bench_main
 
 EPILOG_RAO = """\
 Without CASE: the embedded Series 60 Cb 0.70 hull (L 121.92 m, 25 stations of Todd's table),
@@ -46,20 +39,13 @@ def _progress_printer(enabled):
 
 
 def _default_case():
-    from . import hulls
-    from .case import Case
-
-    hull = hulls.series60(0.70)
+    hull = embedded.series60(0.70)
     run = dict(froude_number=[0.2], wave_direction=np.radians(np.arange(90, 181, 15)),
                wavelength_over_length=np.linspace(0.3, 3.0, 30))
     return Case(hull, run, "rao.nc", "rao.png", "Series 60 Cb 0.70, Fn 0.2 (stripcore default)", "")
 
 
 def cmd_rao(args):
-    from . import io
-    from .case import read_case
-    from .rao import rao
-
     case = read_case(args.case) if args.case else _default_case()
     if args.output:
         case.netcdf = args.output
@@ -79,7 +65,7 @@ def cmd_rao(args):
         print(f"  hull: {case.hull!r}")
     ds = rao(case.hull, progress=_progress_printer(show and not args.quiet), **case.run)
     if case.netcdf:
-        io.write(ds, case.netcdf)
+        netcdf.write(ds, case.netcdf)
     if case.plot:
         from .plot import plot_rao
         plot_rao(ds, case.plot)
@@ -99,9 +85,6 @@ def cmd_rao(args):
 
 
 def _hull_from_spec(spec, args):
-    from . import hulls
-    from .hull import Hull
-
     opts = {}
     if args.n_stations:
         opts["n_stations"] = args.n_stations
@@ -109,12 +92,12 @@ def _hull_from_spec(spec, args):
         cb = float(spec.split(":", 1)[1]) if spec and ":" in spec else 0.70
         if args.length:
             opts["length"] = args.length
-        return hulls.series60(cb, **opts)
+        return embedded.series60(cb, **opts)
     if spec.startswith("wigley"):
         v = spec.split(":", 1)[1] if ":" in spec else "I"
-        return hulls.wigley(v, **({"n_stations": args.n_stations} if args.n_stations else {}))
+        return embedded.wigley(v, **({"n_stations": args.n_stations} if args.n_stations else {}))
     if spec == "kcs":
-        return hulls.kcs(**opts)
+        return embedded.kcs(**opts)
     for k in ("length", "beam", "draft"):
         if getattr(args, k):
             opts[k] = getattr(args, k)
@@ -122,7 +105,7 @@ def _hull_from_spec(spec, args):
         opts["x_origin"] = args.x_origin
     if not os.path.exists(spec):
         raise FileNotFoundError(f"{spec}: no such file (and not an embedded hull: series60[:Cb], wigley[:I-IV], kcs)")
-    return Hull.from_offsets(spec, **opts)
+    return load_hull(spec, **opts)
 
 
 def cmd_hull_info(args):
@@ -139,19 +122,12 @@ def cmd_hull_info(args):
 
 
 def cmd_bench(args):
-    from .bench import main
-    main(repeat=args.repeat, cold=not args.no_cold, method=args.section_method)
+    bench_main(repeat=args.repeat, cold=not args.no_cold, method=args.section_method)
     return 0
 
 
-def build_parser():
-    from . import __version__
-
-    p = argparse.ArgumentParser(prog="stripcore", description="Strip-theory heave, pitch, motions and vertical "
-                                "loads of ships in regular waves (Fukuda/Watanabe, docs/theory.md §5).")
-    p.add_argument("--version", action="version", version=f"stripcore {__version__}")
-    sub = p.add_subparsers(dest="command", metavar="COMMAND")
-
+def add_rao_parser(sub):
+    """Add ``stripcore rao`` to the sub-parsers ``sub``."""
     r = sub.add_parser("rao", help="compute RAOs and write netCDF + PNG", description="Compute heave, pitch, "
                        "motions and vertical shear/bending RAOs and write a netCDF file and a plot.",
                        epilog=EPILOG_RAO, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -169,6 +145,9 @@ def build_parser():
     r.add_argument("-q", "--quiet", action="store_true", help="print nothing on success")
     r.set_defaults(func=cmd_rao)
 
+
+def add_hull_parser(sub):
+    """Add ``stripcore hull info`` to the sub-parsers ``sub``."""
     h = sub.add_parser("hull", help="hull commands (info)", description="Hull commands.")
     hsub = h.add_subparsers(dest="hull_command", metavar="SUBCOMMAND")
     hi = hsub.add_parser("info", help="print hydrostatics and masses", description="Print the hydrostatics "
@@ -182,6 +161,9 @@ def build_parser():
     hi.add_argument("--n-stations", type=int, help="resample to this many stations")
     hi.set_defaults(func=cmd_hull_info)
 
+
+def add_bench_parser(sub):
+    """Add ``stripcore bench`` to the sub-parsers ``sub``."""
     b = sub.add_parser("bench", help="time the standard case", description="Time the standard case: Series 60 "
                        "Cb 0.70, 21 stations, 30 frequencies, 7 headings, 3 speeds, loads at 21 cuts (cold, "
                        "cold with numba cache, warm; share in section hydrodynamics).")
@@ -190,39 +172,6 @@ def build_parser():
     b.add_argument("--section-method", help="section method (default frank if available, else lewis)")
     b.set_defaults(func=cmd_bench)
 
-    # spectral analysis of a rao.nc (stripcore.cli_spectral, issue 6): stats, longterm
-    try:
-        from .cli_spectral import add_longterm_parser, add_stats_parser
-    except ImportError:  # pragma: no cover - the spectral part is optional
-        pass
-    else:
-        add_stats_parser(sub)
-        add_longterm_parser(sub)
-    return p
 
-
-def main(argv=None):
-    """Entry point of the ``stripcore`` console script."""
-    from .errors import HullInputError
-
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if not getattr(args, "func", None):
-        if args.command == "hull":
-            parser.parse_args(["hull", "--help"])
-        parser.print_help()
-        return 2
-    if args.command == "hull" and not getattr(args, "hull_command", None):
-        parser.parse_args(["hull", "--help"])
-    try:
-        return args.func(args)
-    except (HullInputError, FileNotFoundError) as e:
-        print(f"stripcore: error: {e}", file=sys.stderr)
-        return 2
-    except ValueError as e:
-        print(f"stripcore: error: {e}", file=sys.stderr)
-        return 2
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+__all__ = ["cmd_rao", "cmd_hull_info", "cmd_bench", "add_rao_parser", "add_hull_parser", "add_bench_parser",
+           "EPILOG_RAO"]

@@ -30,7 +30,7 @@ def plot_rao(ds, path=None, *, speed_index=0, cut=0.0):
         matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .rao import nondimensional
+    from ..strip.rao import nondimensional
 
     nd = nondimensional(ds)
     L = float(ds.attrs["length"])

@@ -9,7 +9,7 @@
 
 The main ``stripcore`` parser wires them with::
 
-    from .cli_spectral import add_longterm_parser, add_stats_parser
+    from .spectral import add_longterm_parser, add_stats_parser
     add_stats_parser(sub); add_longterm_parser(sub)
 
 Both read the RAO netCDF with :func:`stripcore.io.read` (complex-safe) and write
@@ -23,6 +23,8 @@ import os
 import sys
 
 import numpy as np
+
+from ..io import netcdf as io
 
 EPILOG_STATS = """\
 Periods: give one of --tp, --tz, --t1, --te (for JONSWAP a period other than Tp is converted
@@ -45,7 +47,6 @@ per response: the most probable largest value in --years (Q = 1/N), the level at
 
 
 def _read_rao(path):
-    from . import io
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: no such file")
     return io.read(path)
@@ -110,11 +111,10 @@ def cmd_stats(args):
     """
     import xarray as xr
 
-    from . import io
-    from .response import response_spectra, short_crested
-    from .slamming import slamming_statistics
-    from .spectra import wave_spectrum
-    from .statistics import short_term_statistics
+    from ..spectral.response import response_spectra, short_crested
+    from ..spectral.slamming import slamming_statistics
+    from ..spectral.spectra import wave_spectrum
+    from ..spectral.statistics import short_term_statistics
 
     ds = _read_rao(args.rao)
     S = wave_spectrum(ds.omega.values, args.spectrum, args.hs, tp=args.tp, tz=args.tz, t1=args.t1, te=args.te,
@@ -227,7 +227,7 @@ def add_longterm_parser(subparsers):
 
 
 def _scatter(spec, total):
-    from .longterm import dnv_worldwide, iacs_rec34, read_scatter
+    from ..spectral.longterm import dnv_worldwide, iacs_rec34, read_scatter
     key = spec.lower()
     if key in ("rec34", "iacs-rec34", "iacs_rec34"):
         return iacs_rec34()
@@ -246,8 +246,7 @@ def cmd_longterm(args):
     ----------
     Issue 6 item 7. Inputs as in add_longterm_parser ([a], [m], [s]).
     """
-    from . import io
-    from .longterm import long_term
+    from ..spectral.longterm import long_term
 
     ds = _read_rao(args.rao)
     sd = _scatter(args.scatter, args.total)
@@ -292,11 +291,9 @@ def cmd_longterm(args):
 
 
 def build_parser():
-    """A stand-alone parser with the two sub-commands (``python -m stripcore.cli_spectral``).
+    """A stand-alone parser with the two sub-commands (``python -m stripcore.cli.spectral``).
 
-    References
-    ----------
-    Issue 6 item 7 (units of the options: see add_stats_parser [m, s, h]).
+    Units of the options: see :func:`add_stats_parser` [m, s, h].
     """
     p = argparse.ArgumentParser(prog="stripcore", description="Spectral analysis of stripcore RAOs.")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -306,7 +303,7 @@ def build_parser():
 
 
 def main(argv=None):
-    """Entry point for ``python -m stripcore.cli_spectral``; errors print one line (exit 2).
+    """Entry point for ``python -m stripcore.cli.spectral``; errors print one line (exit 2).
 
     References
     ----------

@@ -55,7 +55,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .quadrature import cut_integrals, trapezoid_weights
+from ..hull.quadrature import cut_integrals, trapezoid_weights
 
 THEORIES = ("ordinary", "modified")
 

@@ -36,7 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import MassError
+from ..errors import MassError
 
 #: Default tolerances of the mass checks.
 MASS_RTOL = 0.01

@@ -29,7 +29,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .spectra import SpectralInputError
+from ..errors import SpectralInputError
 
 HZ_PER_RAD_S = 1.0 / (2 * np.pi)
 

@@ -34,7 +34,7 @@ import xarray as xr
 from scipy.integrate import quad
 from scipy.special import ndtr
 
-from .spectra import SpectralInputError
+from ..errors import SpectralInputError
 
 EULER_GAMMA = 0.5772156649015329
 

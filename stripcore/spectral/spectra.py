@@ -44,32 +44,13 @@ from scipy.integrate import quad
 from scipy.special import gamma as _Gamma
 from scipy.special import gammaln
 
+from ..errors import SpectralInputError
+
 #: Default JONSWAP spectral-width parameters (Hasselmann et al. 1973).
 SIGMA_A = 0.07
 SIGMA_B = 0.09
 PERIODS = ("tp", "t1", "tz", "te")
 SPECTRUM_UNITS = "m2 s/rad"
-
-
-class SpectralInputError(ValueError):
-    """Bad input to the spectral-analysis modules (sea state, spectrum, RAO Dataset, scatter diagram).
-
-    Parameters
-    ----------
-    message : str
-        What is wrong, naming the argument and the value.
-    rule : str
-        Short machine-readable rule name (``"negative-hs"``, ``"period-not-positive"``, ...).
-
-    References
-    ----------
-    docs/design.md "Bad input" (ValueError subclass naming the argument and the rule).
-    """
-
-    def __init__(self, message: str, rule: str = "spectral-input"):
-        self.rule = rule
-        self.detail = message
-        super().__init__(f"{message} [rule: {rule}]")
 
 
 # --------------------------------------------------------------------------- validation

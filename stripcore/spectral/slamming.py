@@ -34,7 +34,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .spectra import SpectralInputError
+from ..errors import SpectralInputError
 
 #: Ochi's threshold-velocity coefficient: v* = 0.093 sqrt(g L).
 OCHI_COEFFICIENT = 0.093

@@ -43,7 +43,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .spectra import SpectralInputError, spreading_weights
+from ..errors import SpectralInputError
+from .spectra import spreading_weights
 
 #: Complex RAO variables that are not responses (diagnostics of the engine).
 NON_RESPONSES = ("load_closure", "low_encounter_frequency")

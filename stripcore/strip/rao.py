@@ -15,9 +15,9 @@ import time
 import numpy as np
 import xarray as xr
 
-from . import __version__
+from .._version import __version__
 from .coefficients import OMEGA_FLOOR, section_coefficients
-from .errors import CaseError
+from ..errors import RaoInputError
 from .excitation import EXCITATIONS, stf_excitation
 from .fukuda import THEORIES, StripModel, run
 from .waves import froude_number as _froude, omega_from_wavelength, speed_from_froude
@@ -42,16 +42,16 @@ LOW_ENCOUNTER_THRESHOLD = 0.5
 def _as_1d(name, v, *, positive=False, nonneg=False):
     arr = np.atleast_1d(np.asarray(v, dtype=float))
     if arr.ndim != 1 or arr.size == 0:
-        raise CaseError(f"{name} must be a scalar or a non-empty 1-D array", "shape")
+        raise RaoInputError(f"{name} must be a scalar or a non-empty 1-D array", "shape")
     bad = ~np.isfinite(arr)
     if bad.any():
-        raise CaseError(f"{name}[{int(np.argmax(bad))}] is not finite", "not-finite")
+        raise RaoInputError(f"{name}[{int(np.argmax(bad))}] is not finite", "not-finite")
     if positive and np.any(arr <= 0):
         i = int(np.argmax(arr <= 0))
-        raise CaseError(f"{name}[{i}] = {arr[i]!r} must be > 0", "not-positive")
+        raise RaoInputError(f"{name}[{i}] = {arr[i]!r} must be > 0", "not-positive")
     if nonneg and np.any(arr < 0):
         i = int(np.argmax(arr < 0))
-        raise CaseError(f"{name}[{i}] = {arr[i]!r} must be >= 0 (the ship moves along +x; use the heading "
+        raise RaoInputError(f"{name}[{i}] = {arr[i]!r} must be >= 0 (the ship moves along +x; use the heading "
                         "for following seas)", "negative-speed")
     return arr
 
@@ -153,7 +153,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
     t_start = time.perf_counter()
     g, rho, L = hull.g, hull.rho, hull.length
     if (omega is None) == (wavelength_over_length is None):
-        raise CaseError("give exactly one of omega and wavelength_over_length", "frequencies")
+        raise RaoInputError("give exactly one of omega and wavelength_over_length", "frequencies")
     if omega is None:
         lam = _as_1d("wavelength_over_length", wavelength_over_length, positive=True)
         omega = omega_from_wavelength(lam * L, g)
@@ -162,25 +162,25 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
     if np.any((mu < 0) | (mu > 2 * np.pi + 1e-12)):
         i = int(np.argmax((mu < 0) | (mu > 2 * np.pi + 1e-12)))
         hint = " (it looks like degrees: convert with numpy.radians)" if mu.max() > 2 * np.pi else ""
-        raise CaseError(f"wave_direction[{i}] = {mu[i]!r} rad is outside [0, 2 pi]{hint}", "heading-range")
+        raise RaoInputError(f"wave_direction[{i}] = {mu[i]!r} rad is outside [0, 2 pi]{hint}", "heading-range")
     if froude_number is not None:
         if not np.all(np.asarray(forward_speed) == 0.0):
-            raise CaseError("give forward_speed or froude_number, not both", "speeds")
+            raise RaoInputError("give forward_speed or froude_number, not both", "speeds")
         U = speed_from_froude(_as_1d("froude_number", froude_number, nonneg=True), L, g)
     else:
         U = _as_1d("forward_speed", forward_speed, nonneg=True)
     if theory not in THEORIES:
-        raise CaseError(f"theory must be one of {THEORIES}, got {theory!r}", "theory")
+        raise RaoInputError(f"theory must be one of {THEORIES}, got {theory!r}", "theory")
     if excitation not in EXCITATIONS:
-        raise CaseError(f"excitation must be one of {EXCITATIONS}, got {excitation!r}", "excitation")
+        raise RaoInputError(f"excitation must be one of {EXCITATIONS}, got {excitation!r}", "excitation")
     if excitation == "stf" and section_method != "frank":
-        raise CaseError(f"excitation='stf' integrates the Frank heave potentials over the contours: it needs "
+        raise RaoInputError(f"excitation='stf' integrates the Frank heave potentials over the contours: it needs "
                         f"section_method='frank' (got {section_method!r})", "excitation")
     if excitation == "stf" and theory != "modified":
         # STF's speed term of the diffraction force, -(U/i omega_e) dF_D/dx, carries the damping part that the
         # ordinary form leaves out of its radiation terms: mixed, the long-wave limit is lost (pitch/(k zeta)
         # 0.8 instead of 0 in beam seas at Fn 0.2)
-        raise CaseError("excitation='stf' is Salvesen–Tuck–Faltinsen's and pairs with their coefficients, "
+        raise RaoInputError("excitation='stf' is Salvesen–Tuck–Faltinsen's and pairs with their coefficients, "
                         "theory='modified' (docs/theory.md §5.8)", "excitation")
     xo = np.asarray(hull.x, float) if x is None else _as_1d("x", x)
 

@@ -48,7 +48,8 @@ import xarray as xr
 from scipy.optimize import brentq
 
 from .response import check_rao_dataset, response_variables, sorted_by_omega, with_relative_velocity
-from .spectra import SpectralInputError, spectrum_values, spreading_weights
+from ..errors import SpectralInputError
+from .spectra import spectrum_values, spreading_weights
 from .statistics import EULER_GAMMA
 
 SECONDS_PER_YEAR = 365.25 * 86400.0

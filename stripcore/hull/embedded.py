@@ -15,9 +15,11 @@ import numpy as np
 
 from sections import Section
 
-from .hull import Hull, WaterlineOffsets
+from .hull import Hull
+from .offsets import WaterlineOffsets
 from .quadrature import station_positions
-from .readers import _parse_series60_table, _series60_table_hull, read_offsets_csv
+from .readers import read_offsets_csv
+from .series60 import _parse_series60_table, _series60_table_hull
 
 #: Series 60 parents: Cb -> (model, L/B, B/T), Todd (1963) proportions.
 SERIES60_PARENTS = {

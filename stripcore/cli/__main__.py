@@ -1,0 +1,6 @@
+"""``python -m stripcore.cli`` = the ``stripcore`` command line."""
+import sys
+
+from . import main
+
+sys.exit(main())

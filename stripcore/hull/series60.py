@@ -1,0 +1,161 @@
+"""The Series 60 fractional offsets table (Todd 1963): parsing, checks and the hull at its stations.
+
+Todd's layout (``validation/series60_todd1963_offsets``): header
+``station,wl_0.000(Tan),wl_0.075,...,sectional_area_ratio``; rows = stations
+(0 = FP ... 20 = AP); values = half-breadth as a fraction of the waterline's
+maximum half-breadth; last row ``max_halfbreadth_frac_of_B2`` = those maxima as
+fractions of B/2. Needs ``length``, ``beam`` and ``draft``. x = (10 - station)/20 L
+(midship axes). The Tan column is the flat of bottom at the baseline.
+Sections are rebuilt with a shape-preserving cubic through the offsets
+(closer to the faired bilge than straight lines).
+"""
+from __future__ import annotations
+
+import csv
+import io
+import os
+import re
+
+import numpy as np
+
+from sections import InvalidSectionError
+
+from ..errors import OffsetsError, wrap_section_error
+from .hull import Hull
+from .offsets import WaterlineOffsets, _section_from_levels
+
+
+def read_series60_table(path, *, length, beam, draft, n_stations=None, rho=1025.0, g=9.81, name=None,
+                        smooth=True, **mass):
+    """Read a Series 60 fractional offsets table (Todd 1963 layout, module docstring).
+
+    Parameters
+    ----------
+    path : str, path-like or file-like
+    length, beam, draft : float
+        L between perpendiculars, B and T [m].
+    n_stations : int, optional
+        Resample to this many stations (denser toward the ends); default the
+        table's own stations (0, 0.5, 1, 1.5, 2, 3, ..., 18, 18.5, 19, 19.5, 20).
+    smooth : bool, default True
+        Shape-preserving cubic through the offsets of each section (bilge).
+    **mass
+        Mass options.
+    """
+    t = _parse_series60_table(path, length=length, beam=beam, draft=draft, name=name, smooth=smooth)
+    hull = _series60_table_hull(t, length=length, draft=draft, rho=rho, g=g, name=name or "series60",
+                                smooth=smooth, mass=mass)
+    if n_stations is not None:
+        hull = hull.resample(int(n_stations))
+    return hull
+
+
+def _series60_table_hull(t, *, length, draft, rho, g, name, smooth, mass):
+    """Hull at the table's own stations from :func:`_parse_series60_table`'s result ``t`` (each station
+    checked, errors naming it)."""
+    x, y, z, labs, file = t["x"], t["y"], t["z"], t["labels"], t["file"]
+    secs = []
+    for i in range(x.size):
+        try:
+            secs.append(_section_from_levels(y[i], z, draft, name=f"station {labs[i]}", smooth=smooth))
+        except InvalidSectionError as err:
+            raise wrap_section_error(err, file=file, station=labs[i], x=x[i]) from None
+    return Hull(x, secs, length=length, draft=draft, mass=mass, rho=rho, g=g, name=name, source=t["source"],
+                notes=t["notes"], offsets=t["grid"], file=file, labels=labs)
+
+
+def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
+    """The offsets of a Series 60 fractional table (:func:`read_series60_table`) without its sections.
+
+    Returns a dict: ``x`` (aft to forward, midship axes) [m], ``z`` (waterline heights) [m], ``y``
+    (half-breadths, station x level) [m], ``labels`` (station labels, aft to forward), ``file``,
+    ``source`` (the path), ``notes`` and ``grid`` (:class:`WaterlineOffsets`).
+    """
+    source = str(getattr(path, "name", path))
+    file = os.path.basename(source)
+    if hasattr(path, "read"):
+        text = path.read()
+    else:
+        try:
+            with open(path) as fh:
+                text = fh.read()
+        except OSError as e:
+            raise OffsetsError(f"cannot read the file: {e.strerror}", "unreadable", file=file) from None
+    for key, v in (("length", length), ("beam", beam), ("draft", draft)):
+        if v is None or not (np.isfinite(v) and v > 0):
+            raise OffsetsError(f"{key} must be a positive number for a fractional table, got {v!r}",
+                               "missing-parameter", file=file)
+    rows = [(i + 1, r) for i, r in enumerate(csv.reader(io.StringIO(text)))
+            if r and not r[0].lstrip().startswith("#")]
+    if not rows:
+        raise OffsetsError("the file is empty", "empty-file", file=file, line=1)
+    hline, header = rows[0]
+    wl_cols = [j for j, c in enumerate(header) if c.strip().lower().startswith("wl_")]
+    if header[0].strip().lower() != "station" or not wl_cols:
+        raise OffsetsError(f"wrong columns for a Series 60 table: {header}", "wrong-columns", file=file,
+                           line=hline)
+    levels = []
+    for j in wl_cols:
+        m = re.match(r"wl_([0-9.]+)", header[j].strip().lower())
+        levels.append(float(m.group(1)))
+    levels = np.asarray(levels)
+    labels, fr, lines, maxrow = [], [], [], None
+    for lineno, r in rows[1:]:
+        lab = r[0].strip()
+        vals = []
+        for p, j in enumerate(wl_cols):
+            s = r[j].strip() if j < len(r) else ""
+            try:
+                v = float(s)
+            except ValueError:
+                raise OffsetsError(f"half-breadth fraction {s!r} at waterline {levels[p]:g} T is not a number",
+                                   "not-a-number", file=file, station=lab, point=p, line=lineno) from None
+            if not np.isfinite(v):
+                raise OffsetsError(f"value {s} is not finite", "not-finite", file=file, station=lab, point=p,
+                                   line=lineno)
+            if v < 0:
+                raise OffsetsError(f"half-breadth fraction {v:g} is negative", "negative-half-breadth", file=file,
+                                   station=lab, point=p, line=lineno)
+            vals.append(v)
+        if lab.lower().startswith("max"):
+            maxrow = np.asarray(vals)
+            continue
+        labels.append(lab)
+        fr.append(vals)
+        lines.append(lineno)
+    if maxrow is None:
+        raise OffsetsError("no 'max_halfbreadth_frac_of_B2' row", "wrong-columns", file=file)
+    try:
+        st = np.asarray([float(s) for s in labels])
+    except ValueError:
+        bad = next(s for s in labels if not _isfloat(s))
+        raise OffsetsError(f"station label {bad!r} is not a number", "not-a-number", file=file, station=bad)
+    order_ok = np.all(np.diff(st) > 0)
+    if not order_ok:
+        i = int(np.argmax(np.diff(st) <= 0)) + 1
+        rule = "duplicated-station" if st[i] == st[i - 1] else "unsorted-x"
+        raise OffsetsError(f"station numbers must increase from FP (0) to AP (20); {st[i]:g} follows "
+                           f"{st[i - 1]:g}", rule, file=file, station=labels[i], line=lines[i], point=0)
+    y = np.asarray(fr) * maxrow[None, :] * (0.5 * beam)
+    # reverse to aft -> forward, x midship axes
+    x = (10.0 - st[::-1]) / 20.0 * length
+    y = y[::-1]
+    labs = labels[::-1]
+
+    z = levels * draft
+    grid = WaterlineOffsets(x, z, y, draft, smooth=smooth, name=name or file)
+    notes = [f"Series 60 fractional table {file}: x = (10 - station)/20 L (station 0 = FP, 20 = AP)",
+             "sections: shape-preserving cubic through the offsets" if smooth else "sections: straight lines"]
+    return {"x": x, "y": y, "z": z, "labels": labs, "file": file, "source": source, "notes": notes,
+            "grid": grid}
+
+
+def _isfloat(s):
+    try:
+        float(s)
+        return True
+    except ValueError:
+        return False
+
+
+__all__ = ["read_series60_table"]
