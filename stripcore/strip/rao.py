@@ -1,16 +1,23 @@
 """Orchestration: speeds × headings × frequencies -> the RAO Dataset of docs/design.md (docs/theory.md App. A.3).
 
-1. :math:`k=\\omega^2/g`, :math:`\\omega_e=\\omega-kU\\cos\\mu` for the whole grid.
-2. Section coefficients :math:`a_{33}, b_{33}` of every station at the needed
+:func:`rao` runs these steps, one private function each:
+
+1. :func:`_checked_arguments` — the arguments as arrays, or :class:`~stripcore.errors.RaoInputError`;
+2. :func:`_frequency_grid` — :math:`k=\\omega^2/g`, :math:`\\omega_e=\\omega-kU\\cos\\mu` for the whole grid;
+3. :func:`_section_coefficients` — :math:`a_{33}, b_{33}` of every station at the needed
    :math:`|\\omega_e|`, computed **once** before any speed/heading loop
-   (:func:`stripcore.coefficients.section_coefficients`).
-3. All cases are then solved at once (:func:`stripcore.fukuda.run`): the 2×2
-   heave–pitch system, motions at the output positions, shear force and
-   bending moment at the same positions, and the closure diagnostic.
+   (:func:`stripcore.strip.coefficients.section_coefficients`);
+4. :func:`_wave_loads` — the STF sectional wave forces (:mod:`stripcore.strip.excitation`), or none
+   for the relative-motion excitation;
+5. :func:`stripcore.strip.fukuda.run` — all cases at once: the 2×2 heave–pitch system, shear force and
+   bending moment at the output positions, and the closure diagnostic; :func:`_responses` — the
+   motions at the output positions;
+6. :func:`_rao_dataset` — the Dataset with its coordinates and attributes.
 """
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
@@ -146,12 +153,40 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
 
     Raises
     ------
-    CaseError
-        Bad frequencies, headings (outside :math:`[0,2\\pi]`, e.g. degrees), negative
-        speeds, both or neither of a pair of alternatives, bad options.
+    RaoInputError
+        A :class:`~stripcore.errors.CaseError`: bad frequencies, headings (outside :math:`[0,2\\pi]`,
+        e.g. degrees), negative speeds, both or neither of a pair of alternatives, bad options.
     """
     t_start = time.perf_counter()
-    g, rho, L = hull.g, hull.rho, hull.length
+    args = _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_over_length, froude_number, x,
+                              section_method, theory, excitation)
+    grid = _frequency_grid(args.speeds, args.headings, args.omega, hull.g)
+    coef = _section_coefficients(hull, grid, section_method, excitation, frequencies, progress, section_options)
+    model = StripModel.from_hull(hull)
+    wave_loads, excitation_attrs = _wave_loads(hull, model, grid, coef, excitation, section_options)
+    t_strip = time.perf_counter()
+    res = run(model, coef.added_mass.T, coef.damping.T, grid.WW.ravel(), grid.KK.ravel(), grid.we_eval,
+              grid.MM.ravel(), grid.UU.ravel(), args.x, theory=theory, end_terms=end_terms, wave_loads=wave_loads)
+    responses = _responses(res, model, grid, args.x)
+    t_strip = time.perf_counter() - t_strip
+    attrs = dict(theory=theory, end_terms=int(bool(end_terms)), **excitation_attrs)
+    return _rao_dataset(hull, grid, args.x, responses, coef, attrs, strip_seconds=t_strip, t_start=t_start)
+
+
+@dataclass(frozen=True)
+class _Arguments:
+    """The checked arguments of :func:`rao`: 1-D float arrays, SI."""
+
+    omega: np.ndarray       # wave frequencies [rad/s]
+    headings: np.ndarray    # wave directions mu [rad]
+    speeds: np.ndarray      # forward speeds U [m/s]
+    x: np.ndarray           # output positions [m], midship axes
+
+
+def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_over_length, froude_number, x,
+                       section_method, theory, excitation) -> _Arguments:
+    """The arguments of :func:`rao` as arrays, or :class:`~stripcore.errors.RaoInputError` naming the bad one."""
+    g, L = hull.g, hull.length
     if (omega is None) == (wavelength_over_length is None):
         raise RaoInputError("give exactly one of omega and wavelength_over_length", "frequencies")
     if omega is None:
@@ -175,73 +210,122 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         raise RaoInputError(f"excitation must be one of {EXCITATIONS}, got {excitation!r}", "excitation")
     if excitation == "stf" and section_method != "frank":
         raise RaoInputError(f"excitation='stf' integrates the Frank heave potentials over the contours: it needs "
-                        f"section_method='frank' (got {section_method!r})", "excitation")
+                            f"section_method='frank' (got {section_method!r})", "excitation")
     if excitation == "stf" and theory != "modified":
         # STF's speed term of the diffraction force, -(U/i omega_e) dF_D/dx, carries the damping part that the
         # ordinary form leaves out of its radiation terms: mixed, the long-wave limit is lost (pitch/(k zeta)
         # 0.8 instead of 0 in beam seas at Fn 0.2)
         raise RaoInputError("excitation='stf' is Salvesen–Tuck–Faltinsen's and pairs with their coefficients, "
-                        "theory='modified' (docs/theory.md §5.8)", "excitation")
+                            "theory='modified' (docs/theory.md §5.8)", "excitation")
     xo = np.asarray(hull.x, float) if x is None else _as_1d("x", x)
+    return _Arguments(omega, mu, U, xo)
 
+
+@dataclass(frozen=True)
+class _Grid:
+    """Every (speed, heading, frequency) case: arrays of shape ``(n_speed, n_heading, n_omega)``."""
+
+    speeds: np.ndarray      # (n_speed,) forward speeds U [m/s]
+    headings: np.ndarray    # (n_heading,) wave directions mu [rad]
+    omega: np.ndarray       # (n_omega,) wave frequencies [rad/s]
+    k: np.ndarray           # (n_omega,) deep-water wavenumbers [rad/m]
+    UU: np.ndarray          # speed U [m/s]
+    MM: np.ndarray          # heading mu [rad]
+    WW: np.ndarray          # wave frequency omega [rad/s]
+    KK: np.ndarray          # wavenumber k [rad/m]
+    WE: np.ndarray          # signed encounter frequency omega_e [rad/s]
+    we_eval: np.ndarray     # (n_cases,) omega_e kept off zero by OMEGA_FLOOR, where the equations are evaluated
+
+    @property
+    def shape(self):
+        return self.WE.shape
+
+
+def _frequency_grid(U, mu, omega, g) -> _Grid:
+    """:math:`k=\\omega^2/g` and :math:`\\omega_e=\\omega-kU\\cos\\mu` of every case (docs/theory.md §5.1)."""
     k = omega ** 2 / g
     UU, MM, WW = np.meshgrid(U, mu, omega, indexing="ij")
     KK = WW ** 2 / g
     WE = WW - KK * UU * np.cos(MM)
-    shape = WE.shape
+    we_eval = np.where(np.abs(WE) < OMEGA_FLOOR, np.where(WE < 0, -OMEGA_FLOOR, OMEGA_FLOOR), WE).ravel()
+    return _Grid(U, mu, omega, k, UU, MM, WW, KK, WE, we_eval)
 
+
+def _section_coefficients(hull, grid, section_method, excitation, frequencies, progress, section_options):
+    """Heave added mass and damping of every station at every :math:`|\\omega_e|` of the grid, solved once."""
     # STF integrates the heave potentials of the coefficient run's own panellings (no second solve of
     # the stations) when that run is the one STF needs: automatic panel count, Richardson pair, heave
     # alone, default panelling (the defaults); other section options keep STF's own solves (the
     # fallback of stf_excitation), so that the forces do not depend on whether the potentials are reused
     reuse = excitation == "stf" and _stf_reuses_coefficient_run(section_options or {})
-    coef = section_coefficients(hull.sections, np.abs(WE).ravel(), section_method, rho=rho, g=g,
+    return section_coefficients(hull.sections, np.abs(grid.WE).ravel(), section_method, rho=hull.rho, g=hull.g,
                                 frequencies=frequencies, progress=progress, keep_potentials=reuse,
                                 **(section_options or {}))
-    model = StripModel.from_hull(hull)
-    a33 = coef.added_mass.T
-    b33 = coef.damping.T
-    we_eval = np.where(np.abs(WE) < OMEGA_FLOOR, np.where(WE < 0, -OMEGA_FLOOR, OMEGA_FLOOR), WE).ravel()
-    wave_loads = None
-    exc_attrs = {"excitation": excitation}
-    if excitation == "stf":
-        exc = stf_excitation(hull.sections, model.x, WW.ravel(), KK.ravel(), we_eval, MM.ravel(), grid=coef.grid,
-                             rho=rho, g=g, section_options=section_options, potentials=coef.potentials)
-        wave_loads = (exc.froude_krylov, exc.diffraction)
-        exc_attrs.update(excitation_table_error=exc.table_error, excitation_seconds=exc.seconds)
-    t_num = time.perf_counter()
-    res = run(model, a33, b33, WW.ravel(), KK.ravel(), we_eval, MM.ravel(), UU.ravel(), xo,
-              theory=theory, end_terms=end_terms, wave_loads=wave_loads)
+
+
+def _wave_loads(hull, model, grid, coef, excitation, section_options):
+    """The sectional wave forces :func:`~stripcore.strip.fukuda.run` is given, and their attributes.
+
+    ``None`` for the relative-motion excitation (:mod:`stripcore.strip.fukuda` forms it from the
+    coefficients); STF's Froude–Krylov and diffraction forces otherwise.
+    """
+    attrs = {"excitation": excitation}
+    if excitation != "stf":
+        return None, attrs
+    exc = stf_excitation(hull.sections, model.x, grid.WW.ravel(), grid.KK.ravel(), grid.we_eval, grid.MM.ravel(),
+                         grid=coef.grid, rho=hull.rho, g=hull.g, section_options=section_options,
+                         potentials=coef.potentials)
+    attrs.update(excitation_table_error=exc.table_error, excitation_seconds=exc.seconds)
+    return (exc.froude_krylov, exc.diffraction), attrs
+
+
+def _responses(res, model, grid, xo):
+    """Motions and loads of :func:`~stripcore.strip.fukuda.run`'s result on the grid and the positions ``xo``."""
+    shape = grid.shape
     heave = res["heave"].reshape(shape)
     pitch = res["pitch"].reshape(shape)
-    xg = model.x_g
-    disp = heave[..., None] - (xo - xg) * pitch[..., None]
-    iwe = 1j * we_eval.reshape(shape)[..., None]
-    wave_at_x = np.exp(-1j * KK[..., None] * xo * np.cos(MM[..., None]))
-    nx = xo.size
-    Q = res["Q"].reshape(shape + (nx,))
-    M = res["M"].reshape(shape + (nx,))
-    t_num = time.perf_counter() - t_num
+    disp = heave[..., None] - (xo - model.x_g) * pitch[..., None]
+    iwe = 1j * grid.we_eval.reshape(shape)[..., None]
+    wave_at_x = np.exp(-1j * grid.KK[..., None] * xo * np.cos(grid.MM[..., None]))
+    return {
+        "heave": heave,
+        "pitch": pitch,
+        "vertical_displacement": disp,
+        "vertical_velocity": iwe * disp,
+        "vertical_acceleration": iwe ** 2 * disp,
+        "relative_motion": disp - wave_at_x,
+        "Q": res["Q"].reshape(shape + (xo.size,)),
+        "M": res["M"].reshape(shape + (xo.size,)),
+        "closure": res["closure"].reshape(shape),
+    }
 
+
+def _rao_dataset(hull, grid, xo, r, coef, attrs, *, strip_seconds, t_start) -> xr.Dataset:
+    """The RAO Dataset (docs/conventions.md "Dataset schema") of the responses ``r`` on the grid."""
+    g, rho, L = hull.g, hull.rho, hull.length
+    U, mu, omega, k, WE = grid.speeds, grid.headings, grid.omega, grid.k, grid.WE
     hs = hull.hydrostatics()
     lam = 2 * np.pi / k
     dims3 = ("forward_speed", "wave_direction", "omega")
     dims4 = dims3 + ("x",)
     ds = xr.Dataset(
         {
-            "heave": (dims3, heave, {"units": "m/m", "long_name": "heave of G (up) per unit wave amplitude"}),
-            "pitch": (dims3, pitch, {"units": "rad/m", "long_name": "pitch (bow down) per unit wave amplitude"}),
-            "vertical_displacement": (dims4, disp, {"units": "m/m", "long_name": "vertical displacement at x"}),
-            "vertical_velocity": (dims4, iwe * disp, {"units": "(m/s)/m", "long_name": "vertical velocity at x"}),
-            "vertical_acceleration": (dims4, iwe ** 2 * disp,
+            "heave": (dims3, r["heave"], {"units": "m/m", "long_name": "heave of G (up) per unit wave amplitude"}),
+            "pitch": (dims3, r["pitch"],
+                      {"units": "rad/m", "long_name": "pitch (bow down) per unit wave amplitude"}),
+            "vertical_displacement": (dims4, r["vertical_displacement"],
+                                      {"units": "m/m", "long_name": "vertical displacement at x"}),
+            "vertical_velocity": (dims4, r["vertical_velocity"],
+                                  {"units": "(m/s)/m", "long_name": "vertical velocity at x"}),
+            "vertical_acceleration": (dims4, r["vertical_acceleration"],
                                       {"units": "(m/s2)/m", "long_name": "vertical acceleration at x"}),
-            "relative_motion": (dims4, disp - wave_at_x,
+            "relative_motion": (dims4, r["relative_motion"],
                                 {"units": "m/m", "long_name": "vertical motion relative to the undisturbed wave"}),
-            "vertical_shear_force": (dims4, -Q, {"units": "N/m", "long_name": "vertical shear force, "
+            "vertical_shear_force": (dims4, -r["Q"], {"units": "N/m", "long_name": "vertical shear force, "
                                                  "hogging-consistent sign (= -Q of docs/theory.md §5.7)"}),
-            "vertical_bending_moment": (dims4, -M, {"units": "N m/m", "long_name": "vertical bending moment, "
+            "vertical_bending_moment": (dims4, -r["M"], {"units": "N m/m", "long_name": "vertical bending moment, "
                                                     "hogging positive (= -M of docs/theory.md §5.7)"}),
-            "load_closure": (dims3, res["closure"].reshape(shape),
+            "load_closure": (dims3, r["closure"],
                              {"units": "1", "long_name": "max(|Q(x_F)|/max|Q|, |M(x_F)|/max|M|), ~1e-14 expected"}),
             "low_encounter_frequency": (dims3, np.abs(WE) * np.sqrt(L / g) < LOW_ENCOUNTER_THRESHOLD,
                                         {"long_name": f"|omega_e| sqrt(L/g) < {LOW_ENCOUNTER_THRESHOLD}: strip "
@@ -263,9 +347,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
             "title": f"strip-theory RAOs of {hull.name}",
             "conventions": CONVENTIONS,
             "time_convention": "exp(+i omega_e t)",
-            "theory": theory,
-            "end_terms": int(bool(end_terms)),
-            **exc_attrs,
+            **attrs,
             "section_method": coef.method,
             "section_frequencies": coef.frequencies,
             "section_table_error": coef.table_error,
@@ -273,7 +355,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
             "lewis_clipped_stations": ", ".join(str(hull.labels[i]) for i in coef.clipped) or "none",
             "section_unconverged_stations": ", ".join(str(hull.labels[i]) for i in coef.unconverged) or "none",
             "section_seconds": coef.seconds,
-            "strip_seconds": t_num,
+            "strip_seconds": strip_seconds,
             "total_seconds": time.perf_counter() - t_start,
             "hull_name": hull.name,
             "hull_source": str(hull.source),
@@ -286,7 +368,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
             "lcg": hull.mass.lcg, "kg": hull.mass.kg, "pitch_gyradius": hull.mass.pitch_gyradius,
             "mass_distribution": hull.mass.kind,
             "stripcore_version": __version__,
-            "max_load_closure": float(res["closure"].max()),
+            "max_load_closure": float(r["closure"].max()),
         },
     )
     return ds
