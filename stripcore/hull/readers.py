@@ -114,6 +114,49 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
         stations above the waterline inside the hull, bad section shapes.
     """
     file = os.path.basename(str(path))
+    lines = _read_lines(path, file)
+    meta = _metadata(lines)
+    L, T, units, scale = _header(meta, length, draft, units, file)
+    data_lines = [(i + 1, ln) for i, ln in enumerate(lines) if ln.strip() and not ln.strip().startswith("#")]
+    header_line, cols, idx = _columns(data_lines[0], file)
+    if x_origin is None:
+        x_origin = meta.get("x_origin", "AP" if cols[idx["x"]] == "x_from_ap_m" else "midship")
+    if x_origin.lower() not in ("ap", "midship"):
+        raise OffsetsError(f"x_origin must be AP or midship, got {x_origin!r}", "header", file=file)
+    from_ap = x_origin.lower() == "ap"
+    if detached not in ("error", "drop", "bridge"):
+        raise ValueError(f"read_offsets_csv: detached must be 'error', 'drop' or 'bridge', got {detached!r}")
+
+    stations = _station_rows(data_lines[1:], cols, idx, scale, file)
+    if not stations:
+        raise OffsetsError("no offsets after the header", "empty-file", file=file, line=header_line)
+    _check_labels(stations, file)
+    xs = _station_x(stations, L, from_ap, file)
+    secs, used, dropped = [], [], []
+    for st, xi in zip(stations, xs):
+        y, z, lines_used, cut = _station_offsets(st, xi, L, T, detached, neck, file)
+        if cut:
+            dropped.append(st["label"])
+        used.append((y, z))
+        secs.append(_station_section(y, z, T, file=file, label=st["label"], x=xi, lines=lines_used))
+    _check_mixed_units(secs, stations, xs, file)
+
+    notes = [f"offsets read from {file} (units {units})"]
+    if dropped:
+        what = "dropped" if detached == "drop" else "joined to the hull by a thin neck"
+        notes.append(f"contour parts detached from the hull (shaft boss, bulb) {what} at stations {', '.join(dropped)}")
+    if from_ap:
+        notes.append("x given from the AP, converted to midship axes (x - L/2)")
+    grid = WaterlineOffsets.from_sections_points(xs, used, T, name=name or file)
+    hull = Hull(xs, secs, length=L, draft=T, mass=mass, rho=rho, g=g, name=name or os.path.splitext(file)[0],
+                source=str(path), notes=notes, offsets=grid, file=file, labels=[s["label"] for s in stations])
+    if n_stations is not None:
+        hull = hull.resample(int(n_stations))
+    return hull
+
+
+def _read_lines(path, file):
+    """The lines of the file, or :class:`OffsetsError` if it cannot be read or holds no offsets."""
     try:
         with open(path, newline="") as fh:
             text = fh.read()
@@ -122,7 +165,11 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
     lines = text.splitlines()
     if not any(ln.strip() and not ln.strip().startswith("#") for ln in lines):
         raise OffsetsError("the file is empty (no header, no offsets)", "empty-file", file=file, line=1)
-    meta = _metadata(lines)
+    return lines
+
+
+def _header(meta, length, draft, units, file):
+    """Length, draft, units and their scale to metres, from the arguments or the header lines."""
     L = _num(meta, "length", length, file)
     T = _num(meta, "draft", draft, file)
     if not (L > 0 and np.isfinite(L)):
@@ -132,11 +179,13 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
     units = (units or meta.get("units", "m")).lower()
     if units not in ("m", "mm"):
         raise OffsetsError(f"units must be 'm' or 'mm', got {units!r}", "header", file=file)
-    scale = 1e-3 if units == "mm" else 1.0
+    return L, T, units, 1e-3 if units == "mm" else 1.0
 
-    data_lines = [(i + 1, ln) for i, ln in enumerate(lines) if ln.strip() and not ln.strip().startswith("#")]
-    header_line, header = data_lines[0]
-    cols = [c.strip().lower() for c in next(csv.reader([header]))]
+
+def _columns(header, file):
+    """``(line, columns, index of station/x/y/z)`` of the header line ``(line, text)``."""
+    header_line, text = header
+    cols = [c.strip().lower() for c in next(csv.reader([text]))]
     idx = {}
     for key, names in _ALIASES.items():
         for nm in names:
@@ -147,15 +196,14 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
     if missing:
         raise OffsetsError(f"wrong columns: need station, x, y, z; found {cols} (missing {missing})",
                            "wrong-columns", file=file, line=header_line)
-    if x_origin is None:
-        x_origin = meta.get("x_origin", "AP" if cols[idx["x"]] == "x_from_ap_m" else "midship")
-    if x_origin.lower() not in ("ap", "midship"):
-        raise OffsetsError(f"x_origin must be AP or midship, got {x_origin!r}", "header", file=file)
-    from_ap = x_origin.lower() == "ap"
+    return header_line, cols, idx
 
-    stations = []      # list of dicts: label, x, y[], z[], lines[]
+
+def _station_rows(data_lines, cols, idx, scale, file):
+    """Rows grouped by station: dicts ``label``, ``x``, ``y``, ``z`` (lists, metres) and ``lines``."""
+    stations = []
     seen = {}
-    for lineno, ln in data_lines[1:]:
+    for lineno, ln in data_lines:
         row = next(csv.reader([ln]))
         if len(row) < len(cols):
             raise OffsetsError(f"{len(row)} fields, the header has {len(cols)}", "wrong-columns", file=file,
@@ -186,21 +234,26 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
         st["y"].append(vals[1])
         st["z"].append(vals[2])
         st["lines"].append(lineno)
-    if not stations:
-        raise OffsetsError("no offsets after the header", "empty-file", file=file, line=header_line)
+    return stations
 
-    # station labels: consecutive integers if numeric
+
+def _check_labels(stations, file):
+    """Numeric station labels must be consecutive integers (a gap is a missing station)."""
     try:
         nums = [float(s["label"]) for s in stations]
-        numeric = True
     except ValueError:
-        numeric = False
-    if numeric and all(float(n).is_integer() for n in nums):
-        for a, b, st in zip(nums[:-1], nums[1:], stations[1:]):
-            if b != a + 1 and b != a - 1:
-                if abs(b - a) > 1 and np.sign(b - a) == np.sign(nums[1] - nums[0]):
-                    raise OffsetsError(f"missing stations: labels jump from {int(a)} to {int(b)}",
-                                       "missing-stations", file=file, station=st["label"], line=st["lines"][0])
+        return
+    if not all(float(n).is_integer() for n in nums):
+        return
+    for a, b, st in zip(nums[:-1], nums[1:], stations[1:]):
+        if b != a + 1 and b != a - 1:
+            if abs(b - a) > 1 and np.sign(b - a) == np.sign(nums[1] - nums[0]):
+                raise OffsetsError(f"missing stations: labels jump from {int(a)} to {int(b)}",
+                                   "missing-stations", file=file, station=st["label"], line=st["lines"][0])
+
+
+def _station_x(stations, L, from_ap, file):
+    """Station positions [m], midship axes: one x per station, strictly increasing, spanning the hull."""
     xs = []
     for st in stations:
         xv = np.asarray(st["x"])
@@ -225,52 +278,59 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
         raise OffsetsError(f"missing stations: the stations span x = {xs[0]:.4g} .. {xs[-1]:.4g} m (midship "
                            f"axes) but L = {L:g} m; the hull must reach both ends (check x_origin and length)",
                            "missing-stations", file=file)
-    secs = []
-    dropped = []
-    for i, st in enumerate(stations):
-        y = np.asarray(st["y"])
-        z = np.asarray(st["z"])
-        lab, xi = st["label"], xs[i]
-        neg = y < 0
-        if neg.any():
-            p = int(np.argmax(neg))
-            raise OffsetsError(f"half-breadth y = {y[p]:g} m is negative", "negative-half-breadth", file=file,
-                               station=lab, point=p, line=st["lines"][p], x=xi)
-        big = (y > MAX_HALF_BREADTH_OVER_L * L) | (np.abs(z) > MAX_HEIGHT_OVER_L * L)
-        if big.any():
-            p = int(np.argmax(big))
-            raise OffsetsError(f"offset (y = {y[p]:g}, z = {z[p]:g}) is implausibly large for L = {L:g} m "
-                               "(mixed units? e.g. mm among m)", "mixed-units", file=file, station=lab, point=p,
-                               line=st["lines"][p], x=xi)
-        if y.size < 2:
-            raise OffsetsError(f"a station needs at least 2 points, got {y.size}", "too-few-points", file=file,
-                               station=lab, point=0, line=st["lines"][0], x=xi)
-        dz = np.diff(z)
-        if np.any(dz < 0):
-            p = int(np.argmax(dz < 0)) + 1
-            raise OffsetsError(f"z = {z[p]:g} m is below the previous point z = {z[p - 1]:g} m; points must run "
-                               "from the keel up", "non-monotonic-depth", file=file, station=lab, point=p,
-                               line=st["lines"][p], x=xi)
-        if detached in ("drop", "bridge"):
-            below = np.nonzero((np.abs(y) <= 0.0) & (z < T))[0]
-            if below.size:
-                k = int(below[-1])
-                if np.any(y[:k] > 0):
-                    dropped.append(lab)
-                    if detached == "drop":
-                        y, z = y[k:], z[k:]
-                        st = dict(st, lines=st["lines"][k:])
-                    else:
-                        first = int(np.argmax(y > 0))
-                        y = y.copy()
-                        inner = np.arange(y.size)
-                        mask = (inner > first) & (y <= 0.0)
-                        y[mask] = 1e-4 * L if neck is None else float(neck)
-        elif detached != "error":
-            raise ValueError(f"read_offsets_csv: detached must be 'error', 'drop' or 'bridge', got {detached!r}")
-        st["y_used"], st["z_used"] = y, z
-        secs.append(_station_section(y, z, T, file=file, label=lab, x=xi, lines=st["lines"]))
-    # mixed units, the other way round: a station far smaller than both neighbours
+    return xs
+
+
+def _station_offsets(st, xi, L, T, detached, neck, file):
+    """The checked offsets of one station, with a detached contour part dropped or bridged.
+
+    Returns ``(y, z, lines, cut)``: the points used, their line numbers and whether a part
+    detached from the hull (a contour returning to the centreline below the waterline) was
+    dropped or bridged (``detached``, see :func:`read_offsets_csv`).
+    """
+    y = np.asarray(st["y"])
+    z = np.asarray(st["z"])
+    lab, lines = st["label"], st["lines"]
+    neg = y < 0
+    if neg.any():
+        p = int(np.argmax(neg))
+        raise OffsetsError(f"half-breadth y = {y[p]:g} m is negative", "negative-half-breadth", file=file,
+                           station=lab, point=p, line=lines[p], x=xi)
+    big = (y > MAX_HALF_BREADTH_OVER_L * L) | (np.abs(z) > MAX_HEIGHT_OVER_L * L)
+    if big.any():
+        p = int(np.argmax(big))
+        raise OffsetsError(f"offset (y = {y[p]:g}, z = {z[p]:g}) is implausibly large for L = {L:g} m "
+                           "(mixed units? e.g. mm among m)", "mixed-units", file=file, station=lab, point=p,
+                           line=lines[p], x=xi)
+    if y.size < 2:
+        raise OffsetsError(f"a station needs at least 2 points, got {y.size}", "too-few-points", file=file,
+                           station=lab, point=0, line=lines[0], x=xi)
+    dz = np.diff(z)
+    if np.any(dz < 0):
+        p = int(np.argmax(dz < 0)) + 1
+        raise OffsetsError(f"z = {z[p]:g} m is below the previous point z = {z[p - 1]:g} m; points must run "
+                           "from the keel up", "non-monotonic-depth", file=file, station=lab, point=p,
+                           line=lines[p], x=xi)
+    if detached == "error":
+        return y, z, lines, False
+    below = np.nonzero((np.abs(y) <= 0.0) & (z < T))[0]
+    if not below.size:
+        return y, z, lines, False
+    k = int(below[-1])
+    if not np.any(y[:k] > 0):
+        return y, z, lines, False
+    if detached == "drop":
+        return y[k:], z[k:], lines[k:], True
+    first = int(np.argmax(y > 0))
+    y = y.copy()
+    inner = np.arange(y.size)
+    mask = (inner > first) & (y <= 0.0)
+    y[mask] = 1e-4 * L if neck is None else float(neck)
+    return y, z, lines, True
+
+
+def _check_mixed_units(secs, stations, xs, file):
+    """Mixed units the other way round: a station far smaller than both neighbours."""
     beams = np.array([s.half_breadth if s is not None else 0.0 for s in secs])
     for i in range(1, len(secs) - 1):
         nb = min(beams[i - 1], beams[i + 1])
@@ -279,19 +339,6 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
                                f"({beams[i - 1]:g}, {beams[i + 1]:g} m): mixed units?", "mixed-units", file=file,
                                station=stations[i]["label"], x=xs[i], point=int(np.argmax(stations[i]["y"])),
                                line=stations[i]["lines"][0])
-    notes = [f"offsets read from {file} (units {units})"]
-    if dropped:
-        what = "dropped" if detached == "drop" else "joined to the hull by a thin neck"
-        notes.append(f"contour parts detached from the hull (shaft boss, bulb) {what} at stations {', '.join(dropped)}")
-    if from_ap:
-        notes.append("x given from the AP, converted to midship axes (x - L/2)")
-    pts = [(np.asarray(st["y_used"]), np.asarray(st["z_used"])) for st in stations]
-    grid = WaterlineOffsets.from_sections_points(xs, pts, T, name=name or file)
-    hull = Hull(xs, secs, length=L, draft=T, mass=mass, rho=rho, g=g, name=name or os.path.splitext(file)[0],
-                source=str(path), notes=notes, offsets=grid, file=file, labels=[s["label"] for s in stations])
-    if n_stations is not None:
-        hull = hull.resample(int(n_stations))
-    return hull
 
 
 def _station_section(y, z, draft, *, file, label, x, lines=None, smooth=False):
