@@ -110,6 +110,28 @@ def read_case(path) -> Case:
     """
     file = os.path.basename(os.fspath(path))
     base = os.path.dirname(os.path.abspath(os.fspath(path)))
+    cfg = _load_toml(path, file)
+    h = dict(cfg.get("hull", {}))
+    m = dict(cfg.get("mass", {}))
+    r = dict(cfg.get("run", {}))
+    o = dict(cfg.get("output", {}))
+    mass = _mass_options(m, base, file)
+    if ("embedded" in h) == ("offsets" in h):
+        raise CaseError("[hull] needs exactly one of 'embedded' and 'offsets'", "case-key", file=file)
+    try:
+        hull = _build_hull(h, m, mass, base, file)
+    except HullInputError:
+        raise
+    except (TypeError, ValueError) as e:
+        raise CaseError(f"[hull]/[mass]: {e}", "case-value", file=file) from None
+    run = _run_options(r, hull.length, file)
+    netcdf = o.get("netcdf", "rao.nc") or None
+    plot = o.get("plot", "rao.png") or None
+    return Case(hull, run, netcdf, plot, str(cfg.get("title", "")), os.fspath(path))
+
+
+def _load_toml(path, file):
+    """The parsed case file, its tables and keys checked against :data:`_KEYS`."""
     try:
         with open(path, "rb") as fh:
             cfg = tomllib.load(fh)
@@ -125,11 +147,11 @@ def read_case(path) -> Case:
         if unknown:
             raise CaseError(f"unknown key(s) {sorted(unknown)} in [{sect or 'top level'}]; allowed: {sorted(keys)}",
                             "case-key", file=file)
-    h = dict(cfg.get("hull", {}))
-    m = dict(cfg.get("mass", {}))
-    r = dict(cfg.get("run", {}))
-    o = dict(cfg.get("output", {}))
+    return cfg
 
+
+def _mass_options(m, base, file):
+    """Mass options of :func:`stripcore.hull.mass.mass_distribution` from the ``[mass]`` table ``m``."""
     mass = {}
     for k in ("kg", "lcg", "mass_rtol", "lcg_tolerance", "pitch_gyradius"):
         if k in m:
@@ -146,16 +168,11 @@ def read_case(path) -> Case:
             mass["mass_x"] = np.asarray(m["mass_x"], float)
     elif "mass_x" in m:
         raise CaseError("mass_x without mass_per_length", "case-key", file=file)
+    return mass
 
-    if ("embedded" in h) == ("offsets" in h):
-        raise CaseError("[hull] needs exactly one of 'embedded' and 'offsets'", "case-key", file=file)
-    try:
-        hull = _build_hull(h, m, mass, base, file)
-    except HullInputError:
-        raise
-    except (TypeError, ValueError) as e:
-        raise CaseError(f"[hull]/[mass]: {e}", "case-value", file=file) from None
 
+def _run_options(r, length, file):
+    """Keyword arguments of :func:`stripcore.rao` (SI, radians) from the ``[run]`` table ``r``."""
     run = {}
     if "froude_number" in r and "forward_speed" in r:
         raise CaseError("give froude_number or forward_speed, not both", "case-key", file=file)
@@ -186,15 +203,13 @@ def read_case(path) -> Case:
     if "cuts" in r:
         run["x"] = _grid("cuts", r["cuts"], file)
     elif "cuts_over_length" in r:
-        run["x"] = _grid("cuts_over_length", r["cuts_over_length"], file) * hull.length
+        run["x"] = _grid("cuts_over_length", r["cuts_over_length"], file) * length
     for k in ("section_method", "theory", "frequencies", "excitation"):
         if k in r:
             run[k] = str(r[k])
     if "end_terms" in r:
         run["end_terms"] = bool(r["end_terms"])
-    netcdf = o.get("netcdf", "rao.nc") or None
-    plot = o.get("plot", "rao.png") or None
-    return Case(hull, run, netcdf, plot, str(cfg.get("title", "")), os.fspath(path))
+    return run
 
 
 def _build_hull(h, m, mass, base, file):
