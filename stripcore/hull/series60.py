@@ -73,14 +73,7 @@ def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
     """
     source = str(getattr(path, "name", path))
     file = os.path.basename(source)
-    if hasattr(path, "read"):
-        text = path.read()
-    else:
-        try:
-            with open(path) as fh:
-                text = fh.read()
-        except OSError as e:
-            raise OffsetsError(f"cannot read the file: {e.strerror}", "unreadable", file=file) from None
+    text = _read_text(path, file)
     for key, v in (("length", length), ("beam", beam), ("draft", draft)):
         if v is None or not (np.isfinite(v) and v > 0):
             raise OffsetsError(f"{key} must be a positive number for a fractional table, got {v!r}",
@@ -89,7 +82,37 @@ def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
             if r and not r[0].lstrip().startswith("#")]
     if not rows:
         raise OffsetsError("the file is empty", "empty-file", file=file, line=1)
-    hline, header = rows[0]
+    wl_cols, levels = _waterlines(rows[0], file)
+    labels, fr, lines, maxrow = _fraction_rows(rows[1:], wl_cols, levels, file)
+    st = _station_numbers(labels, lines, file)
+    y = np.asarray(fr) * maxrow[None, :] * (0.5 * beam)
+    # reverse to aft -> forward, x midship axes
+    x = (10.0 - st[::-1]) / 20.0 * length
+    y = y[::-1]
+    labs = labels[::-1]
+
+    z = levels * draft
+    grid = WaterlineOffsets(x, z, y, draft, smooth=smooth, name=name or file)
+    notes = [f"Series 60 fractional table {file}: x = (10 - station)/20 L (station 0 = FP, 20 = AP)",
+             "sections: shape-preserving cubic through the offsets" if smooth else "sections: straight lines"]
+    return {"x": x, "y": y, "z": z, "labels": labs, "file": file, "source": source, "notes": notes,
+            "grid": grid}
+
+
+def _read_text(path, file):
+    """The text of a path or an open file."""
+    if hasattr(path, "read"):
+        return path.read()
+    try:
+        with open(path) as fh:
+            return fh.read()
+    except OSError as e:
+        raise OffsetsError(f"cannot read the file: {e.strerror}", "unreadable", file=file) from None
+
+
+def _waterlines(header_row, file):
+    """Columns of the waterlines and their heights as fractions of the draft, from the header ``(line, row)``."""
+    hline, header = header_row
     wl_cols = [j for j, c in enumerate(header) if c.strip().lower().startswith("wl_")]
     if header[0].strip().lower() != "station" or not wl_cols:
         raise OffsetsError(f"wrong columns for a Series 60 table: {header}", "wrong-columns", file=file,
@@ -98,9 +121,13 @@ def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
     for j in wl_cols:
         m = re.match(r"wl_([0-9.]+)", header[j].strip().lower())
         levels.append(float(m.group(1)))
-    levels = np.asarray(levels)
+    return wl_cols, np.asarray(levels)
+
+
+def _fraction_rows(rows, wl_cols, levels, file):
+    """Station labels, half-breadth fractions, line numbers and the row of maxima (fractions of B/2)."""
     labels, fr, lines, maxrow = [], [], [], None
-    for lineno, r in rows[1:]:
+    for lineno, r in rows:
         lab = r[0].strip()
         vals = []
         for p, j in enumerate(wl_cols):
@@ -125,29 +152,22 @@ def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
         lines.append(lineno)
     if maxrow is None:
         raise OffsetsError("no 'max_halfbreadth_frac_of_B2' row", "wrong-columns", file=file)
+    return labels, fr, lines, maxrow
+
+
+def _station_numbers(labels, lines, file):
+    """The station numbers (0 = FP ... 20 = AP), strictly increasing."""
     try:
         st = np.asarray([float(s) for s in labels])
     except ValueError:
         bad = next(s for s in labels if not _isfloat(s))
         raise OffsetsError(f"station label {bad!r} is not a number", "not-a-number", file=file, station=bad)
-    order_ok = np.all(np.diff(st) > 0)
-    if not order_ok:
+    if not np.all(np.diff(st) > 0):
         i = int(np.argmax(np.diff(st) <= 0)) + 1
         rule = "duplicated-station" if st[i] == st[i - 1] else "unsorted-x"
         raise OffsetsError(f"station numbers must increase from FP (0) to AP (20); {st[i]:g} follows "
                            f"{st[i - 1]:g}", rule, file=file, station=labels[i], line=lines[i], point=0)
-    y = np.asarray(fr) * maxrow[None, :] * (0.5 * beam)
-    # reverse to aft -> forward, x midship axes
-    x = (10.0 - st[::-1]) / 20.0 * length
-    y = y[::-1]
-    labs = labels[::-1]
-
-    z = levels * draft
-    grid = WaterlineOffsets(x, z, y, draft, smooth=smooth, name=name or file)
-    notes = [f"Series 60 fractional table {file}: x = (10 - station)/20 L (station 0 = FP, 20 = AP)",
-             "sections: shape-preserving cubic through the offsets" if smooth else "sections: straight lines"]
-    return {"x": x, "y": y, "z": z, "labels": labs, "file": file, "source": source, "notes": notes,
-            "grid": grid}
+    return st
 
 
 def _isfloat(s):
