@@ -68,9 +68,8 @@ def _fmt(v):
 def add_stats_parser(subparsers):
     """Add the ``stats`` sub-command to an :mod:`argparse` sub-parsers object; returns the parser.
 
-    References
-    ----------
-    Issue 6 item 7; docs/design.md (degrees only at the edges). Options in SI units: --hs [m], --tp/--tz/--t1/--te [s], --duration [h], --station/--draft/--freeboard [m].
+    Options in SI units: --hs [m], --tp/--tz/--t1/--te [s], --duration [h], --station/--draft/--freeboard
+    [m]; headings in degrees only at this edge (docs/design.md).
     """
     p = subparsers.add_parser("stats", help="short-term statistics of every response in a sea state",
                               description="Response spectra (wave and encounter frequency), significant values "
@@ -105,13 +104,8 @@ def add_stats_parser(subparsers):
 def cmd_stats(args):
     """Run ``stripcore stats`` (see :func:`add_stats_parser`); returns the exit status.
 
-    References
-    ----------
-    Issue 6 item 7. Inputs as in add_stats_parser (SI units, headings printed in [deg]).
+    Inputs as in :func:`add_stats_parser` (SI units, headings printed in [deg]).
     """
-    import xarray as xr
-
-    from ..spectral.response import response_spectra, short_crested
     from ..spectral.slamming import slamming_statistics
     from ..spectral.spectra import wave_spectrum
     from ..spectral.statistics import short_term_statistics
@@ -119,24 +113,7 @@ def cmd_stats(args):
     ds = _read_rao(args.rao)
     S = wave_spectrum(ds.omega.values, args.spectrum, args.hs, tp=args.tp, tz=args.tz, t1=args.t1, te=args.te,
                       gamma=args.gamma)
-    sp = response_spectra(ds, S)
-    low = [n for n in sp.data_vars if n.endswith("_low_encounter_share") and float(sp[n].max()) > 0.1]
-    low_note = (f"  NOTE: more than 10 % of the variance comes from frequencies flagged low_encounter_frequency "
-                f"(strip theory unreliable) for: {', '.join(n[:-len('_low_encounter_share')] for n in low)}"
-                if low else None)
-    if args.spreading is not None:
-        sp = short_crested(sp, s=args.spreading, kind=args.spreading_kind)
-        hdim = "principal_direction"
-        cov = sp.spreading_coverage.values
-        if cov.min() < 0.99:
-            bad = ", ".join(f"{np.degrees(d):.0f}" for d, c in zip(sp.principal_direction.values, cov) if c < 0.99)
-            coverage_note = (f"  WARNING: the RAO headings cover only {100 * cov.min():.0f} % of the spreading for "
-                             f"principal directions {bad} deg; the rest is represented by the nearest heading")
-        else:
-            coverage_note = None
-    else:
-        hdim = "wave_direction"
-        coverage_note = None
+    sp, hdim, notes = _response_spectra(ds, S, args)
     st = short_term_statistics(sp, duration=args.duration * 3600.0)
     slam = None
     if args.station is not None:
@@ -145,67 +122,116 @@ def cmd_stats(args):
         slam = slamming_statistics(sp, args.station, args.draft, args.freeboard,
                                    length=ds.attrs.get("length"), threshold_velocity=args.threshold_velocity)
     if not args.quiet:
-        a = S.attrs
-        crest = (f"short-crested, {args.spreading_kind} s = {args.spreading:g}" if args.spreading is not None
-                 else "long-crested")
-        print(f"stripcore stats: {ds.attrs.get('title', args.rao)}")
-        print(f"  sea: {a['spectrum']} Hs {a['hs']:g} m, Tp {a['tp']:.3f} s, Tz {a['tz']:.3f} s, T1 {a['t1']:.3f} s"
-              + (f", gamma {a['gamma']:g}" if "gamma" in a else "") + f"; {crest}; duration {args.duration:g} h")
-        cap = sp.attrs.get("wave_variance_captured", np.nan)
-        print(f"  wave variance on the RAO frequencies: {100 * cap:.1f} % of Hs^2/16"
-              + ("  (WARNING: the RAO frequency range misses part of the sea)" if cap < 0.95 else ""))
-        if coverage_note:
-            print(coverage_note)
-        if low_note:
-            print(low_note)
-        names = [n[: -len("_significant_amplitude")] for n in st.data_vars if n.endswith("_significant_amplitude")]
-        print(f"  {'response':<26}{'U m/s':>7}{'dir deg':>8}{'x m':>8}{'sig.ampl':>11}{'Tz s':>8}"
-              f"{'MPLV':>11}{'exp.max':>11}  units")
-        for n in names:
-            sa = st[f"{n}_significant_amplitude"]
-            for iu, U in enumerate(st.forward_speed.values):
-                for ih, h in enumerate(st[hdim].values):
-                    sel = {"forward_speed": iu, hdim: ih}
-                    s1 = sa.isel(sel)
-                    if "x" in s1.dims:
-                        ix = int(np.nanargmax(s1.values)) if np.any(np.isfinite(s1.values)) else 0
-                        sel["x"] = ix
-                        xs = f"{float(st.x[ix]):8.2f}"
-                    else:
-                        xs = f"{'':8}"
-                    vals = [float(st[f"{n}_{k}"].isel(sel)) for k in ("significant_amplitude", "tz",
-                                                                      "most_probable_largest", "expected_largest")]
-                    print(f"  {n:<26}{U:7.3f}{np.degrees(h):8.1f}{xs}{_fmt(vals[0])}{vals[1]:8.3f}"
-                          f"{_fmt(vals[2])}{_fmt(vals[3])}  {sa.attrs.get('units', '')}")
+        _print_sea(ds, S, sp, notes, args)
+        _print_statistics(st, hdim)
         if slam is not None:
-            print(f"  slamming at x = {slam.attrs['x']:g} m: draft {args.draft:g} m, freeboard {args.freeboard:g} m, "
-                  f"threshold {slam.attrs['threshold_velocity']:.3f} m/s (per hour; per cycle)")
-            for iu, U in enumerate(slam.forward_speed.values):
-                for ih, h in enumerate(slam[hdim].values):
-                    s = slam.isel({"forward_speed": iu, hdim: ih})
-                    print(f"    U {U:6.3f} m/s dir {np.degrees(h):6.1f} deg: emergence {float(s.emergence_per_hour):9.3g}/h "
-                          f"({float(s.emergence_probability):.3g}), slamming {float(s.slamming_per_hour):9.3g}/h "
-                          f"({float(s.slamming_probability):.3g}), deck wetness {float(s.deck_wetness_per_hour):9.3g}/h "
-                          f"({float(s.deck_wetness_probability):.3g})")
+            _print_slamming(slam, hdim, args)
     if args.output:
-        out = xr.merge([sp, st], compat="override", combine_attrs="override")
-        if slam is not None:
-            out = xr.merge([out, slam.rename({k: f"station_{k}" for k in slam.data_vars})], compat="override",
-                           combine_attrs="override")
-        out.attrs = {k: v for k, v in sp.attrs.items() if v is not None}
-        out.attrs["duration"] = args.duration * 3600.0
-        io.write(out, args.output)
-        if not args.quiet:
-            print(f"  wrote {args.output}")
+        _write_stats(sp, st, slam, args)
     return 0
+
+
+def _response_spectra(ds, S, args):
+    """Response spectra of ``ds`` in the sea ``S`` (short-crested with ``--spreading``).
+
+    Returns ``(spectra, heading dimension, notes)``, the notes warning of variance from low
+    encounter frequencies and of spreading the RAO headings do not cover.
+    """
+    from ..spectral.response import response_spectra, short_crested
+
+    sp = response_spectra(ds, S)
+    notes = []
+    low = [n for n in sp.data_vars if n.endswith("_low_encounter_share") and float(sp[n].max()) > 0.1]
+    if args.spreading is not None:
+        sp = short_crested(sp, s=args.spreading, kind=args.spreading_kind)
+        hdim = "principal_direction"
+        cov = sp.spreading_coverage.values
+        if cov.min() < 0.99:
+            bad = ", ".join(f"{np.degrees(d):.0f}" for d, c in zip(sp.principal_direction.values, cov) if c < 0.99)
+            notes.append(f"  WARNING: the RAO headings cover only {100 * cov.min():.0f} % of the spreading for "
+                         f"principal directions {bad} deg; the rest is represented by the nearest heading")
+    else:
+        hdim = "wave_direction"
+    if low:
+        notes.append(f"  NOTE: more than 10 % of the variance comes from frequencies flagged low_encounter_frequency "
+                     f"(strip theory unreliable) for: {', '.join(n[:-len('_low_encounter_share')] for n in low)}")
+    return sp, hdim, notes
+
+
+def _print_sea(ds, S, sp, notes, args):
+    """The sea state, the share of its variance on the RAO frequencies and the notes."""
+    a = S.attrs
+    crest = (f"short-crested, {args.spreading_kind} s = {args.spreading:g}" if args.spreading is not None
+             else "long-crested")
+    print(f"stripcore stats: {ds.attrs.get('title', args.rao)}")
+    print(f"  sea: {a['spectrum']} Hs {a['hs']:g} m, Tp {a['tp']:.3f} s, Tz {a['tz']:.3f} s, T1 {a['t1']:.3f} s"
+          + (f", gamma {a['gamma']:g}" if "gamma" in a else "") + f"; {crest}; duration {args.duration:g} h")
+    cap = sp.attrs.get("wave_variance_captured", np.nan)
+    print(f"  wave variance on the RAO frequencies: {100 * cap:.1f} % of Hs^2/16"
+          + ("  (WARNING: the RAO frequency range misses part of the sea)" if cap < 0.95 else ""))
+    for note in notes:
+        print(note)
+
+
+def _print_statistics(st, hdim):
+    """One line per response, speed and heading (at the position of the largest amplitude)."""
+    names = [n[: -len("_significant_amplitude")] for n in st.data_vars if n.endswith("_significant_amplitude")]
+    print(f"  {'response':<26}{'U m/s':>7}{'dir deg':>8}{'x m':>8}{'sig.ampl':>11}{'Tz s':>8}"
+          f"{'MPLV':>11}{'exp.max':>11}  units")
+    for n in names:
+        sa = st[f"{n}_significant_amplitude"]
+        for iu, U in enumerate(st.forward_speed.values):
+            for ih, h in enumerate(st[hdim].values):
+                sel = {"forward_speed": iu, hdim: ih}
+                s1 = sa.isel(sel)
+                if "x" in s1.dims:
+                    ix = int(np.nanargmax(s1.values)) if np.any(np.isfinite(s1.values)) else 0
+                    sel["x"] = ix
+                    xs = f"{float(st.x[ix]):8.2f}"
+                else:
+                    xs = f"{'':8}"
+                vals = [float(st[f"{n}_{k}"].isel(sel)) for k in ("significant_amplitude", "tz",
+                                                                  "most_probable_largest", "expected_largest")]
+                print(f"  {n:<26}{U:7.3f}{np.degrees(h):8.1f}{xs}{_fmt(vals[0])}{vals[1]:8.3f}"
+                      f"{_fmt(vals[2])}{_fmt(vals[3])}  {sa.attrs.get('units', '')}")
+
+
+def _print_slamming(slam, hdim, args):
+    """Emergence, slamming and deck-wetness rates at the station, per speed and heading."""
+    print(f"  slamming at x = {slam.attrs['x']:g} m: draft {args.draft:g} m, freeboard {args.freeboard:g} m, "
+          f"threshold {slam.attrs['threshold_velocity']:.3f} m/s (per hour; per cycle)")
+    for iu, U in enumerate(slam.forward_speed.values):
+        for ih, h in enumerate(slam[hdim].values):
+            s = slam.isel({"forward_speed": iu, hdim: ih})
+            print(f"    U {U:6.3f} m/s dir {np.degrees(h):6.1f} deg: emergence {float(s.emergence_per_hour):9.3g}/h "
+                  f"({float(s.emergence_probability):.3g}), slamming {float(s.slamming_per_hour):9.3g}/h "
+                  f"({float(s.slamming_probability):.3g}), deck wetness {float(s.deck_wetness_per_hour):9.3g}/h "
+                  f"({float(s.deck_wetness_probability):.3g})")
+
+
+def _write_stats(sp, st, slam, args):
+    """Spectra, statistics and slamming rates in one netCDF file (``--output``)."""
+    import xarray as xr
+
+    out = xr.merge([sp, st], compat="override", combine_attrs="override")
+    if slam is not None:
+        out = xr.merge([out, slam.rename({k: f"station_{k}" for k in slam.data_vars})], compat="override",
+                       combine_attrs="override")
+    out.attrs = {k: v for k, v in sp.attrs.items() if v is not None}
+    out.attrs["duration"] = args.duration * 3600.0
+    io.write(out, args.output)
+    if not args.quiet:
+        print(f"  wrote {args.output}")
 
 
 def add_longterm_parser(subparsers):
     """Add the ``longterm`` sub-command to an :mod:`argparse` sub-parsers object; returns the parser.
 
+    Option units: --years [a].
+
     References
     ----------
-    Issue 6 item 7; IACS Rec. No. 34 (2001). --years [a].
+    IACS Rec. No. 34 (2001), Standard wave data.
     """
     p = subparsers.add_parser("longterm", help="long-term extremes over a scatter diagram",
                               description="Long-term exceedance, return levels, Weibull fit and Gumbel lifetime "
@@ -242,9 +268,7 @@ def _scatter(spec, total):
 def cmd_longterm(args):
     """Run ``stripcore longterm`` (see :func:`add_longterm_parser`); returns the exit status.
 
-    References
-    ----------
-    Issue 6 item 7. Inputs as in add_longterm_parser ([a], [m], [s]).
+    Inputs as in :func:`add_longterm_parser` ([a], [m], [s]).
     """
     from ..spectral.longterm import long_term
 
