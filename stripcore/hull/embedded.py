@@ -1,7 +1,7 @@
 """Embedded hulls: Series 60 parents (Todd 1963), the Wigley models I–IV, KCS.
 
 The data are package data under ``stripcore/data/`` (see ``stripcore/data/SOURCE.md``).
-Every function accepts the mass options of :func:`stripcore.mass.mass_distribution`
+Every function accepts the mass options of :func:`stripcore.hull.mass.mass_distribution`
 (``pitch_gyradius`` [m], default 0.25 L; ``kg`` [m above the baseline], default KB;
 ``lcg``; ``mass_per_length`` with ``mass_x``), ``rho``, ``g`` and ``n_stations``
 (resampling, denser toward the ends).

@@ -7,12 +7,12 @@ and the hull's ``notes`` say so.
 
 Station data are plain arrays (half-breadth :math:`y_w`, area :math:`A`,
 Smith depth :math:`d^*=A/B=\\sigma T`, centroid height :math:`z_b`), so
-that the numerics (:mod:`stripcore.fukuda`) never see a ``Section``. Stations
+that the numerics (:mod:`stripcore.strip.fukuda`) never see a ``Section``. Stations
 with zero immersed area are hull ends (zero coefficients); they may only form
 runs at the two ends of the hull.
 
 All integrals along x use the trapezoid rule on the stations
-(:mod:`stripcore.quadrature`), the same rule as the motion equations and the
+(:mod:`stripcore.hull.quadrature`), the same rule as the motion equations and the
 loads (docs/theory.md §5.10).
 """
 from __future__ import annotations
@@ -120,7 +120,7 @@ class Hull:
     """A ship hull as stations of half-sections plus a mass distribution.
 
     Usually built by a reader (:meth:`from_offsets`), an embedded hull
-    (:mod:`stripcore.hulls`) or :meth:`from_sections`; the constructor is the
+    (:mod:`stripcore.hull.embedded`) or :meth:`from_sections`; the constructor is the
     common end point.
 
     Parameters
@@ -138,7 +138,7 @@ class Hull:
         Design draft T [m] (baseline to still waterline). Default: the largest
         station draft.
     mass : dict, optional
-        Keyword arguments of :func:`stripcore.mass.mass_distribution`
+        Keyword arguments of :func:`stripcore.hull.mass.mass_distribution`
         (``mass_per_length``, ``mass_x``, ``lcg``, ``pitch_gyradius``, ``kg``,
         tolerances). Default: the standard distribution with
         ``pitch_gyradius = 0.25 L`` and ``KG = KB``.
@@ -325,7 +325,7 @@ class Hull:
 
     # ---------------------------------------------------------------- derived hulls
     def with_mass(self, **mass) -> "Hull":
-        """The same hull with another mass distribution (see :func:`stripcore.mass.mass_distribution`)."""
+        """The same hull with another mass distribution (see :func:`stripcore.hull.mass.mass_distribution`)."""
         return Hull(self.x, self.sections, length=self.length, draft=self.draft, mass=mass, rho=self.rho,
                     g=self.g, name=self.name, source=self.source, notes=self.notes, offsets=self.offsets,
                     file=self.file, labels=self.labels)
@@ -333,7 +333,7 @@ class Hull:
     def resample(self, n_stations: int, *, clustering: float = 0.5) -> "Hull":
         """Hull with ``n_stations`` stations, denser toward the ends.
 
-        Positions from :func:`stripcore.quadrature.station_positions` over the
+        Positions from :func:`stripcore.hull.quadrature.station_positions` over the
         extent of the given stations; sections are interpolated waterline by
         waterline (:class:`WaterlineOffsets`). The mass options are kept
         (a user weight curve is re-interpolated only if it was given with
@@ -395,7 +395,7 @@ class Hull:
         n_stations : int, optional
             Resample to this many stations (denser toward the ends).
         **mass_options
-            Tolerances of :func:`stripcore.mass.mass_distribution`.
+            Tolerances of :func:`stripcore.hull.mass.mass_distribution`.
         """
         x = np.asarray(x, dtype=float)
         notes = []

@@ -29,7 +29,7 @@ in the wave-frequency domain, :math:`m_n=\\int|\\omega_e(\\omega)|^nS_R(\\omega)
 
 Short-crested seas (:func:`short_crested`): the response spectra (or moments) of the
 RAO headings are summed with the spreading weights of
-:func:`stripcore.spectra.spreading_weights` around each principal (mean) wave direction.
+:func:`stripcore.spectral.spectra.spreading_weights` around each principal (mean) wave direction.
 
 References
 ----------
@@ -436,7 +436,7 @@ def response_spectra(ds, spectrum, variables=None, *, edges=None, n_bins=None):
         ``relative_velocity`` is added (:func:`with_relative_velocity`) when
         ``relative_motion`` is present.
     spectrum : xarray.DataArray or callable
-        Long-crested wave spectrum [m² s/rad] (e.g. :func:`stripcore.spectra.wave_spectrum`).
+        Long-crested wave spectrum [m² s/rad] (e.g. :func:`stripcore.spectral.spectra.wave_spectrum`).
     variables : list of str, optional
         Default all responses (:func:`response_variables`).
     edges, n_bins
@@ -514,7 +514,7 @@ def short_crested(spectra, principal_directions=None, s=1.0, kind="cosine", symm
               m_n(\\bar\\mu)=\\sum_j w_j(\\bar\\mu)\\,m_n(\\mu_j),
 
     with :math:`w_j` the cell integrals of the spreading function around the
-    principal wave direction :math:`\\bar\\mu` (:func:`stripcore.spectra.spreading_weights`,
+    principal wave direction :math:`\\bar\\mu` (:func:`stripcore.spectral.spectra.spreading_weights`,
     summing to one). The encounter spectra of all headings share the same bins,
     so the sum is exact; moments add linearly.
 

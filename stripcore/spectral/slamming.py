@@ -129,8 +129,8 @@ def slamming_statistics(spectra, x, draft, freeboard, *, length=None, threshold_
     Parameters
     ----------
     spectra : xarray.Dataset
-        Output of :func:`stripcore.response.response_spectra` or
-        :func:`stripcore.response.short_crested`, with ``relative_motion_moments``
+        Output of :func:`stripcore.spectral.response.response_spectra` or
+        :func:`stripcore.spectral.response.short_crested`, with ``relative_motion_moments``
         (and ``relative_velocity_moments`` if available; otherwise the relative-velocity
         variance is the encounter m2 of the relative motion).
     x : float

@@ -37,7 +37,7 @@ The equations of motion are the free-end conditions of the hull girder:
 
 .. math:: \\int_{x_A}^{x_F} q\\,dx=0,\\qquad -\\int_{x_A}^{x_F}\\xi q\\,dx+\\int_{x_A}^{x_F}\\tau\\,dx=0,
 
-evaluated with the one quadrature (trapezoid rule, :mod:`stripcore.quadrature`);
+evaluated with the one quadrature (trapezoid rule, :mod:`stripcore.hull.quadrature`);
 they are the §5.6 system (see :func:`coefficients` for the explicit §5.4
 table, which a test checks against this operator). The loads at a cut
 :math:`x_1` (§5.7):
@@ -163,7 +163,7 @@ def operator(model, a33, b33, omega, k, omega_e, mu, U, *, theory="ordinary", en
     wave_loads : tuple of ndarray, optional
         ``(F_FK, F_D)``, shape (cases, n): sectional Froude–Krylov and
         diffraction forces per unit wave amplitude (STF, docs/theory.md §5.8;
-        :func:`stripcore.excitation.stf_excitation`). They replace the
+        :func:`stripcore.strip.excitation.stf_excitation`). They replace the
         relative-motion wave terms: the local wave load becomes
         :math:`F'_{FK}+F'_D` and the wave part of the flux
         :math:`-F'_D/(i\\omega_e)`, so that :math:`U\\partial_x` of it is

@@ -120,7 +120,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         Keep the transom end terms (STF) or drop them (KKJ) (docs/theory.md §5.8).
     frequencies : {"auto", "exact", "table"}
         How the section coefficients are evaluated over :math:`|\\omega_e|`
-        (:mod:`stripcore.coefficients`).
+        (:mod:`stripcore.strip.coefficients`).
     section_options : dict, optional
         Passed to :func:`sections.radiation`.
     progress : callable, optional
@@ -131,12 +131,12 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         (docs/theory.md §5.2, §5.5). ``"stf"``: Salvesen–Tuck–Faltinsen's sectional
         Froude–Krylov and diffraction forces integrated over each station's
         contour with the Frank heave potentials (docs/theory.md §5.8,
-        :mod:`stripcore.excitation`); needs ``section_method="frank"`` and
+        :mod:`stripcore.strip.excitation`); needs ``section_method="frank"`` and
         ``theory="modified"`` (STF's coefficients: the ordinary form's speed
         terms do not match STF's speed term of the diffraction force). It
         integrates the heave potentials kept from the section-coefficient
         solves (``keep_potentials``) and re-solves only the :math:`2N`
-        panellings that differ from theirs (:mod:`stripcore.excitation`):
+        panellings that differ from theirs (:mod:`stripcore.strip.excitation`):
         about 1.4 times the relative-motion run (Series 60, 21 stations).
 
     Returns
