@@ -172,37 +172,7 @@ class Hull:
         sections = list(sections)
         labels = list(labels) if labels is not None else list(range(len(sections)))
         self.file = file
-        if x.ndim != 1 or x.size != len(sections):
-            raise OffsetsError(f"{x.size} station positions for {len(sections)} sections", "shape", file=file)
-        if x.size < 3:
-            raise OffsetsError(f"a hull needs at least 3 stations, got {x.size}", "missing-stations", file=file)
-        for i in range(x.size):
-            if not np.isfinite(x[i]):
-                raise OffsetsError(f"station position x = {x[i]} is not finite", "not-finite", file=file,
-                                   station=labels[i])
-        for i in range(1, x.size):
-            if x[i] == x[i - 1]:
-                raise OffsetsError(f"duplicated station: same x as station {labels[i - 1]}",
-                                   "duplicated-station", file=file, station=labels[i], x=x[i])
-            if x[i] < x[i - 1]:
-                raise OffsetsError(f"stations not sorted: x decreases from {x[i - 1]:.6g} m "
-                                   f"(station {labels[i - 1]})", "unsorted-x", file=file,
-                                   station=labels[i], x=x[i])
-        for i, s in enumerate(sections):
-            if s is not None and not isinstance(s, Section):
-                raise TypeError(f"Hull: sections[{i}] must be a sections.Section or None, got {type(s).__name__}")
-        present = np.array([s is not None for s in sections])
-        if not present.any():
-            raise OffsetsError("no station has an immersed section (all above the waterline?)",
-                               "zero-volume", file=file)
-        first = int(np.argmax(present))
-        last = int(present.size - 1 - np.argmax(present[::-1]))
-        inner_missing = np.nonzero(~present[first:last + 1])[0]
-        if inner_missing.size:
-            i = first + int(inner_missing[0])
-            raise OffsetsError("station has no immersed area (above the waterline) inside the hull; "
-                               "only the end stations may have zero area", "zero-area-inside-hull",
-                               file=file, station=labels[i], x=x[i])
+        _check_stations(x, sections, labels, file)
         if not (np.isfinite(length) and length > 0):
             raise OffsetsError(f"length must be positive, got {length!r}", "length", file=file)
         for name_, v in (("rho", rho), ("g", g)):
@@ -427,6 +397,45 @@ class Hull:
     def __repr__(self):
         return (f"Hull({self.name!r}, L={self.length:.4g} m, B={self.beam:.4g} m, T={self.draft:.4g} m, "
                 f"stations={self.n_stations}, volume={self.volume:.6g} m3)")
+
+
+def _check_stations(x, sections, labels, file):
+    """Station positions and sections that can form a hull, or :class:`OffsetsError` naming the station.
+
+    At least 3 stations, finite and strictly increasing positions, :class:`sections.Section` or None
+    (zero area) at each, and zero-area stations only in runs at the two ends.
+    """
+    if x.ndim != 1 or x.size != len(sections):
+        raise OffsetsError(f"{x.size} station positions for {len(sections)} sections", "shape", file=file)
+    if x.size < 3:
+        raise OffsetsError(f"a hull needs at least 3 stations, got {x.size}", "missing-stations", file=file)
+    for i in range(x.size):
+        if not np.isfinite(x[i]):
+            raise OffsetsError(f"station position x = {x[i]} is not finite", "not-finite", file=file,
+                               station=labels[i])
+    for i in range(1, x.size):
+        if x[i] == x[i - 1]:
+            raise OffsetsError(f"duplicated station: same x as station {labels[i - 1]}",
+                               "duplicated-station", file=file, station=labels[i], x=x[i])
+        if x[i] < x[i - 1]:
+            raise OffsetsError(f"stations not sorted: x decreases from {x[i - 1]:.6g} m "
+                               f"(station {labels[i - 1]})", "unsorted-x", file=file,
+                               station=labels[i], x=x[i])
+    for i, s in enumerate(sections):
+        if s is not None and not isinstance(s, Section):
+            raise TypeError(f"Hull: sections[{i}] must be a sections.Section or None, got {type(s).__name__}")
+    present = np.array([s is not None for s in sections])
+    if not present.any():
+        raise OffsetsError("no station has an immersed section (all above the waterline?)",
+                           "zero-volume", file=file)
+    first = int(np.argmax(present))
+    last = int(present.size - 1 - np.argmax(present[::-1]))
+    inner_missing = np.nonzero(~present[first:last + 1])[0]
+    if inner_missing.size:
+        i = first + int(inner_missing[0])
+        raise OffsetsError("station has no immersed area (above the waterline) inside the hull; "
+                           "only the end stations may have zero area", "zero-area-inside-hull",
+                           file=file, station=labels[i], x=x[i])
 
 
 __all__ = ["Hull", "Hydrostatics", "DEFAULT_RHO", "DEFAULT_G"]
