@@ -7,12 +7,12 @@ and the hull's ``notes`` say so.
 
 Station data are plain arrays (half-breadth :math:`y_w`, area :math:`A`,
 Smith depth :math:`d^*=A/B=\\sigma T`, centroid height :math:`z_b`), so
-that the numerics (:mod:`stripcore.fukuda`) never see a ``Section``. Stations
+that the numerics (:mod:`stripcore.strip.fukuda`) never see a ``Section``. Stations
 with zero immersed area are hull ends (zero coefficients); they may only form
 runs at the two ends of the hull.
 
 All integrals along x use the trapezoid rule on the stations
-(:mod:`stripcore.quadrature`), the same rule as the motion equations and the
+(:mod:`stripcore.hull.quadrature`), the same rule as the motion equations and the
 loads (docs/theory.md §5.10).
 """
 from __future__ import annotations
@@ -22,124 +22,15 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import PchipInterpolator
 
-from sections import InvalidSectionError, Section, ZeroAreaSectionError
+from sections import Section
 
-from .errors import OffsetsError
+from ..errors import OffsetsError
+from .mass import mass_distribution
+from .offsets import WaterlineOffsets
 from .quadrature import station_positions, trapezoid_weights
 
 DEFAULT_RHO = 1025.0
 DEFAULT_G = 9.81
-
-
-# --------------------------------------------------------------------------- offsets on waterlines
-class WaterlineOffsets:
-    """Offsets on a common set of waterline heights: half-breadth :math:`y(x_s, z_k)`.
-
-    This is the representation used to interpolate new stations between given
-    ones: each waterline's half-breadth curve is interpolated along x with a
-    monotone cubic (PCHIP, no overshoot), and a section is rebuilt from the
-    interpolated half-breadths.
-
-    Parameters
-    ----------
-    x : array_like, shape (n_s,)
-        Station positions [m], midship axes, strictly increasing.
-    z : array_like, shape (n_k,)
-        Waterline heights above the baseline [m], strictly increasing. The
-        lowest level may carry the flat-of-bottom half-width (the keel point
-        ``(0, z[0])`` is added in front of it).
-    y : array_like, shape (n_s, n_k)
-        Half-breadths [m], >= 0.
-    draft : float
-        Height of the still waterline above the baseline [m].
-    smooth : bool, default False
-        Rebuild sections with a shape-preserving cubic through the offsets
-        (``Section.resample(..., interpolation="pchip")``), which is closer to
-        a faired hull than straight lines when the offsets are sparse (bilge).
-    points : int, default 41
-        Points per rebuilt section when ``smooth``.
-    """
-
-    def __init__(self, x, z, y, draft, *, smooth=False, points=41, name="hull"):
-        self.x = np.asarray(x, dtype=float)
-        self.z = np.asarray(z, dtype=float)
-        self.y = np.asarray(y, dtype=float)
-        self.draft = float(draft)
-        self.smooth = bool(smooth)
-        self.points = int(points)
-        self.name = name
-        if self.y.shape != (self.x.size, self.z.size):
-            raise ValueError(f"WaterlineOffsets: y must have shape {(self.x.size, self.z.size)}, got {self.y.shape}")
-        self._interp = PchipInterpolator(self.x, self.y, axis=0, extrapolate=False)
-
-    @classmethod
-    def from_sections_points(cls, x, points, draft, *, levels=60, name="hull"):
-        """Build the grid from per-station point lists ``[(y, z), ...]`` (z above baseline).
-
-        Each station's half-breadth is sampled at ``levels`` heights from the
-        lowest keel to the waterline, clustered toward the bottom and the
-        waterline; below a station's keel the half-breadth is zero; on a
-        horizontal run (flat of bottom) the outer end counts.
-        """
-        zmin = min(float(np.min(p[1])) for p in points)
-        t = np.linspace(0.0, 1.0, int(levels))
-        zz = zmin + (draft - zmin) * 0.5 * (1.0 - np.cos(np.pi * t))
-        Y = np.zeros((len(points), zz.size))
-        for i, (py, pz) in enumerate(points):
-            py = np.asarray(py, float)
-            pz = np.asarray(pz, float)
-            # collapse horizontal runs to their outer end
-            uz, inv = np.unique(pz, return_inverse=True)
-            uy = np.zeros_like(uz)
-            np.maximum.at(uy, inv, py)
-            yi = np.interp(zz, uz, uy, left=0.0, right=uy[-1])
-            Y[i] = yi
-        return cls(x, zz, Y, draft, name=name)
-
-    def section(self, x: float, name=None):
-        """Section at ``x`` [m] (None if it has no immersed area: a hull end)."""
-        yk = self._interp(x)
-        if np.any(~np.isfinite(yk)):
-            raise ValueError(f"WaterlineOffsets.section: x = {x} m lies outside the offsets "
-                             f"[{self.x[0]}, {self.x[-1]}] m")
-        return _section_from_levels(np.clip(yk, 0.0, None), self.z, self.draft, name=name,
-                                    smooth=self.smooth, points=self.points)
-
-    def sections(self, xs):
-        """Sections at the positions ``xs`` (list; None for zero-area ends)."""
-        return [self.section(float(v), name=f"x={v:.4g} m") for v in xs]
-
-
-def _section_from_levels(yk, zk, draft, *, name=None, smooth=False, points=41):
-    """Section from half-breadths ``yk`` at heights ``zk`` above the baseline."""
-    yk = np.asarray(yk, float).copy()
-    zk = np.asarray(zk, float)
-    yk[yk <= 1e-9 * max(yk.max(initial=0.0), 1e-300)] = 0.0      # round-off of the interpolation
-    pos = np.nonzero((yk > 0) & (zk < draft))[0]
-    if pos.size:
-        # interpolated levels may touch the centreline between a bulb and the hull above it: keep a thin neck
-        inner = (np.arange(yk.size) > pos[0]) & (yk <= 0)
-        yk[inner] = 1e-4 * yk.max()
-    if yk[0] > 0.0:
-        py = np.concatenate([[0.0], yk])
-        pz = np.concatenate([[zk[0]], zk])
-    else:
-        py, pz = yk, zk
-    # drop points that repeat their predecessor (e.g. zero half-breadths above the keel are kept once)
-    keep = np.ones(py.size, bool)
-    keep[1:] = (np.abs(np.diff(py)) > 0) | (np.abs(np.diff(pz)) > 0)
-    py, pz = py[keep], pz[keep]
-    # a station whose half-breadth is zero at the waterline but not below has no surface-piercing section
-    try:
-        sec = Section.from_offsets(py, pz, waterline=draft, name=name)
-    except ZeroAreaSectionError:
-        return None
-    if smooth and sec.n_points >= 3:
-        try:
-            sec = sec.resample(points, interpolation="pchip", waterline_clustering=0.0, bilge_clustering=1.0)
-        except ZeroAreaSectionError:
-            return None
-    return sec
 
 
 # --------------------------------------------------------------------------- hydrostatics
@@ -229,7 +120,7 @@ class Hull:
     """A ship hull as stations of half-sections plus a mass distribution.
 
     Usually built by a reader (:meth:`from_offsets`), an embedded hull
-    (:mod:`stripcore.hulls`) or :meth:`from_sections`; the constructor is the
+    (:mod:`stripcore.hull.embedded`) or :meth:`from_sections`; the constructor is the
     common end point.
 
     Parameters
@@ -247,7 +138,7 @@ class Hull:
         Design draft T [m] (baseline to still waterline). Default: the largest
         station draft.
     mass : dict, optional
-        Keyword arguments of :func:`stripcore.mass.mass_distribution`
+        Keyword arguments of :func:`stripcore.hull.mass.mass_distribution`
         (``mass_per_length``, ``mass_x``, ``lcg``, ``pitch_gyradius``, ``kg``,
         tolerances). Default: the standard distribution with
         ``pitch_gyradius = 0.25 L`` and ``KG = KB``.
@@ -281,37 +172,7 @@ class Hull:
         sections = list(sections)
         labels = list(labels) if labels is not None else list(range(len(sections)))
         self.file = file
-        if x.ndim != 1 or x.size != len(sections):
-            raise OffsetsError(f"{x.size} station positions for {len(sections)} sections", "shape", file=file)
-        if x.size < 3:
-            raise OffsetsError(f"a hull needs at least 3 stations, got {x.size}", "missing-stations", file=file)
-        for i in range(x.size):
-            if not np.isfinite(x[i]):
-                raise OffsetsError(f"station position x = {x[i]} is not finite", "not-finite", file=file,
-                                   station=labels[i])
-        for i in range(1, x.size):
-            if x[i] == x[i - 1]:
-                raise OffsetsError(f"duplicated station: same x as station {labels[i - 1]}",
-                                   "duplicated-station", file=file, station=labels[i], x=x[i])
-            if x[i] < x[i - 1]:
-                raise OffsetsError(f"stations not sorted: x decreases from {x[i - 1]:.6g} m "
-                                   f"(station {labels[i - 1]})", "unsorted-x", file=file,
-                                   station=labels[i], x=x[i])
-        for i, s in enumerate(sections):
-            if s is not None and not isinstance(s, Section):
-                raise TypeError(f"Hull: sections[{i}] must be a sections.Section or None, got {type(s).__name__}")
-        present = np.array([s is not None for s in sections])
-        if not present.any():
-            raise OffsetsError("no station has an immersed section (all above the waterline?)",
-                               "zero-volume", file=file)
-        first = int(np.argmax(present))
-        last = int(present.size - 1 - np.argmax(present[::-1]))
-        inner_missing = np.nonzero(~present[first:last + 1])[0]
-        if inner_missing.size:
-            i = first + int(inner_missing[0])
-            raise OffsetsError("station has no immersed area (above the waterline) inside the hull; "
-                               "only the end stations may have zero area", "zero-area-inside-hull",
-                               file=file, station=labels[i], x=x[i])
+        _check_stations(x, sections, labels, file)
         if not (np.isfinite(length) and length > 0):
             raise OffsetsError(f"length must be positive, got {length!r}", "length", file=file)
         for name_, v in (("rho", rho), ("g", g)):
@@ -345,7 +206,6 @@ class Hull:
         self.weights = trapezoid_weights(x)
         if self.volume <= 0:
             raise OffsetsError("hull has no immersed volume", "zero-volume", file=file)
-        from .mass import mass_distribution
         self._mass_options = dict(mass or {})
         self.mass = mass_distribution(self, **self._mass_options)
 
@@ -435,7 +295,7 @@ class Hull:
 
     # ---------------------------------------------------------------- derived hulls
     def with_mass(self, **mass) -> "Hull":
-        """The same hull with another mass distribution (see :func:`stripcore.mass.mass_distribution`)."""
+        """The same hull with another mass distribution (see :func:`stripcore.hull.mass.mass_distribution`)."""
         return Hull(self.x, self.sections, length=self.length, draft=self.draft, mass=mass, rho=self.rho,
                     g=self.g, name=self.name, source=self.source, notes=self.notes, offsets=self.offsets,
                     file=self.file, labels=self.labels)
@@ -443,7 +303,7 @@ class Hull:
     def resample(self, n_stations: int, *, clustering: float = 0.5) -> "Hull":
         """Hull with ``n_stations`` stations, denser toward the ends.
 
-        Positions from :func:`stripcore.quadrature.station_positions` over the
+        Positions from :func:`stripcore.hull.quadrature.station_positions` over the
         extent of the given stations; sections are interpolated waterline by
         waterline (:class:`WaterlineOffsets`). The mass options are kept
         (a user weight curve is re-interpolated only if it was given with
@@ -505,7 +365,7 @@ class Hull:
         n_stations : int, optional
             Resample to this many stations (denser toward the ends).
         **mass_options
-            Tolerances of :func:`stripcore.mass.mass_distribution`.
+            Tolerances of :func:`stripcore.hull.mass.mass_distribution`.
         """
         x = np.asarray(x, dtype=float)
         notes = []
@@ -534,37 +394,48 @@ class Hull:
             hull = hull.with_mass(**mass)
         return hull
 
-    @classmethod
-    def from_offsets(cls, path, **options) -> "Hull":
-        """Hull from an offsets file: long-format CSV, Series 60 fractional table or TOML case file.
-
-        The format is recognised from the content (see :mod:`stripcore.readers`).
-
-        Parameters
-        ----------
-        path : str or path-like
-        **options
-            Passed to the reader (``length``, ``beam``, ``draft``, ``n_stations``,
-            mass options, ``rho``...).
-        """
-        from .readers import read_hull
-        return read_hull(path, **options)
-
     def __repr__(self):
         return (f"Hull({self.name!r}, L={self.length:.4g} m, B={self.beam:.4g} m, T={self.draft:.4g} m, "
                 f"stations={self.n_stations}, volume={self.volume:.6g} m3)")
 
 
-def wrap_section_error(err: InvalidSectionError, *, file, station, x, point_offset=0, line_of_point=None):
-    """Re-raise a :class:`sections.InvalidSectionError` as an :class:`OffsetsError` naming file and station."""
-    point = None if err.index is None else int(err.index) + point_offset
-    line = None
-    if line_of_point is not None and point is not None and 0 <= point < len(line_of_point):
-        line = line_of_point[point]
-    msg = str(err)
-    if "]" in msg and "[rule:" in msg:
-        msg = msg[: msg.rfind("[rule:")].strip()
-    return OffsetsError(msg, err.rule, file=file, station=station, point=point, line=line, x=x)
+def _check_stations(x, sections, labels, file):
+    """Station positions and sections that can form a hull, or :class:`OffsetsError` naming the station.
+
+    At least 3 stations, finite and strictly increasing positions, :class:`sections.Section` or None
+    (zero area) at each, and zero-area stations only in runs at the two ends.
+    """
+    if x.ndim != 1 or x.size != len(sections):
+        raise OffsetsError(f"{x.size} station positions for {len(sections)} sections", "shape", file=file)
+    if x.size < 3:
+        raise OffsetsError(f"a hull needs at least 3 stations, got {x.size}", "missing-stations", file=file)
+    for i in range(x.size):
+        if not np.isfinite(x[i]):
+            raise OffsetsError(f"station position x = {x[i]} is not finite", "not-finite", file=file,
+                               station=labels[i])
+    for i in range(1, x.size):
+        if x[i] == x[i - 1]:
+            raise OffsetsError(f"duplicated station: same x as station {labels[i - 1]}",
+                               "duplicated-station", file=file, station=labels[i], x=x[i])
+        if x[i] < x[i - 1]:
+            raise OffsetsError(f"stations not sorted: x decreases from {x[i - 1]:.6g} m "
+                               f"(station {labels[i - 1]})", "unsorted-x", file=file,
+                               station=labels[i], x=x[i])
+    for i, s in enumerate(sections):
+        if s is not None and not isinstance(s, Section):
+            raise TypeError(f"Hull: sections[{i}] must be a sections.Section or None, got {type(s).__name__}")
+    present = np.array([s is not None for s in sections])
+    if not present.any():
+        raise OffsetsError("no station has an immersed section (all above the waterline?)",
+                           "zero-volume", file=file)
+    first = int(np.argmax(present))
+    last = int(present.size - 1 - np.argmax(present[::-1]))
+    inner_missing = np.nonzero(~present[first:last + 1])[0]
+    if inner_missing.size:
+        i = first + int(inner_missing[0])
+        raise OffsetsError("station has no immersed area (above the waterline) inside the hull; "
+                           "only the end stations may have zero area", "zero-area-inside-hull",
+                           file=file, station=labels[i], x=x[i])
 
 
-__all__ = ["Hull", "Hydrostatics", "WaterlineOffsets", "wrap_section_error", "DEFAULT_RHO", "DEFAULT_G"]
+__all__ = ["Hull", "Hydrostatics", "DEFAULT_RHO", "DEFAULT_G"]
