@@ -2,11 +2,25 @@
 
 One cross-section in, added mass, damping and radiated waves out:
 
-* :class:`Section` — half-section offsets, validation, particulars, factories;
-* :mod:`sections.lewis` — two-parameter Lewis mapping;
-* :mod:`sections.conformal` — N-term close-fit conformal mapping;
-* :mod:`sections.multipole` — Ursell–Tasai multipole solution on a mapping;
-* :func:`radiation` — the Dataset of sectional coefficients.
+* :class:`Section` — half-section offsets, validation, particulars, factories
+  (``Section.lewis_form`` is :func:`sections.lewis.lewis_form`);
+* :func:`solve` — ``solve(section, omega, method="auto", *, dofs=None, rho,
+  g, **options)``: the arrays of one section, a :class:`SectionSolution`
+  (added mass, damping, radiated wave ratio, infinite-frequency added mass,
+  diagnostics, attributes);
+* :func:`radiation` — the same as the Dataset of docs/conventions.md,
+  ``radiation_dataset(solve(...))``.
+
+Routes (``method=``, registered in :data:`sections.radiation.SOLVERS`):
+
+* ``"lewis"`` — Lewis form of :math:`(B, T, \\sigma)` (:mod:`sections.lewis`)
+  with the Ursell–Tasai multipoles (:mod:`sections.multipole`);
+* ``"conformal"`` — N-term close-fit conformal map of the offsets
+  (:mod:`sections.conformal`) with the multipoles;
+* ``"frank"`` — Frank close-fit panels with irregular-frequency removal
+  (:mod:`sections.frank`);
+* ``"auto"`` — conformal where the close fit is valid and the multipoles
+  converge, else Frank (:func:`sections.radiation.auto_solver`).
 
 Conventions are in docs/conventions.md and the ``conventions`` attribute of every result.
 """
@@ -16,12 +30,16 @@ from .errors import (ConvergenceError, InvalidSectionError, LewisRangeError, Map
                      ZeroAreaSectionError)
 from .geometry import Section
 from .mapping import ConformalMap
+from .solution import SectionSolution
 
-__all__ = ["Section", "ConformalMap", "InvalidSectionError", "ZeroAreaSectionError",
+__all__ = ["Section", "ConformalMap", "SectionSolution", "InvalidSectionError", "ZeroAreaSectionError",
            "LewisRangeError", "MappingFitError", "ConvergenceError", "__version__"]
 
 from . import lewis, mapping, multipole  # noqa: E402
-from .radiation import radiation  # noqa: E402
+from .radiation import radiation, solve  # noqa: E402
 from . import frank  # registers method="frank"  # noqa: E402
 
-__all__ += ["radiation", "lewis", "mapping", "multipole"]
+# geometry imports nothing of the routes; the Lewis factory is attached here.
+Section.lewis_form = staticmethod(lewis.lewis_form)
+
+__all__ += ["solve", "radiation", "lewis", "mapping", "multipole"]

@@ -10,6 +10,9 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from ._version import __version__
+from .solution import SectionSolution
+
 #: Degrees of freedom of a 2-D section, in this order.
 DOFS = ("Sway", "Heave", "Roll")
 
@@ -69,7 +72,7 @@ def _clean_attrs(attrs):
 
 def radiation_dataset(omega, added_mass=None, radiation_damping=None, wave_amplitude_ratio=None, *, rho=None,
                       g=None, method=None, section=None, added_mass_infinite_frequency=None,
-                      diagnostics=None, attrs=None, dofs=DOFS) -> xr.Dataset:
+                      diagnostics=None, attrs=None, dofs=DOFS, coords=None) -> xr.Dataset:
     """Build the radiation Dataset of one section.
 
     Called with a :class:`sections.solution.SectionSolution` alone,
@@ -83,9 +86,9 @@ def radiation_dataset(omega, added_mass=None, radiation_damping=None, wave_ampli
     added_mass, radiation_damping : ndarray, shape (n, nd, nd)
         :math:`a_{jk}`, :math:`b_{jk}` with j = influenced, k = radiating dof,
         in the order of ``dofs``, SI per unit length.
-    wave_amplitude_ratio : ndarray, shape (n, nd)
+    wave_amplitude_ratio : ndarray, shape (n, nd), or None
         :math:`\\bar A_k`: radiated wave amplitude (on one side) per unit motion
-        amplitude [m/m, and m/rad for roll].
+        amplitude [m/m, and m/rad for roll]; None leaves the variable out.
     rho, g : float
         Water density [kg/m³] and gravity [m/s²] used.
     method : str
@@ -93,13 +96,16 @@ def radiation_dataset(omega, added_mass=None, radiation_damping=None, wave_ampli
     section : Section, optional
         Its particulars are copied into the attributes.
     added_mass_infinite_frequency : ndarray, shape (nd, nd), optional
-    diagnostics : dict of name -> (dims, array), optional
-        Extra per-frequency variables (residuals, energy checks...).
+    diagnostics : dict of name -> (dims, array) or (dims, array, attrs), optional
+        Extra per-frequency variables (residuals, energy checks...), with
+        their variable attributes when given.
     attrs : dict, optional
         Extra attributes (terms, panels, tolerance...).
     dofs : sequence of str
         The dofs of the arrays (default all three, :data:`DOFS`); a route
         asked for fewer modes returns a smaller Dataset.
+    coords : dict of name -> values, optional
+        Coordinates of further dims of the diagnostics (e.g. ``symmetry_class``).
 
     Returns
     -------
@@ -107,16 +113,14 @@ def radiation_dataset(omega, added_mass=None, radiation_damping=None, wave_ampli
         Dims ``(omega, influenced_dof, radiating_dof)``; coordinate
         ``wavenumber`` :math:`K=\\omega^2/g` along ``omega``.
     """
-    from .solution import SectionSolution
-
     if isinstance(omega, SectionSolution):
         sol = omega
         return radiation_dataset(sol.omega, sol.added_mass, sol.damping, sol.wave_amplitude_ratio, rho=sol.rho,
                                  g=sol.g, method=sol.method, section=sol.section,
                                  added_mass_infinite_frequency=sol.added_mass_infinite_frequency,
-                                 diagnostics=sol.diagnostics, attrs=sol.attrs, dofs=sol.dofs)
+                                 diagnostics=sol.diagnostics, attrs=sol.attrs, dofs=sol.dofs, coords=sol.coords)
     omega = np.asarray(omega, dtype=float)
-    coords = {
+    all_coords = {
         "omega": ("omega", omega, {"units": "rad/s", "long_name": "radian frequency"}),
         "wavenumber": ("omega", omega**2 / g, {"units": "rad/m", "long_name": "deep-water wave number K"}),
         "influenced_dof": ("influenced_dof", list(dofs)),
@@ -128,25 +132,27 @@ def radiation_dataset(omega, added_mass=None, radiation_damping=None, wave_ampli
         "radiation_damping": (("omega", "influenced_dof", "radiating_dof"),
                               np.asarray(radiation_damping, float),
                               {"units": _UNITS_DAMPING, "long_name": "sectional radiation damping b_jk"}),
-        "wave_amplitude_ratio": (("omega", "radiating_dof"), np.asarray(wave_amplitude_ratio, float),
-                                 {"units": "m/m (Roll: m/rad)",
-                                  "long_name": "radiated wave amplitude per unit motion amplitude"}),
     }
+    if wave_amplitude_ratio is not None:
+        data["wave_amplitude_ratio"] = (("omega", "radiating_dof"), np.asarray(wave_amplitude_ratio, float),
+                                        {"units": "m/m (Roll: m/rad)",
+                                         "long_name": "radiated wave amplitude per unit motion amplitude"})
     if added_mass_infinite_frequency is not None:
         data["added_mass_infinite_frequency"] = (
             ("influenced_dof", "radiating_dof"), np.asarray(added_mass_infinite_frequency, float),
             {"units": _UNITS_ADDED_MASS, "long_name": "sectional added mass as omega -> infinity"})
-    for name, (dims, arr) in (diagnostics or {}).items():
-        data[name] = (dims, np.asarray(arr))
+    for name, (dims, arr, *var_attrs) in (diagnostics or {}).items():
+        data[name] = (dims, np.asarray(arr), *var_attrs)
+    for name, values in (coords or {}).items():
+        all_coords[name] = (name, values)
     all_attrs = {"method": method, "rho": float(rho), "g": float(g), "conventions": CONVENTIONS,
                  "roll_axis": "waterline centre O (y=0, z=0)"}
     if section is not None:
         all_attrs.update({"beam": section.beam, "draft": section.draft, "area": section.area,
                           "area_coefficient": section.area_coefficient})
-    from . import __version__
     all_attrs["sections_version"] = __version__
     all_attrs.update(attrs or {})
-    return xr.Dataset(data, coords=coords, attrs=_clean_attrs(all_attrs))
+    return xr.Dataset(data, coords=all_coords, attrs=_clean_attrs(all_attrs))
 
 
 __all__ = ["DOFS", "CONVENTIONS", "radiation_dataset", "select_dofs"]

@@ -569,27 +569,6 @@ class Section:
         return cls(0.5 * beam * t, -draft * (1.0 - t), name="wedge")
 
     @classmethod
-    def lewis_form(cls, beam: float, draft: float, area_coefficient: float, n: int = 41) -> "Section":
-        """Lewis form of given beam, draught and area coefficient (docs/theory.md §1).
-
-        Points equally spaced in the mapping angle θ ∈ [0, π/2].
-
-        Raises
-        ------
-        LewisRangeError
-            If ``area_coefficient`` lies outside the admissible Lewis range.
-        """
-        from .lewis import lewis_map  # local import: lewis builds on mappings, not on Section
-
-        _positive("beam", beam)
-        _positive("draft", draft)
-        _count("n", n, 3)
-        mapping = lewis_map(beam / 2.0, draft, area_coefficient)
-        sec = mapping.to_section(int(n))
-        sec.name = "Lewis form"
-        return sec
-
-    @classmethod
     def from_mapping(cls, mapping, n: int = 41) -> "Section":
         """Section traced by a conformal mapping at ``n`` equally spaced angles."""
         return mapping.to_section(n)

@@ -24,6 +24,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .errors import LewisRangeError
+from .geometry import Section, _count, _positive
 from .mapping import ConformalMap
 
 #: Relative margin kept from the range limits when clipping (cusps sit on the limits).
@@ -157,5 +158,39 @@ def section_lewis_map(section, *, clip: bool = False) -> ConformalMap:
     return lewis_map(section.half_breadth, section.draft, section.area_coefficient, clip=clip)
 
 
-__all__ = ["LewisCoefficients", "admissible_range", "coefficients", "lewis_map", "section_lewis_map",
+def lewis_form(beam: float, draft: float, area_coefficient: float, n: int = 41) -> Section:
+    """Lewis form of given beam, draught and area coefficient (docs/theory.md §1).
+
+    Also available as ``Section.lewis_form``. Points equally spaced in the
+    mapping angle θ ∈ [0, π/2].
+
+    Parameters
+    ----------
+    beam, draft : float
+        :math:`B=2y_w` and :math:`T` [m], > 0.
+    area_coefficient : float
+        :math:`\\sigma=A/(BT)`, inside the admissible range (:func:`admissible_range`).
+    n : int, default 41
+        Number of offsets (>= 3).
+
+    Returns
+    -------
+    Section
+        Named ``"Lewis form"``.
+
+    Raises
+    ------
+    LewisRangeError
+        If ``area_coefficient`` lies outside the admissible Lewis range.
+    """
+    _positive("beam", beam)
+    _positive("draft", draft)
+    _count("n", n, 3)
+    mapping = lewis_map(beam / 2.0, draft, area_coefficient)
+    sec = mapping.to_section(int(n))
+    sec.name = "Lewis form"
+    return sec
+
+
+__all__ = ["LewisCoefficients", "lewis_form", "admissible_range", "coefficients", "lewis_map", "section_lewis_map",
            "CLIP_MARGIN"]

@@ -22,6 +22,8 @@ from functools import cached_property
 
 import numpy as np
 
+from .geometry import Section
+
 
 @dataclass(frozen=True, eq=False)
 class ConformalMap:
@@ -130,8 +132,6 @@ class ConformalMap:
 
     def to_section(self, n: int = 41):
         """The :class:`~sections.Section` traced at ``n`` equally spaced angles in [0, π/2]."""
-        from .geometry import Section
-
         if int(n) != n or n < 3:
             raise ValueError(f"to_section: n must be an integer >= 3, got {n!r}")
         theta = np.linspace(0.0, 0.5 * np.pi, int(n))

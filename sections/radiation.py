@@ -1,23 +1,40 @@
-"""Sectional radiation coefficients: the one entry point over all section routes.
+"""Sectional radiation coefficients: the entry points over all section routes.
 
-``radiation(section, omega, method=...)`` validates the input and dispatches
-to a route; each route returns the Dataset built by
-:func:`sections.dataset.radiation_dataset`.
+* :func:`solve` validates the input and returns the arrays of one section, a
+  :class:`~sections.solution.SectionSolution` (no Dataset, no xarray: strip
+  theory calls it once per station);
+* :func:`radiation` is ``radiation_dataset(solve(...))``
+  (:func:`sections.dataset.radiation_dataset`), the Dataset of
+  docs/conventions.md.
 
-Routes are registered in :data:`ROUTES` as ``name -> callable(section, omega,
-*, rho, g, **options)``.
+Routes are registered in :data:`SOLVERS` as ``name -> solver(section, omega,
+*, rho, g, dofs=None, **options)`` returning a SectionSolution: ``"lewis"``,
+``"conformal"`` and ``"auto"`` here, ``"frank"`` by :mod:`sections.frank`.
+:data:`ROUTES` holds the Dataset form of each route (``name ->
+route(section, omega, *, rho, g, **options)`` returning the Dataset); a
+route registered only there is solved through its Dataset
+(:func:`_solution_from_dataset`).
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
-from .geometry import Section
+from .conformal import fit, fit_best
+from .dataset import DOFS, radiation_dataset
+from .errors import ConvergenceError, LewisRangeError, MappingFitError
+from .geometry import Section, polyline_distance
+from .lewis import section_lewis_map
 from .mapping import ConformalMap
+from .multipole import DEFAULT_TOLERANCE, infinite_frequency_added_mass
+from .multipole import solve as multipole_solve
+from .solution import SectionSolution
 
-#: name -> route function returning the radiation Dataset; filled by the route modules below.
+#: name -> route function returning the radiation Dataset (see :func:`register`).
 ROUTES: dict = {}
 #: name -> solver returning a :class:`sections.solution.SectionSolution`:
-#: ``solver(section, omega, *, rho, g, **options)``; filled with :func:`register_solver`.
+#: ``solver(section, omega, *, rho, g, dofs=None, **options)`` (see :func:`register_solver`).
 SOLVERS: dict = {}
 
 DEFAULT_RHO = 1025.0
@@ -25,7 +42,7 @@ DEFAULT_G = 9.81
 
 
 def register(name):
-    """Decorator registering a route function under ``name``."""
+    """Decorator registering a route function (returns the radiation Dataset) under ``name``."""
     def deco(fn):
         ROUTES[name] = fn
         return fn
@@ -40,27 +57,67 @@ def register_solver(name):
     return deco
 
 
-def validate_omega(omega) -> np.ndarray:
+def validate_omega(omega, caller: str = "radiation") -> np.ndarray:
     """Return ``omega`` as a 1-D float array, or raise a clear ``ValueError``.
 
     Frequencies must be finite and strictly positive [rad/s]; the
     infinite-frequency added mass is a separate output of every route.
+    ``caller`` starts the message.
     """
     arr = np.atleast_1d(np.asarray(omega, dtype=float))
     if arr.ndim != 1:
-        raise ValueError(f"radiation: omega must be a scalar or 1-D array, got shape {arr.shape}")
+        raise ValueError(f"{caller}: omega must be a scalar or 1-D array, got shape {arr.shape}")
     if arr.size == 0:
-        raise ValueError("radiation: omega is empty")
+        raise ValueError(f"{caller}: omega is empty")
     bad = ~np.isfinite(arr) | (arr <= 0)
     if bad.any():
         i = int(np.argmax(bad))
-        raise ValueError(f"radiation: omega[{i}] = {arr[i]!r} rad/s; frequencies must be finite and > 0")
+        raise ValueError(f"{caller}: omega[{i}] = {arr[i]!r} rad/s; frequencies must be finite and > 0")
     return arr
 
 
-def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
-              g: float = DEFAULT_G, **options):
-    """Added mass, radiation damping and radiated waves of a ship section.
+def _methods():
+    return sorted(set(SOLVERS) | set(ROUTES))
+
+
+def _validated(section, omega, method, rho, g, caller):
+    """``omega`` as validated floats after checking section, rho, g and method (messages name ``caller``)."""
+    if not isinstance(section, (Section, ConformalMap)):
+        raise TypeError(f"{caller}: section must be a sections.Section or ConformalMap, "
+                        f"got {type(section).__name__}")
+    for name, v in (("rho", rho), ("g", g)):
+        if not (np.isfinite(v) and v > 0):
+            raise ValueError(f"{caller}: {name} must be positive and finite, got {v!r}")
+    omega = validate_omega(omega, caller)
+    if method not in SOLVERS and method not in ROUTES:
+        raise ValueError(f"{caller}: unknown method {method!r}; available: {_methods()}")
+    return omega
+
+
+def _solver(method):
+    """The array-level solver of ``method``: registered, or the adapter over its Dataset route."""
+    if method in SOLVERS:
+        return SOLVERS[method]
+    route = ROUTES[method]
+
+    def solver(section, omega, *, rho, g, dofs=None, **options):
+        if dofs is not None:
+            options["dofs"] = dofs
+        return _solution_from_dataset(route(section, omega, rho=rho, g=g, **options))
+
+    return solver
+
+
+def _run(section, omega, method, rho, g, dofs, options, caller):
+    omega = _validated(section, omega, method, rho, g, caller)
+    if dofs is not None:
+        options["dofs"] = dofs
+    return _solver(method)(section, omega, rho=float(rho), g=float(g), **options)
+
+
+def solve(section, omega, method: str = "auto", *, dofs=None, rho: float = DEFAULT_RHO,
+          g: float = DEFAULT_G, **options) -> SectionSolution:
+    """Added mass, radiation damping and radiated waves of a ship section, as arrays.
 
     Parameters
     ----------
@@ -70,20 +127,55 @@ def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
         Radian frequencies [rad/s], > 0. In strip theory pass :math:`|\\omega_e|`.
     method : {"auto", "lewis", "conformal", "frank"}
         ``"auto"`` (default): the close-fit conformal route where the fit is
-        good and the multipoles converge, else Frank (:func:`auto_route`; the
-        choice is in the ``auto_choice`` attribute). ``"lewis"``: Lewis form of
+        good and the multipoles converge, else Frank (:func:`auto_solver`;
+        the choice is in ``attrs["auto_choice"]``). ``"lewis"``: Lewis form of
         the section's :math:`B, T, \\sigma` with the Ursell–Tasai multipoles;
-        ``"conformal"``: N-term close-fit mapping of the offsets (docs/theory.md §2.2)
-        with the multipoles; ``"frank"``: Frank close-fit panels with
-        irregular-frequency removal (:mod:`sections.frank`). Routes are
-        registered in :data:`ROUTES`.
+        ``"conformal"``: N-term close-fit mapping of the offsets
+        (docs/theory.md §2.2) with the multipoles; ``"frank"``: Frank
+        close-fit panels with irregular-frequency removal
+        (:mod:`sections.frank`). Solvers are registered in :data:`SOLVERS`.
+    dofs : sequence of {"Sway", "Heave", "Roll"}, optional
+        Modes to solve (default all three); the arrays hold only these, in
+        that order. Heave alone skips the antisymmetric problem.
     rho : float
         Water density [kg/m³], default 1025.
     g : float
         Gravity [m/s²], default 9.81.
     **options
-        Passed to the route (e.g. ``tolerance``, ``n_terms``, ``clip``);
-        see :func:`sections.multipole.mapped_radiation`.
+        Passed to the solver. Mapping routes (:func:`mapped_solver`):
+        ``tolerance``, ``max_multipoles``, ``clip`` (Lewis; ``"retry"``
+        clips only a :math:`\\sigma` outside the Lewis range),
+        ``strict`` (``"retry"``: take the best result of a series that
+        misses ``tolerance`` and record ``attrs["converged"] = 0``),
+        ``n_terms``, ``fit_options``. Auto: ``tolerance``,
+        ``frank_options``. Frank: see :mod:`sections.frank`.
+
+    Returns
+    -------
+    SectionSolution
+        ``added_mass``, ``damping`` (n_omega, n_dof, n_dof), the radiated
+        wave ratio, the infinite-frequency added mass, per-frequency
+        ``diagnostics`` and the ``attrs`` of the Dataset of :func:`radiation`.
+
+    Examples
+    --------
+    >>> import numpy as np, sections
+    >>> sec = sections.Section.semicircle(1.0)
+    >>> sol = sections.solve(sec, np.sqrt(9.81), method="lewis", dofs=("Heave",))   # KR = 1
+    >>> a33, b33 = sol.coefficient("Heave")
+    >>> round(float(a33[0] / (1025 * np.pi / 2)), 3)
+    0.605
+    """
+    return _run(section, omega, method, rho, g, dofs, options, "solve")
+
+
+def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
+              g: float = DEFAULT_G, **options):
+    """Added mass, radiation damping and radiated waves of a ship section, as a Dataset.
+
+    ``radiation_dataset(solve(section, omega, method, rho=rho, g=g,
+    **options))``: the parameters are those of :func:`solve` (``dofs`` among
+    the options).
 
     Returns
     -------
@@ -91,8 +183,9 @@ def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
         Dims ``(omega, influenced_dof, radiating_dof)``, dofs
         ``"Sway", "Heave", "Roll"``; variables ``added_mass``,
         ``radiation_damping`` (SI per unit length), ``wave_amplitude_ratio``
-        ``(omega, radiating_dof)``, ``added_mass_infinite_frequency``; attributes
-        ``method``, ``rho``, ``g``, terms/tolerance and the conventions.
+        ``(omega, radiating_dof)``, ``added_mass_infinite_frequency``, the
+        route's diagnostics; attributes ``method``, ``rho``, ``g``,
+        terms/tolerance and the conventions (docs/conventions.md).
 
     Examples
     --------
@@ -103,46 +196,51 @@ def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
     >>> round(float(mu33[0]), 3)
     0.605
     """
-    if not isinstance(section, (Section, ConformalMap)):
-        raise TypeError(f"radiation: section must be a sections.Section or ConformalMap, got {type(section).__name__}")
-    for name, v in (("rho", rho), ("g", g)):
-        if not (np.isfinite(v) and v > 0):
-            raise ValueError(f"radiation: {name} must be positive and finite, got {v!r}")
-    omega = validate_omega(omega)
-    if method not in ROUTES:
-        raise ValueError(f"radiation: unknown method {method!r}; available: {sorted(ROUTES)}")
-    return ROUTES[method](section, omega, rho=float(rho), g=float(g), **options)
+    return radiation_dataset(_run(section, omega, method, rho, g, None, options, "radiation"))
 
 
+# --------------------------------------------------------------------------- mapping routes
 def _contour_deviation(mapping, section):
     """Largest distance of the offsets from the mapped contour, over max(y_w, T).
 
     A Lewis form matches B, T and A by construction but may misrepresent the
     shape (bulbs, V forms); docs/theory.md §5.10 asks to check the contour distance.
     """
-    from .geometry import polyline_distance
-
     y, d = mapping.contour(np.linspace(0.0, 0.5 * np.pi, 1025))
     dist = polyline_distance(section.y, section.depth, y, d)
     return float(dist.max() / max(section.half_breadth, section.draft))
 
 
+def _retry_option(name, value, plain):
+    """``value`` of option ``name`` as ``"retry"`` or a bool (``plain``: the accepted non-retry values)."""
+    if isinstance(value, str):
+        if value != "retry":
+            raise ValueError(f"solve: {name} must be {plain} or 'retry', got {value!r}")
+        return value
+    return bool(value)
+
+
+def _lewis_mapping(section, clip):
+    """Lewis map of ``section``; ``clip="retry"`` clips only when sigma is out of range (§1.3)."""
+    if clip == "retry":
+        try:
+            return section_lewis_map(section, clip=False)
+        except LewisRangeError:
+            return section_lewis_map(section, clip=True)
+    return section_lewis_map(section, clip=clip)
+
+
 def _mapping_for(section, method, clip, n_terms, fit_options):
     """The conformal map a mapping route works on, and attributes describing it."""
-    from . import conformal, lewis
-
     if isinstance(section, ConformalMap):
         return section, {"mapping": "given"}
     if method == "lewis":
-        mapping = lewis.section_lewis_map(section, clip=clip)
+        mapping = _lewis_mapping(section, clip)
         return mapping, {"mapping": "lewis", "lewis_clipped": mapping.info["clipped"],
                          "sigma_requested": mapping.info["sigma_requested"],
                          "sigma_used": mapping.info["sigma"],
                          "lewis_contour_deviation": _contour_deviation(mapping, section)}
-    if n_terms is None:
-        mapping = conformal.fit_best(section, **fit_options)
-    else:
-        mapping = conformal.fit(section, n_terms, **fit_options)
+    mapping = fit_best(section, **fit_options) if n_terms is None else fit(section, n_terms, **fit_options)
     info = {"mapping": "conformal"}
     for key in ("rms_residual", "relative_rms_residual", "area_error", "iterations", "start"):
         if key in mapping.info:
@@ -150,61 +248,89 @@ def _mapping_for(section, method, clip, n_terms, fit_options):
     return mapping, info
 
 
-def _mapped_route(method):
-    def route(section, omega, *, rho, g, tolerance=None, max_multipoles=64, dofs=None,
-              clip=False, n_terms=None, fit_options=None, strict=True):
-        from . import multipole
-        from .dataset import DOFS, radiation_dataset
+def _energy_balance_error(omega, res, amp, rho, g):
+    """Relative gap between pressure and far-field damping (docs/theory.md §3.5), per mode."""
+    b_far = rho * g**2 * amp**2 / omega[:, None] ** 3
+    b_diag = np.diagonal(res.damping, axis1=1, axis2=2)
+    scale = np.maximum(np.maximum(np.abs(b_far), np.abs(b_diag)),
+                       1e-300 + 1e-13 * np.abs(b_diag).max(initial=0.0))
+    return (b_diag - b_far) / scale
 
-        tolerance = multipole.DEFAULT_TOLERANCE if tolerance is None else float(tolerance)
+
+def _mapped_diagnostics(omega, res, amp, rho, g):
+    """``name -> (dims, array, attrs)`` of the multipole solve's per-frequency checks."""
+    dims = ("omega", "radiating_dof")
+    return {
+        "wave_amplitude_phase": (dims, np.angle(res.wave_amplitude),
+                                 {"units": "rad", "long_name": "phase of the radiated wave "
+                                  "(+y side) relative to the motion"}),
+        "boundary_residual": (dims, res.residual,
+                              {"long_name": "relative rms misfit of the body condition"}),
+        "multipoles": (dims, res.multipoles),
+        "energy_balance_error": (dims, _energy_balance_error(omega, res, amp, rho, g),
+                                 {"long_name": "(b_pressure - rho g^2 Abar^2/omega^3) / b, "
+                                  "docs/theory.md §3.5 energy check"}),
+    }
+
+
+def mapped_solver(method):
+    """The solver of a mapping route (``"lewis"`` or ``"conformal"``): map, then multipoles (§3)."""
+    def solver(section, omega, *, rho, g, tolerance=None, max_multipoles=64, dofs=None,
+               clip=False, n_terms=None, fit_options=None, strict=True) -> SectionSolution:
+        tolerance = DEFAULT_TOLERANCE if tolerance is None else float(tolerance)
+        clip = _retry_option("clip", clip, "True, False")
+        strict = _retry_option("strict", strict, "True, False")
         mapping, info = _mapping_for(section, method, clip, n_terms, dict(fit_options or {}))
-        res = multipole.solve(mapping, omega, g=g, rho=rho, tolerance=tolerance,
-                              max_multipoles=max_multipoles, strict=strict, dofs=dofs or DOFS)
-        a_inf = multipole.infinite_frequency_added_mass(mapping, rho=rho, dofs=res.dofs)
+        res = multipole_solve(mapping, omega, g=g, rho=rho, tolerance=tolerance, max_multipoles=max_multipoles,
+                              strict=strict is True, dofs=dofs or DOFS)
+        if strict == "retry":
+            info["converged"] = int(not np.any(res.residual > tolerance))
+        a_inf = infinite_frequency_added_mass(mapping, rho=rho, dofs=res.dofs)
         amp = np.abs(res.wave_amplitude)
-        b_far = rho * g**2 * amp**2 / omega[:, None] ** 3
-        b_diag = np.diagonal(res.damping, axis1=1, axis2=2)
-        scale = np.maximum(np.maximum(np.abs(b_far), np.abs(b_diag)),
-                           1e-300 + 1e-13 * np.abs(b_diag).max(initial=0.0))
-        energy = (b_diag - b_far) / scale
-        diagnostics = {
-            "wave_amplitude_phase": (("omega", "radiating_dof"), np.angle(res.wave_amplitude)),
-            "boundary_residual": (("omega", "radiating_dof"), res.residual),
-            "multipoles": (("omega", "radiating_dof"), res.multipoles),
-            "energy_balance_error": (("omega", "radiating_dof"), energy),
-        }
         attrs = {"solver": "Ursell-Tasai multipoles (least squares, exact at the waterline)",
                  "mapping_terms": mapping.n_terms, "mapping_coefficients": mapping.coefficients,
                  "tolerance": tolerance, "max_boundary_residual": float(res.residual.max()),
                  "multipoles_max": int(res.multipoles.max()), **info}
-        ds = radiation_dataset(omega, res.added_mass, res.damping, amp, rho=rho, g=g,
-                               method=method, section=section if isinstance(section, Section) else None,
-                               added_mass_infinite_frequency=a_inf, diagnostics=diagnostics,
-                               attrs=attrs, dofs=res.dofs)
-        ds["wave_amplitude_phase"].attrs.update(units="rad", long_name="phase of the radiated wave "
-                                                "(+y side) relative to the motion")
-        ds["boundary_residual"].attrs.update(long_name="relative rms misfit of the body condition")
-        ds["energy_balance_error"].attrs.update(
-            long_name="(b_pressure - rho g^2 Abar^2/omega^3) / b, docs/theory.md §3.5 energy check")
-        return ds
+        return SectionSolution(omega, res.dofs, res.added_mass, res.damping, method, rho, g,
+                               wave_amplitude_ratio=amp, added_mass_infinite_frequency=a_inf,
+                               diagnostics=_mapped_diagnostics(omega, res, amp, rho, g), attrs=attrs,
+                               section=section if isinstance(section, Section) else None)
 
-    route.__name__ = f"{method}_route"
-    route.__doc__ = f"""Route ``method="{method}"``: {'Lewis form of (B, T, sigma)' if method == 'lewis'
+    solver.__name__ = f"{method}_solver"
+    solver.__doc__ = f"""Solver ``method="{method}"``: {'Lewis form of (B, T, sigma)' if method == 'lewis'
         else 'N-term close-fit map of the offsets (sections.conformal)'} + Ursell–Tasai multipoles.
 
-    Options: ``tolerance`` (body-condition misfit, default
-    :data:`sections.multipole.DEFAULT_TOLERANCE`), ``max_multipoles`` (64),
-    ``dofs`` (subset of Sway/Heave/Roll), ``strict`` (raise if the tolerance is
-    not met), ``clip`` (Lewis: clip sigma into range, recorded in the attributes),
-    ``n_terms`` (conformal: fixed term count instead of the best of several),
-    ``fit_options`` (conformal: passed to the fit).
+    Options
+    -------
+    tolerance : float
+        Body-condition misfit (default :data:`sections.multipole.DEFAULT_TOLERANCE`).
+    max_multipoles : int
+        Top of the multipole ladder (64).
+    dofs : sequence of str
+        Subset of Sway/Heave/Roll.
+    strict : True, False or "retry"
+        True: raise :class:`~sections.errors.ConvergenceError` if the
+        tolerance is not met; False: return the best result; ``"retry"``:
+        the result of ``strict=True`` when it converges, else the best
+        result with ``attrs["converged"] = 0`` (1 when it converged).
+    clip : True, False or "retry"
+        Lewis: True clips sigma into the admissible range (docs/theory.md
+        §1.3), False raises :class:`~sections.errors.LewisRangeError` outside
+        it, ``"retry"`` maps unclipped and clips only a sigma outside the
+        range; ``attrs["lewis_clipped"]`` records whether it was clipped.
+        Ignored by the conformal route.
+    n_terms : int
+        Conformal: fixed term count instead of the best of several.
+    fit_options : dict
+        Conformal: passed to the fit.
     """
-    return route
+    return solver
 
 
-ROUTES["lewis"] = _mapped_route("lewis")
-ROUTES["conformal"] = _mapped_route("conformal")
+SOLVERS["lewis"] = mapped_solver("lewis")
+SOLVERS["conformal"] = mapped_solver("conformal")
 
+# --------------------------------------------------------------------------- auto
 #: ``method="auto"`` takes the conformal route only if the close fit is this good
 #: (relative to max(y_w, T)): rms distance of the offsets, and largest distance of the
 #: contour from the offset polyline. Looser fits go to Frank, which uses the offsets.
@@ -212,8 +338,24 @@ AUTO_MAX_RELATIVE_RMS = 0.005
 AUTO_MAX_RELATIVE_DEVIATION = 0.02
 
 
-def auto_route(section, omega, *, rho, g, tolerance=None, dofs=None, frank_options=None):
-    """Route ``method="auto"``: conformal where the close fit is valid and converged, else Frank.
+def _as_auto(solution, section, **attrs):
+    """``solution`` relabelled ``method="auto"`` with the choice recorded in its attributes."""
+    return dataclasses.replace(solution, method="auto", section=solution.section if section is None else section,
+                               attrs={**solution.attrs, "method": "auto", **attrs})
+
+
+def _loose_fit_reason(mapping, section):
+    """Why a close fit is too loose for hydrodynamics (rules 2 of :func:`auto_solver`), or None."""
+    rms = mapping.info.get("relative_rms_residual", 0.0)
+    deviation = mapping.info.get("max_contour_deviation", 0.0) / max(section.half_breadth, section.draft)
+    if rms > AUTO_MAX_RELATIVE_RMS or deviation > AUTO_MAX_RELATIVE_DEVIATION:
+        return (f"close fit too loose for hydrodynamics (rms {rms:.2%}, contour deviation "
+                f"{deviation:.2%} of max(y_w, T))")
+    return None
+
+
+def auto_solver(section, omega, *, rho, g, tolerance=None, dofs=None, frank_options=None) -> SectionSolution:
+    """Solver ``method="auto"``: conformal where the close fit is valid and converged, else Frank.
 
     The rule, in order (the choice and its reason are recorded in the
     attributes ``auto_choice`` and ``auto_reason``):
@@ -231,46 +373,72 @@ def auto_route(section, omega, *, rho, g, tolerance=None, dofs=None, frank_optio
     4. otherwise the conformal result stands: it has no irregular frequencies.
 
     ``tolerance`` is the multipole misfit tolerance; ``frank_options`` (a
-    dict) go to the Frank route when it is chosen.
+    dict) go to the Frank solver when it is chosen.
     """
-    from . import conformal
-    from .errors import ConvergenceError, MappingFitError
-
+    conformal = SOLVERS["conformal"]
     if isinstance(section, ConformalMap):  # a given map: nothing to choose
-        ds = ROUTES["conformal"](section, omega, rho=rho, g=g, tolerance=tolerance, dofs=dofs)
-        ds.attrs.update(method="auto", auto_choice="conformal", auto_reason="a conformal map was given")
-        return ds
-    reason = None
+        sol = conformal(section, omega, rho=rho, g=g, tolerance=tolerance, dofs=dofs)
+        return _as_auto(sol, None, auto_choice="conformal", auto_reason="a conformal map was given")
     try:
-        mapping = conformal.fit_best(section)
-        rms = mapping.info.get("relative_rms_residual", 0.0)
-        size = max(section.half_breadth, section.draft)
-        deviation = mapping.info.get("max_contour_deviation", 0.0) / size
-        if rms > AUTO_MAX_RELATIVE_RMS or deviation > AUTO_MAX_RELATIVE_DEVIATION:
-            reason = (f"close fit too loose for hydrodynamics (rms {rms:.2%}, contour deviation "
-                      f"{deviation:.2%} of max(y_w, T))")
-        else:
-            ds = ROUTES["conformal"](mapping, omega, rho=rho, g=g, tolerance=tolerance, dofs=dofs)
-            ds.attrs.update(method="auto", auto_choice="conformal",
-                            auto_reason=f"close fit valid (rms {rms:.2%}) and multipoles converged",
-                            beam=section.beam, draft=section.draft, area=section.area,
-                            area_coefficient=section.area_coefficient, mapping="conformal")
-            return ds
+        mapping = fit_best(section)
+        reason = _loose_fit_reason(mapping, section)
+        if reason is None:
+            sol = conformal(mapping, omega, rho=rho, g=g, tolerance=tolerance, dofs=dofs)
+            rms = mapping.info.get("relative_rms_residual", 0.0)
+            return _as_auto(sol, section, auto_choice="conformal", mapping="conformal",
+                            auto_reason=f"close fit valid (rms {rms:.2%}) and multipoles converged")
     except MappingFitError as err:
         reason = f"conformal fit failed ({err.reason}): {err}"
     except ConvergenceError as err:
         reason = f"multipoles did not converge: {err}"
-    if "frank" not in ROUTES:  # pragma: no cover - frank registers on import of sections
+    if "frank" not in SOLVERS and "frank" not in ROUTES:  # pragma: no cover - frank registers on import
         raise RuntimeError(f"method='auto' needs the Frank route for this section ({reason})")
     frank_options = dict(frank_options or {})
     if dofs is not None:
         frank_options["dofs"] = dofs
-    ds = ROUTES["frank"](section, omega, rho=rho, g=g, **frank_options)
-    ds.attrs.update(method="auto", auto_choice="frank", auto_reason=reason)
-    return ds
+    sol = _solver("frank")(section, omega, rho=rho, g=g, **frank_options)
+    return _as_auto(sol, None, auto_choice="frank", auto_reason=reason)
 
 
-ROUTES["auto"] = auto_route
+SOLVERS["auto"] = auto_solver
 
 
-__all__ = ["radiation", "ROUTES", "SOLVERS", "register", "register_solver", "validate_omega", "DEFAULT_RHO", "DEFAULT_G"]
+# --------------------------------------------------------------------------- Dataset forms
+def _dataset_route(name):
+    def route(section, omega, *, rho, g, **options):
+        return radiation_dataset(SOLVERS[name](section, omega, rho=rho, g=g, **options))
+
+    route.__name__ = f"{name}_route"
+    route.__doc__ = f"""The radiation Dataset of ``SOLVERS["{name}"]`` (same arguments)."""
+    return route
+
+
+for _name in ("lewis", "conformal", "auto"):
+    ROUTES[_name] = _dataset_route(_name)
+auto_route = ROUTES["auto"]
+
+_DATASET_COORDS = ("omega", "wavenumber", "influenced_dof", "radiating_dof")
+_DATASET_ARRAYS = ("added_mass", "radiation_damping", "wave_amplitude_ratio", "added_mass_infinite_frequency")
+
+
+def _solution_from_dataset(ds) -> SectionSolution:
+    """The SectionSolution of a radiation Dataset, for routes registered only in :data:`ROUTES`.
+
+    The Frank route is solved through this adapter until it registers its
+    array-level solver in :data:`SOLVERS`; ``radiation_dataset`` of the
+    result is identical to ``ds``.
+    """
+    a_inf = ds.get("added_mass_infinite_frequency")
+    diagnostics = {name: (var.dims, var.values, dict(var.attrs)) for name, var in ds.data_vars.items()
+                   if name not in _DATASET_ARRAYS}
+    coords = {name: ds[name].values for name in ds.coords if name not in _DATASET_COORDS}
+    return SectionSolution(ds["omega"].values, tuple(str(d) for d in ds["influenced_dof"].values),
+                           ds["added_mass"].values, ds["radiation_damping"].values, ds.attrs["method"],
+                           ds.attrs["rho"], ds.attrs["g"], wave_amplitude_ratio=ds["wave_amplitude_ratio"].values,
+                           added_mass_infinite_frequency=None if a_inf is None else a_inf.values,
+                           diagnostics=diagnostics, attrs=dict(ds.attrs), coords=coords)
+
+
+__all__ = ["solve", "radiation", "ROUTES", "SOLVERS", "register", "register_solver", "validate_omega",
+           "mapped_solver", "auto_solver", "auto_route", "AUTO_MAX_RELATIVE_RMS", "AUTO_MAX_RELATIVE_DEVIATION",
+           "DEFAULT_RHO", "DEFAULT_G"]

@@ -5,7 +5,8 @@ from :func:`sections.solve`; :func:`sections.radiation` is its Dataset
 (:func:`sections.dataset.radiation_dataset`). Strip theory reads the arrays
 directly, so no route needs a Dataset, a ``.sel`` or a route-specific branch
 downstream. Conventions (dof order, units, time factor) are those of the
-radiation Dataset (docs/conventions.md).
+radiation Dataset (docs/conventions.md). This module imports nothing of the
+project: :mod:`sections.dataset` builds the Dataset of a solution.
 """
 from __future__ import annotations
 
@@ -39,8 +40,9 @@ class SectionSolution:
     added_mass_infinite_frequency : ndarray, shape (n_dof, n_dof), or None
         :math:`a_{jk}(\\infty)` where the route knows it (None otherwise).
     diagnostics : dict
-        ``name -> (dims, array)`` of per-frequency checks (boundary residual,
-        energy balance, flags, ...), dims named as in the Dataset.
+        ``name -> (dims, array)`` or ``(dims, array, attrs)`` of per-frequency
+        checks (boundary residual, energy balance, flags, ...), dims named as
+        in the Dataset, ``attrs`` (units, long name) those of its variable.
     attrs : dict
         Scalars describing the solve (terms, panels, tolerance, choices).
     section : Section or None
@@ -48,6 +50,9 @@ class SectionSolution:
     potentials : object or None
         Route-specific contour potentials when asked for (the Frank route's
         :class:`sections.frank.ContourPotentials` pair), else None.
+    coords : dict
+        ``name -> values`` of the coordinates of diagnostic dims beyond
+        omega and the dofs (e.g. Frank's ``symmetry_class``).
     """
 
     omega: np.ndarray
@@ -63,6 +68,7 @@ class SectionSolution:
     attrs: dict = field(default_factory=dict)
     section: Any = None
     potentials: Any = None
+    coords: dict = field(default_factory=dict)
 
     def __post_init__(self):
         n, nd = np.shape(self.omega)[0], len(self.dofs)
@@ -83,12 +89,6 @@ class SectionSolution:
         """``(added_mass, damping)`` over omega of one entry, e.g. ``coefficient("Heave")``."""
         i, j = self.index(influenced), self.index(radiating or influenced)
         return self.added_mass[:, i, j], self.damping[:, i, j]
-
-    def to_dataset(self):
-        """The radiation Dataset of this solution (:func:`sections.dataset.radiation_dataset`)."""
-        from .dataset import radiation_dataset
-
-        return radiation_dataset(self)
 
 
 __all__ = ["SectionSolution"]
