@@ -496,11 +496,59 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
     (True, True)
     """
     t_start = time.perf_counter()
+    n_terms = _checked_fit_options(section, n_terms, start, max_iterations, tolerance, max_relative_rms,
+                                   max_relative_deviation, max_area_error, max_tail_coefficient,
+                                   max_tail_ratio, area_weight, univalence_tolerance)
+    label = _section_label(section)
+    used, resampled = _offsets_to_fit(section, n_terms, resample, label)
+    yk = np.array(used.y, dtype=float)
+    dk = np.array(used.depth, dtype=float)
+    yw, t, area = used.half_breadth, used.draft, used.area
+    size = max(yw, t)
+    b = _Basis(n_terms)
+    area_scale = float(area_weight) * size * math.sqrt(yk.size - 2) / area if area_weight > 0 else 0.0
+    problem = _FitProblem(yk, dk, yw, t, area, size, b, area_scale)
+    c, theta = _starting_map(problem, used.area_coefficient, n_terms, start)
+    sweep = _alternate(problem, c, theta, n_terms, start, max_iterations, tolerance)
+    coef = sweep.c.copy()
+    info = {
+        "method": "conformal", "section": section.name, "n_terms": n_terms, "start": start,
+        "rms_residual": float(sweep.rms), "relative_rms_residual": float(sweep.rms / size),
+        "max_residual": float(np.sqrt(sweep.dist2).max()),
+        "relative_max_residual": float(np.sqrt(sweep.dist2).max() / size),
+        "iterations": sweep.iterations, "converged": sweep.converged, "area_weight": float(area_weight),
+        "tolerance": float(tolerance), "n_offsets": int(yk.size), "resampled": resampled,
+    }
+    mapping, failures = _acceptance(problem, coef, sweep, info, n_terms, tolerance, max_relative_rms,
+                                    max_relative_deviation, max_area_error, univalence_tolerance,
+                                    max_tail_coefficient, max_tail_ratio)
+    if resampled:
+        info["n_offsets_input"] = section.n_points
+        if mapping is not None:
+            info["input_rms_residual"] = _input_rms(mapping, section, b)
+            # the polygon area of sparse offsets is itself a coarse estimate
+            # (a few % on hollow ends), hence reported, not tested
+            info["input_area_error"] = float(mapping.area / section.area - 1.0)
+    info["fit_time"] = time.perf_counter() - t_start
+    if failures:
+        reason = failures[0][0]
+        msg = (f"conformal fit of {label} (N={n_terms}, start={start}, B={2 * yw:.4g} m, "
+               f"T={t:.4g} m, sigma={used.area_coefficient:.4g}) failed: "
+               + "; ".join(m for _, m in failures))
+        err = MappingFitError(msg, reason)
+        err.info = dict(info, coefficients=coef, reason=reason, message=msg)
+        raise err
+    return ConformalMap(coef, info)
+
+
+def _checked_fit_options(section, n_terms, start, max_iterations, tolerance, max_relative_rms,
+                         max_relative_deviation, max_area_error, max_tail_coefficient, max_tail_ratio,
+                         area_weight, univalence_tolerance) -> int:
+    """Validate the arguments of :func:`fit`; return ``n_terms`` as an int."""
     if not isinstance(section, Section):
         raise TypeError(f"conformal.fit: section must be a sections.Section, got {type(section).__name__}")
     if int(n_terms) != n_terms or n_terms < 1:
         raise ValueError(f"conformal.fit: n_terms must be an integer >= 1, got {n_terms!r}")
-    n_terms = int(n_terms)
     if start not in STARTS:
         raise ValueError(f"conformal.fit: start must be one of {STARTS}, got {start!r}")
     if int(max_iterations) != max_iterations or max_iterations < 1:
@@ -513,10 +561,16 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
     for name, v in (("area_weight", area_weight), ("univalence_tolerance", univalence_tolerance)):
         if not (np.isfinite(v) and v >= 0):
             raise ValueError(f"conformal.fit: {name} must be >= 0 and finite, got {v!r}")
-    label = _section_label(section)
-    needed = minimum_offsets(n_terms)
+    return int(n_terms)
 
-    # ---- offsets: resample sparse sections (pchip between the given offsets)
+
+def _offsets_to_fit(section, n_terms, resample, label):
+    """The offsets the fit works on, and whether they were resampled (pchip between the given ones).
+
+    Sections with fewer than :math:`2N+4` offsets are resampled to
+    :func:`default_resample_points`; ``resample`` forces a count.
+    """
+    needed = minimum_offsets(n_terms)
     used = section
     resampled = False
     if resample is not None:
@@ -531,20 +585,38 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         raise MappingFitError(
             f"conformal fit of {label}: {used.n_points} offsets after resampling, an {n_terms}-term "
             f"fit needs at least {needed} (2N+4)", "too-few-offsets")
+    return used, resampled
 
-    yk = np.array(used.y, dtype=float)
-    dk = np.array(used.depth, dtype=float)
-    yw, t, area = used.half_breadth, used.draft, used.area
-    size = max(yw, t)
-    n_inner = yk.size - 2
-    b = _Basis(n_terms)
-    area_scale = float(area_weight) * size * math.sqrt(n_inner) / area if area_weight > 0 else 0.0
 
-    # ---- start (docs/theory.md §2.2 step 1)
+class _FitProblem:
+    """The offsets :math:`w_k=y_k+id_k`, their particulars and the objective of the fit (§2.2)."""
+
+    def __init__(self, yk, dk, yw, t, area, size, b, area_scale):
+        self.yk, self.dk, self.yw, self.t, self.area, self.size = yk, dk, yw, t, area, size
+        self.b, self.area_scale = b, area_scale
+
+    def objective(self, cc, th):
+        """:math:`\\sum_k|w(\\theta_k)-w_k|^2` (plus the area penalty), and the squared distances."""
+        y, d, _, _ = _contour(cc, th, self.b)
+        dist2 = (y - self.yk) ** 2 + (d - self.dk) ** 2
+        pen = (self.area_scale * (float(self.b.area_w @ (cc * cc)) - self.area)) ** 2 if self.area_scale else 0.0
+        return float(dist2.sum() + pen), dist2
+
+
+def _starting_map(problem, area_coefficient, n_terms, start):
+    """Start of the fit, docs/theory.md §2.2 step 1: Lewis coefficients and the starting angles.
+
+    The coefficients are those of the Lewis form of :math:`(y_w, T, \\sigma)`
+    (σ clipped into the Lewis range; an ellipse for :math:`N=1`). The angles
+    are proportional to arc length along the offsets (``"arc-length"``) or
+    those of the nearest points on the Lewis contour refined by the angle
+    step (``"lewis"``).
+    """
+    yk, dk, b = problem.yk, problem.dk, problem.b
     if n_terms == 1:  # two coefficients, fixed by the constraints: an ellipse
-        c = b.particular(yw, t)
+        c = b.particular(problem.yw, problem.t)
     else:
-        lew = lewis_map(yw, t, used.area_coefficient, clip=True).coefficients
+        lew = lewis_map(problem.yw, problem.t, area_coefficient, clip=True).coefficients
         c = np.zeros(n_terms + 1)
         c[:3] = lew
     seg = np.hypot(np.diff(yk), np.diff(dk))
@@ -555,73 +627,94 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
         gy, gd, _, _ = _contour(c, grid, b)
         j = np.argmin((gy[None, :] - yk[:, None]) ** 2 + (gd[None, :] - dk[:, None]) ** 2, axis=1)
         theta = _angle_step(c, grid[j], yk, dk, b)
+    return c, theta
 
-    def objective(cc, th):
-        y, d, _, _ = _contour(cc, th, b)
-        dist2 = (y - yk) ** 2 + (d - dk) ** 2
-        pen = (area_scale * (float(b.area_w @ (cc * cc)) - area)) ** 2 if area_scale else 0.0
-        return float(dist2.sum() + pen), dist2
 
-    f_cur, dist2 = objective(c, theta)
-    rms_start = math.sqrt(dist2.mean())
-    rms_cur = rms_start
+class _Sweeps:
+    """State of the alternating least squares: the map, the angles and the stopping record."""
+
+    def __init__(self, c, theta, f, dist2):
+        self.c, self.theta, self.f, self.dist2 = c, theta, f, dist2
+        self.rms_start = self.rms = math.sqrt(dist2.mean())
+        self.converged = False
+        self.growth = 0        # plain-alternation sweeps that raised the objective (clamped angles, area row)
+        self.iterations = 0
+        self.stopped_looped = False
+
+
+def _alternate(problem, c, theta, n_terms, start, max_iterations, tolerance) -> _Sweeps:
+    """Alternating least squares, docs/theory.md §2.2 steps 2–4, with the Gauss–Newton safeguard.
+
+    Each sweep takes the coefficient step (:func:`_coefficient_step`, damped
+    by :math:`\\mu`) and the angle step (:func:`_angle_step`); a sweep that
+    lowers the objective is kept and :math:`\\mu` shrinks, otherwise
+    :math:`\\mu` grows toward the plain alternation (:math:`\\mu=1`), which
+    is always kept. Stops when the rms distance changes by at most
+    ``tolerance * max(y_w, T)`` (converged), after 5 sweeps that raised the
+    objective, when the map is still looped late (see
+    :data:`_LOOP_CHECK_FROM`), or after ``max_iterations``.
+    """
+    yk, dk, b, size = problem.yk, problem.dk, problem.b, problem.size
+    f_cur, dist2 = problem.objective(c, theta)
+    st = _Sweeps(c, theta, f_cur, dist2)
     mu = 1.0
-    converged = False
-    growth = 0  # plain-alternation sweeps that raised the objective (clamped angles, area row)
-    iterations = 0
-    stopped_looped = False
     # Arc-length angles are far from the conformal ones near a bilge; fitting
     # all N terms to them at once often lands in a looped basin (boxy
     # sections). So that start first fits the two Lewis terms, then all.
     active = 2 if (start == "arc-length" and n_terms > 2 and _ARC_LENGTH_STAGE) else n_terms
     stage_sweeps = 0
-    for iterations in range(1, max_iterations + 1):
+    for st.iterations in range(1, max_iterations + 1):
         stage_sweeps += 1
-        c_try = _coefficient_step(c, theta, yk, dk, yw, t, area, b, mu, area_scale,
-                                  None if active == n_terms else active)
+        c_try = _coefficient_step(st.c, st.theta, yk, dk, problem.yw, problem.t, problem.area, b, mu,
+                                  problem.area_scale, None if active == n_terms else active)
         ok = bool(np.all(np.isfinite(c_try)) and c_try[0] > 0)
         if ok:
-            th_try = _angle_step(c_try, theta, yk, dk, b)
-            f_try, dist2_try = objective(c_try, th_try)
+            th_try = _angle_step(c_try, st.theta, yk, dk, b)
+            f_try, dist2_try = problem.objective(c_try, th_try)
             ok = np.isfinite(f_try)
-        if ok and (f_try <= f_cur * (1 + 1e-13) or mu >= 1.0):
-            if f_try > f_cur * (1 + 1e-13):
-                growth += 1   # plain alternation is accepted even so: it is the reference step
+        if ok and (f_try <= st.f * (1 + 1e-13) or mu >= 1.0):
+            if f_try > st.f * (1 + 1e-13):
+                st.growth += 1   # plain alternation is accepted even so: it is the reference step
             else:
-                growth = 0
+                st.growth = 0
             rms_new = math.sqrt(dist2_try.mean())
-            change = abs(rms_cur - rms_new)
-            c, theta, f_cur, dist2, rms_cur = c_try, th_try, f_try, dist2_try, rms_new
+            change = abs(st.rms - rms_new)
+            st.c, st.theta, st.f, st.dist2, st.rms = c_try, th_try, f_try, dist2_try, rms_new
             mu = max(_MU_DECREASE * mu, _MU_MIN)
             if active < n_terms:
                 if change <= _STAGE_TOLERANCE * size or stage_sweeps >= _STAGE_SWEEPS:
                     active, mu = n_terms, 1.0
                 continue
             if change <= tolerance * size:
-                converged = True
+                st.converged = True
                 break
-            if growth >= 5:
+            if st.growth >= 5:
                 break
         else:
             mu = min(10.0 * mu, 1.0)   # fall back toward the plain alternation
-        if iterations >= _LOOP_CHECK_FROM and iterations % 10 == 0 and np.all(np.isfinite(c)):
+        if st.iterations >= _LOOP_CHECK_FROM and st.iterations % 10 == 0 and np.all(np.isfinite(st.c)):
             # A fit that is still looped this late has settled in a looped basin
             # (seen on bulbs and on arc-length starts of boxy sections): stop
             # early, the acceptance test below rejects it anyway.
-            if ConformalMap(c).max_root_modulus() > _LOOP_ABORT_MODULUS:
-                stopped_looped = True
+            if ConformalMap(st.c).max_root_modulus() > _LOOP_ABORT_MODULUS:
+                st.stopped_looped = True
                 break
+    return st
 
-    # ---- diagnostics and acceptance
-    dist = np.sqrt(dist2)
-    coef = c.copy()
-    info = {
-        "method": "conformal", "section": section.name, "n_terms": n_terms, "start": start,
-        "rms_residual": float(rms_cur), "relative_rms_residual": float(rms_cur / size),
-        "max_residual": float(dist.max()), "relative_max_residual": float(dist.max() / size),
-        "iterations": iterations, "converged": converged, "area_weight": float(area_weight),
-        "tolerance": float(tolerance), "n_offsets": int(yk.size), "resampled": resampled,
-    }
+
+def _acceptance(problem, coef, sweep, info, n_terms, tolerance, max_relative_rms, max_relative_deviation,
+                max_area_error, univalence_tolerance, max_tail_coefficient, max_tail_ratio):
+    """Validity checks of a fitted map (docs/theory.md §2.2, §5.10), in priority order.
+
+    Univalence (root modulus and the traced contour), decay of the
+    coefficients, rms and largest offset distance, area, the contour between
+    the offsets, growth of the residual, convergence. Adds ``area_error``,
+    ``max_root_modulus`` and ``max_contour_deviation`` to ``info``; returns
+    the map (None if its coefficients are invalid) and the list of
+    ``(reason, message)`` failures.
+    """
+    yk, dk, b, size, area = problem.yk, problem.dk, problem.b, problem.size, problem.area
+    rms_cur, dist = sweep.rms, np.sqrt(sweep.dist2)
     failures = []  # (reason, message) in priority order
     mapping = None
     if np.all(np.isfinite(coef)) and coef[0] > 0:
@@ -665,35 +758,18 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
             failures.append(("residual", f"the contour strays {gap[i]:.4g} m = {gap[i] / size:.3%} of "
                              f"max(y_w, T) from the offset polyline (at y={py[i]:.4g} m, d={pd[i]:.4g} m) "
                              f"> {max_relative_deviation:.3%}"))
-    if np.isfinite(rms_start) and rms_cur > rms_start * (1.0 + 1e-9):
-        failures.append(("residual", f"the rms distance grew from {rms_start:.4g} m at the start to "
+    if np.isfinite(sweep.rms_start) and rms_cur > sweep.rms_start * (1.0 + 1e-9):
+        failures.append(("residual", f"the rms distance grew from {sweep.rms_start:.4g} m at the start to "
                          f"{rms_cur:.4g} m"))
-    if growth >= 5:
-        failures.append(("residual", f"residual grew in {growth} consecutive sweeps "
+    if sweep.growth >= 5:
+        failures.append(("residual", f"residual grew in {sweep.growth} consecutive sweeps "
                          f"(rms {rms_cur:.4g} m)"))
-    if stopped_looped:
-        failures.append(("not-converged", f"stopped at sweep {iterations}: the map was still looped"))
-    elif not converged and growth < 5:
-        failures.append(("not-converged", f"no convergence in {iterations} sweeps "
+    if sweep.stopped_looped:
+        failures.append(("not-converged", f"stopped at sweep {sweep.iterations}: the map was still looped"))
+    elif not sweep.converged and sweep.growth < 5:
+        failures.append(("not-converged", f"no convergence in {sweep.iterations} sweeps "
                          f"(rms {rms_cur:.4g} m, tolerance {tolerance:g} x {size:.4g} m)"))
-
-    if resampled:
-        info["n_offsets_input"] = section.n_points
-        if mapping is not None:
-            info["input_rms_residual"] = _input_rms(mapping, section, b)
-            # the polygon area of sparse offsets is itself a coarse estimate
-            # (a few % on hollow ends), hence reported, not tested
-            info["input_area_error"] = float(mapping.area / section.area - 1.0)
-    info["fit_time"] = time.perf_counter() - t_start
-    if failures:
-        reason = failures[0][0]
-        msg = (f"conformal fit of {label} (N={n_terms}, start={start}, B={2 * yw:.4g} m, "
-               f"T={t:.4g} m, sigma={used.area_coefficient:.4g}) failed: "
-               + "; ".join(m for _, m in failures))
-        err = MappingFitError(msg, reason)
-        err.info = dict(info, coefficients=coef, reason=reason, message=msg)
-        raise err
-    return ConformalMap(coef, info)
+    return mapping, failures
 
 
 def _input_rms(mapping, section, b):

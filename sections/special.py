@@ -29,7 +29,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-EULER_GAMMA = 0.57721566490153286061
+#: Euler's constant (a float so that numba freezes it into the kernels).
+EULER_GAMMA = float(np.euler_gamma)
 
 
 @numba.njit(cache=True)

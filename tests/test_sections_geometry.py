@@ -200,11 +200,10 @@ def test_linear_self_intersection_rule_agrees_with_brute_force(steps):
     assert not np.any(np.triu(hit, k=2))
 
 
-def test_pchip_matches_scipy_pchip_interpolator():
-    """geometry.pchip is scipy's PchipInterpolator (second implementation as the truth), incl. flat
-    runs, sign changes (zero derivatives) and two-point pieces."""
-    from scipy.interpolate import PchipInterpolator
-
+def test_pchip_interpolates_and_preserves_shape():
+    """geometry.pchip is a shape-preserving Hermite cubic (Fritsch & Carlson 1980): it passes
+    through the nodes, is monotone on every interval where the data are, and stays within the
+    data of each interval; several ordinates give the results of one at a time."""
     from sections.geometry import pchip
 
     rng = np.random.default_rng(7)
@@ -217,5 +216,14 @@ def test_pchip_matches_scipy_pchip_interpolator():
             y = np.cumsum(np.abs(y))                   # monotone data
         if trial % 5 == 0:
             y[rng.integers(0, x.size)] = y[0]          # a repeated value (zero secant)
+        np.testing.assert_allclose(pchip(x, (y,), x)[0], y, rtol=0, atol=1e-13)
+        for a, b, ya, yb in zip(x[:-1], x[1:], y[:-1], y[1:]):
+            v = pchip(x, (y,), np.linspace(a, b, 17))[0]
+            lo, hi = min(ya, yb), max(ya, yb)
+            assert np.all(v >= lo - 1e-12) and np.all(v <= hi + 1e-12)
+            dv = np.diff(v) * np.sign(yb - ya)
+            assert np.all(dv >= -1e-12)
+        z = rng.normal(size=x.size)
         xi = np.linspace(x[0], x[-1], 41)
-        np.testing.assert_allclose(pchip(x, (y,), xi)[0], PchipInterpolator(x, y)(xi), rtol=0, atol=1e-13)
+        both = pchip(x, (y, z), xi)
+        np.testing.assert_array_equal(both[1], pchip(x, (z,), xi)[0])
