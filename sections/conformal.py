@@ -834,14 +834,7 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
         coefficients) and a message listing every attempt. The exception's
         ``attempts`` attribute holds the same records.
     """
-    if isinstance(n_terms, (int, np.integer)):
-        n_terms = (int(n_terms),)
-    n_terms = tuple(n_terms)
-    starts = tuple(starts)
-    if not n_terms or not starts:
-        raise ValueError("conformal.fit_best: n_terms and starts must not be empty")
-    if any(int(n) != n or n < 1 for n in n_terms):
-        raise ValueError(f"conformal.fit_best: term counts must be integers >= 1, got {n_terms!r}")
+    n_terms, starts = _checked_ladder(n_terms, starts)
     if (options.get("resample") is None and isinstance(section, Section)
             and section.n_points < minimum_offsets(max(n_terms))):
         # resample once for all attempts (same offsets for every N), so that
@@ -852,45 +845,74 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
     failed = []
     for n in n_terms:
         for st in starts:
-            try:
-                m = fit(section, n, start=st, **options)
-            except MappingFitError as exc:
-                info = getattr(exc, "info", {"n_terms": n, "start": st})
-                rec = {"n_terms": n, "start": st, "status": exc.reason,
-                       "relative_rms_residual": info.get("relative_rms_residual", float("nan")),
-                       "max_root_modulus": info.get("max_root_modulus", float("nan")),
-                       "iterations": info.get("iterations", 0)}
-                attempts.append(rec)
+            rec, m, exc = _attempt(section, n, st, options)
+            attempts.append(rec)
+            if m is None:
                 failed.append((rec, exc))
                 continue
-            rec = {"n_terms": n, "start": st, "status": "accepted",
-                   "relative_rms_residual": m.info["relative_rms_residual"],
-                   "max_root_modulus": m.info["max_root_modulus"], "iterations": m.info["iterations"]}
-            attempts.append(rec)
-            if best is None or m.info["rms_residual"] < best.info["rms_residual"] * (1 - _TIE) or (
-                    m.info["rms_residual"] <= best.info["rms_residual"] * (1 + _TIE)
-                    and n < best.n_terms):
+            if _better(m, best):
                 best = m
             if good_enough is not None and m.info["relative_rms_residual"] <= good_enough:
                 break
         if good_enough is not None and best is not None and best.info["relative_rms_residual"] <= good_enough:
             break
-    summary = "; ".join(
-        f"N={r['n_terms']} {r['start']}: {r['status']} (rms {r['relative_rms_residual']:.2%})"
-        for r in attempts)
     if best is None:
-        ranked = sorted(failed, key=lambda fe: (not np.isfinite(fe[0]["relative_rms_residual"]),
-                                                fe[0]["relative_rms_residual"]
-                                                if np.isfinite(fe[0]["relative_rms_residual"]) else 0.0))
-        rec, exc = ranked[0]
-        err = MappingFitError(f"conformal fit of {_section_label(section)}: no acceptable fit in "
-                              f"{len(attempts)} attempts [{summary}]; best attempt: {exc}", exc.reason)
-        err.attempts = tuple(attempts)
-        raise err
+        raise _no_acceptable_fit(section, attempts, failed)
     info = dict(best.info)
     info["attempts"] = tuple(attempts)
     info["selection"] = "lowest rms offset distance among accepted fits (ties: fewer terms)"
     return ConformalMap(best.coefficients, info)
+
+
+def _checked_ladder(n_terms, starts):
+    """The term counts and starts of :func:`fit_best` as non-empty tuples (validated)."""
+    if isinstance(n_terms, (int, np.integer)):
+        n_terms = (int(n_terms),)
+    n_terms = tuple(n_terms)
+    starts = tuple(starts)
+    if not n_terms or not starts:
+        raise ValueError("conformal.fit_best: n_terms and starts must not be empty")
+    if any(int(n) != n or n < 1 for n in n_terms):
+        raise ValueError(f"conformal.fit_best: term counts must be integers >= 1, got {n_terms!r}")
+    return n_terms, starts
+
+
+def _attempt(section, n, start, options):
+    """One :func:`fit` of :func:`fit_best`: its record, and the map (or None and the exception)."""
+    try:
+        m = fit(section, n, start=start, **options)
+    except MappingFitError as exc:
+        info = getattr(exc, "info", {"n_terms": n, "start": start})
+        rec = {"n_terms": n, "start": start, "status": exc.reason,
+               "relative_rms_residual": info.get("relative_rms_residual", float("nan")),
+               "max_root_modulus": info.get("max_root_modulus", float("nan")),
+               "iterations": info.get("iterations", 0)}
+        return rec, None, exc
+    rec = {"n_terms": n, "start": start, "status": "accepted",
+           "relative_rms_residual": m.info["relative_rms_residual"],
+           "max_root_modulus": m.info["max_root_modulus"], "iterations": m.info["iterations"]}
+    return rec, m, None
+
+
+def _better(m, best):
+    """True if accepted fit ``m`` beats ``best``: lower rms distance, ties (:data:`_TIE`) to fewer terms."""
+    return best is None or m.info["rms_residual"] < best.info["rms_residual"] * (1 - _TIE) or (
+        m.info["rms_residual"] <= best.info["rms_residual"] * (1 + _TIE) and m.n_terms < best.n_terms)
+
+
+def _no_acceptable_fit(section, attempts, failed):
+    """The MappingFitError of :func:`fit_best` when no attempt passed: reason of the best failed one."""
+    summary = "; ".join(
+        f"N={r['n_terms']} {r['start']}: {r['status']} (rms {r['relative_rms_residual']:.2%})"
+        for r in attempts)
+    ranked = sorted(failed, key=lambda fe: (not np.isfinite(fe[0]["relative_rms_residual"]),
+                                            fe[0]["relative_rms_residual"]
+                                            if np.isfinite(fe[0]["relative_rms_residual"]) else 0.0))
+    rec, exc = ranked[0]
+    err = MappingFitError(f"conformal fit of {_section_label(section)}: no acceptable fit in "
+                          f"{len(attempts)} attempts [{summary}]; best attempt: {exc}", exc.reason)
+    err.attempts = tuple(attempts)
+    return err
 
 
 __all__ = ["fit", "fit_best", "minimum_offsets", "default_resample_points", "DEFAULT_TERM_LADDER",
