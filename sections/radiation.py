@@ -50,11 +50,26 @@ def register(name):
 
 
 def register_solver(name):
-    """Decorator registering an array-level solver (returns a SectionSolution) under ``name``."""
+    """Decorator registering an array-level solver (returns a SectionSolution) under ``name``.
+
+    Also registers its Dataset form in :data:`ROUTES` unless a route of that
+    name is there already.
+    """
     def deco(fn):
         SOLVERS[name] = fn
+        ROUTES.setdefault(name, _dataset_route(name))
         return fn
     return deco
+
+
+def _dataset_route(name):
+    """The Dataset form of ``SOLVERS[name]``: ``radiation_dataset(SOLVERS[name](...))``."""
+    def route(section, omega, *, rho, g, **options):
+        return radiation_dataset(SOLVERS[name](section, omega, rho=rho, g=g, **options))
+
+    route.__name__ = f"{name}_route"
+    route.__doc__ = f"""The radiation Dataset of ``SOLVERS["{name}"]`` (same arguments)."""
+    return route
 
 
 def validate_omega(omega, caller: str = "radiation") -> np.ndarray:
@@ -327,8 +342,8 @@ def mapped_solver(method):
     return solver
 
 
-SOLVERS["lewis"] = mapped_solver("lewis")
-SOLVERS["conformal"] = mapped_solver("conformal")
+register_solver("lewis")(mapped_solver("lewis"))
+register_solver("conformal")(mapped_solver("conformal"))
 
 # --------------------------------------------------------------------------- auto
 #: ``method="auto"`` takes the conformal route only if the close fit is this good
@@ -400,21 +415,10 @@ def auto_solver(section, omega, *, rho, g, tolerance=None, dofs=None, frank_opti
     return _as_auto(sol, None, auto_choice="frank", auto_reason=reason)
 
 
-SOLVERS["auto"] = auto_solver
+register_solver("auto")(auto_solver)
 
 
-# --------------------------------------------------------------------------- Dataset forms
-def _dataset_route(name):
-    def route(section, omega, *, rho, g, **options):
-        return radiation_dataset(SOLVERS[name](section, omega, rho=rho, g=g, **options))
-
-    route.__name__ = f"{name}_route"
-    route.__doc__ = f"""The radiation Dataset of ``SOLVERS["{name}"]`` (same arguments)."""
-    return route
-
-
-for _name in ("lewis", "conformal", "auto"):
-    ROUTES[_name] = _dataset_route(_name)
+# --------------------------------------------------------------------------- Dataset adapter
 auto_route = ROUTES["auto"]
 
 _DATASET_COORDS = ("omega", "wavenumber", "influenced_dof", "radiating_dof")
