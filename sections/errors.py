@@ -6,26 +6,8 @@ so that callers (a hull reader, say) can add the station to the message.
 """
 from __future__ import annotations
 
-
-class InvalidSectionError(ValueError):
-    """Section offsets that break a geometric rule.
-
-    Attributes
-    ----------
-    rule : str
-        Short machine-readable name of the rule (e.g. ``"negative-half-breadth"``).
-    index : int or None
-        Index of the offending point in the offsets as given, if any.
-    """
-
-    def __init__(self, message: str, rule: str, index: int | None = None):
-        super().__init__(message)
-        self.rule = rule
-        self.index = index
-
-
-class ZeroAreaSectionError(InvalidSectionError):
-    """A section whose immersed area is zero (an end station of a hull)."""
+# the offsets errors belong to the Section, which imports nothing of the project (docs/design.md)
+from .geometry import InvalidSectionError, ZeroAreaSectionError
 
 
 class LewisRangeError(ValueError):

@@ -21,7 +21,26 @@ from __future__ import annotations
 import numpy as np
 from scipy.interpolate import PchipInterpolator
 
-from .errors import InvalidSectionError, ZeroAreaSectionError
+
+class InvalidSectionError(ValueError):
+    """Section offsets that break a geometric rule.
+
+    Attributes
+    ----------
+    rule : str
+        Short machine-readable name of the rule (e.g. ``"negative-half-breadth"``).
+    index : int or None
+        Index of the offending point in the offsets as given, if any.
+    """
+
+    def __init__(self, message: str, rule: str, index: int | None = None):
+        super().__init__(message)
+        self.rule = rule
+        self.index = index
+
+
+class ZeroAreaSectionError(InvalidSectionError):
+    """A section whose immersed area is zero (an end station of a hull)."""
 
 
 def pchip(x, ys, xi):
@@ -539,4 +558,4 @@ def _count(name, value, minimum):
         raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
 
 
-__all__ = ["Section", "GEOMETRY_RTOL", "polyline_distance"]
+__all__ = ["Section", "GEOMETRY_RTOL", "polyline_distance", "InvalidSectionError", "ZeroAreaSectionError"]

@@ -195,11 +195,7 @@ def frank_radiation(section, omega, *, rho, g, **options):
         seen in the fuzz tests, listed for completeness).
     """
     _check_options(options)
-    sol = solve_frank(section, omega, rho=rho, g=g, **options)
-    ds = radiation_dataset(sol)
-    if "min_singular_value" in sol.diagnostics:
-        ds = ds.assign_coords(symmetry_class=["symmetric", "antisymmetric"])
-    return ds
+    return radiation_dataset(solve_frank(section, omega, rho=rho, g=g, **options))
 
 
 @register_solver("frank")
@@ -260,7 +256,7 @@ def solve_frank(section, omega, *, rho=1025.0, g=9.81, dofs=None, infinite_frequ
                infinite_frequency=bool(infinite_frequency), potentials=keep, potentials_coarse=keep, **options)
     a, b = run.coefficients(rho)
     idx = [DOFS.index(d) for d in run.dofs]
-    diagnostics = {}
+    diagnostics, coords = {}, {}
     ratio = None
     if far_field:
         b_far = rho * g**2 * run.A**2 / run.omega[:, None] ** 3
@@ -269,11 +265,12 @@ def solve_frank(section, omega, *, rho=1025.0, g=9.81, dofs=None, infinite_frequ
         ratio = run.A[:, idx]
     if sv:
         diagnostics["min_singular_value"] = (("omega", "symmetry_class"), run.fine.sv)
+        coords["symmetry_class"] = np.array(["symmetric", "antisymmetric"])
     return SectionSolution(
         omega=run.omega, dofs=tuple(run.dofs), added_mass=a[:, idx][:, :, idx], damping=b[:, idx][:, :, idx],
         method="frank", rho=float(rho), g=float(g), wave_amplitude_ratio=ratio,
         added_mass_infinite_frequency=rho * run.Z_inf[idx][:, idx] if infinite_frequency else None,
-        diagnostics=diagnostics, attrs=_attrs(run), section=run.section,
+        diagnostics=diagnostics, attrs=_attrs(run), section=run.section, coords=coords,
         potentials=run.contour_potentials() if keep else None)
 
 
