@@ -18,6 +18,11 @@ maximum is Gumbel distributed, :math:`F(x)=\\exp(-NQ(x))`, which for a Weibull t
 :math:`Q=\\exp(-(x/q)^h)` has mode :math:`u=q(\\ln N)^{1/h}` and scale
 :math:`\\beta=\\frac qh(\\ln N)^{1/h-1}`.
 
+The fitted Weibull laws (:func:`weibull_distribution` of samples, :func:`weibull_tail_distribution`
+of an exceedance curve) are frozen :data:`scipy.stats.weibull_min` and the lifetime maximum
+(:attr:`Gumbel.distribution`) a frozen :data:`scipy.stats.gumbel_r`; :func:`weibull_fit`,
+:func:`weibull_fit_exceedance` and the :class:`Gumbel` properties read their parameters and moments.
+
 Scatter-diagram CSV format (:func:`read_scatter`, the format of the shipped tables):
 the first row is a header whose first cell is a free label (e.g. ``Hs_m\\Tz_s``)
 followed by the zero-up-crossing periods Tz [s] (bin centres); every following row holds
@@ -41,11 +46,13 @@ import csv
 import io as _io
 import os
 from dataclasses import dataclass, field
+from functools import cached_property
 from importlib import resources
 
 import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
+from scipy.stats import gumbel_r, weibull_min
 
 from .response import check_rao_dataset, response_variables, sorted_by_omega, with_relative_velocity
 from .spectra import SpectralInputError, spectrum_values, spreading_weights
@@ -474,37 +481,9 @@ def longterm_level(probability, m0, nu0, weights):
     return out.reshape(np.shape(probability))
 
 
-def weibull_fit(samples, *, location=0.0):
-    """Maximum-likelihood fit of a two-parameter Weibull law to samples (fixed location).
-
-    :math:`F(x)=1-\\exp(-((x-x_0)/q)^h)`. The shape h solves the profile-likelihood equation
-
-    .. math:: \\frac{\\sum y_i^h\\ln y_i}{\\sum y_i^h}-\\frac1h-\\overline{\\ln y}=0,\\qquad y_i=x_i-x_0,
-
-    (Brent), then :math:`q=(\\overline{y^h})^{1/h}`.
-
-    Parameters
-    ----------
-    samples : array_like
-        Observations (> location).
-    location : float, default 0
-        Fixed location :math:`x_0`.
-
-    Returns
-    -------
-    shape h, scale q : float
-
-    References
-    ----------
-    Johnson, Kotz & Balakrishnan (1994) Continuous Univariate Distributions 1, §21.6.
-
-    References
-    ----------
-    Johnson, Kotz & Balakrishnan (1994) §21.6. Samples, location and scale in the unit of the response [unit]; shape [-].
-    """
-    y = np.asarray(samples, float).ravel() - float(location)
-    if y.size < 3 or np.any(~np.isfinite(y)) or np.any(y <= 0):
-        raise SpectralInputError("Weibull fit needs at least 3 finite samples above the location", "weibull-samples")
+def _weibull_profile_shape(y):
+    """Shape h of the maximum-likelihood Weibull law of ``y`` > 0 (location 0): the root of the
+    profile-likelihood equation by Brent's method (xtol 1e-14, rtol 1e-13)."""
     ly = np.log(y)
     lbar = ly.mean()
     ys = y / y.max()
@@ -516,20 +495,92 @@ def weibull_fit(samples, *, location=0.0):
     lo, hi = 1e-3, 1.0
     while eq(hi) < 0 and hi < 1e4:
         hi *= 2
-    h = brentq(eq, lo, hi, xtol=1e-14, rtol=1e-13)
-    q = float(np.mean(y ** h) ** (1.0 / h))
-    return float(h), q
+    return float(brentq(eq, lo, hi, xtol=1e-14, rtol=1e-13))
 
 
-def weibull_fit_exceedance(levels, exceedance, *, p_range=(1e-9, 1e-2)):
-    """Least-squares fit of :math:`Q(x)=\\exp(-(x/q)^h)` to an exceedance curve.
+def weibull_distribution(samples, *, location=0.0):
+    """Maximum-likelihood Weibull law of samples with a fixed location, as a frozen distribution.
 
-    Straight line :math:`\\ln(-\\ln Q)=h\\ln x-h\\ln q` through the points with
-    :math:`Q` in ``p_range`` (the design tail; Guedes Soares & Moan 1991).
+    :math:`F(x)=1-\\exp(-((x-x_0)/q)^h)`. The shape h solves the profile-likelihood equation
+
+    .. math:: \\frac{\\sum y_i^h\\ln y_i}{\\sum y_i^h}-\\frac1h-\\overline{\\ln y}=0,\\qquad y_i=x_i-x_0,
+
+    (Brent, to round-off), then :math:`q=(\\overline{y^h})^{1/h}`: the maximiser that
+    :meth:`scipy.stats.weibull_min.fit` (``floc=location``) approaches iteratively.
+
+    Parameters
+    ----------
+    samples : array_like
+        Observations (> location) [unit].
+    location : float, default 0
+        Fixed location :math:`x_0` [unit].
 
     Returns
     -------
-    shape h, scale q : float
+    scipy.stats.rv_continuous_frozen
+        ``scipy.stats.weibull_min(c=h, loc=location, scale=q)``; the parameters are in its
+        ``kwds`` (``c``, ``loc``, ``scale``).
+
+    Raises
+    ------
+    SpectralInputError
+        Fewer than 3 samples, non-finite samples or samples at or below the location.
+
+    References
+    ----------
+    Johnson, Kotz & Balakrishnan (1994) Continuous Univariate Distributions 1, §21.6. Samples,
+    location and scale [unit]; shape [-].
+    """
+    x0 = float(location)
+    y = np.asarray(samples, float).ravel() - x0
+    if y.size < 3 or np.any(~np.isfinite(y)) or np.any(y <= 0):
+        raise SpectralInputError("Weibull fit needs at least 3 finite samples above the location", "weibull-samples")
+    h = _weibull_profile_shape(y)
+    q = float(np.mean(y ** h) ** (1.0 / h))
+    return weibull_min(c=h, loc=x0, scale=q)
+
+
+def weibull_fit(samples, *, location=0.0):
+    """Shape and scale of :func:`weibull_distribution` of the samples.
+
+    Parameters
+    ----------
+    samples : array_like
+        Observations (> location) [unit].
+    location : float, default 0
+        Fixed location :math:`x_0` [unit].
+
+    Returns
+    -------
+    shape h [-], scale q [unit] : float
+
+    References
+    ----------
+    Johnson, Kotz & Balakrishnan (1994) §21.6.
+    """
+    d = weibull_distribution(samples, location=location)
+    return d.kwds["c"], d.kwds["scale"]
+
+
+def weibull_tail_distribution(levels, exceedance, *, p_range=(1e-9, 1e-2)):
+    """Least-squares Weibull law :math:`Q(x)=\\exp(-(x/q)^h)` of an exceedance curve, frozen.
+
+    Straight line :math:`\\ln(-\\ln Q)=h\\ln x-h\\ln q` through the points with
+    :math:`Q` in ``p_range`` (the design tail; Guedes Soares & Moan 1991), location 0.
+
+    Parameters
+    ----------
+    levels : array_like
+        Levels x [unit].
+    exceedance : array_like
+        Exceedance probabilities Q(x) [-].
+    p_range : (float, float)
+        Probabilities of the points that enter the fit.
+
+    Returns
+    -------
+    scipy.stats.rv_continuous_frozen
+        ``scipy.stats.weibull_min(c=h, loc=0.0, scale=q)``: its ``sf`` is Q.
 
     References
     ----------
@@ -542,7 +593,22 @@ def weibull_fit_exceedance(levels, exceedance, *, p_range=(1e-9, 1e-2)):
         raise SpectralInputError("fewer than two points of the exceedance curve in p_range", "weibull-points")
     A = np.vstack([np.log(x[sel]), np.ones(sel.sum())]).T
     (h, c), *_ = np.linalg.lstsq(A, np.log(-np.log(Q[sel])), rcond=None)
-    return float(h), float(np.exp(-c / h))
+    return weibull_min(c=float(h), loc=0.0, scale=float(np.exp(-c / h)))
+
+
+def weibull_fit_exceedance(levels, exceedance, *, p_range=(1e-9, 1e-2)):
+    """Shape and scale of :func:`weibull_tail_distribution` of an exceedance curve.
+
+    Returns
+    -------
+    shape h [-], scale q [unit] : float
+
+    References
+    ----------
+    Guedes Soares & Moan (1991). Levels and scale [unit], shape [-], Q [-].
+    """
+    d = weibull_tail_distribution(levels, exceedance, p_range=p_range)
+    return d.kwds["c"], d.kwds["scale"]
 
 
 def weibull_exceedance(x, shape, scale, location=0.0):
@@ -560,6 +626,9 @@ def weibull_exceedance(x, shape, scale, location=0.0):
 class Gumbel:
     """Gumbel (type I) distribution :math:`F(x)=\\exp(-e^{-(x-u)/\\beta})` of a lifetime maximum.
 
+    A thin wrapper over the frozen :data:`scipy.stats.gumbel_r` ``(loc=u, scale=β)`` in
+    :attr:`distribution`; the properties and methods below delegate to it.
+
     Attributes
     ----------
     location : float
@@ -571,15 +640,25 @@ class Gumbel:
     location: float
     scale: float
 
-    @property
-    def mean(self):
-        """:math:`u+\\gamma_E\\beta`.
+    @cached_property
+    def distribution(self):
+        """``scipy.stats.gumbel_r(loc=location, scale=scale)``, frozen.
 
         References
         ----------
         Gumbel (1958). [unit].
         """
-        return self.location + EULER_GAMMA * self.scale
+        return gumbel_r(loc=self.location, scale=self.scale)
+
+    @property
+    def mean(self):
+        """:math:`u+\\gamma_E\\beta` [unit] (:math:`\\gamma_E` Euler's constant).
+
+        References
+        ----------
+        Gumbel (1958). [unit].
+        """
+        return float(self.distribution.mean())
 
     @property
     def std(self):
@@ -589,7 +668,7 @@ class Gumbel:
         ----------
         Gumbel (1958). [unit].
         """
-        return np.pi * self.scale / np.sqrt(6.0)
+        return float(self.distribution.std())
 
     def cdf(self, x):
         """:math:`F(x)`.
@@ -598,7 +677,7 @@ class Gumbel:
         ----------
         Gumbel (1958). x [unit], F [-].
         """
-        return np.exp(-np.exp(-(np.asarray(x, float) - self.location) / self.scale))
+        return self.distribution.cdf(np.asarray(x, float))
 
     def quantile(self, p):
         """:math:`x_p=u-\\beta\\ln(-\\ln p)`.
@@ -607,7 +686,7 @@ class Gumbel:
         ----------
         Gumbel (1958). p [-], x_p [unit].
         """
-        return self.location - self.scale * np.log(-np.log(np.asarray(p, float)))
+        return self.distribution.ppf(np.asarray(p, float))
 
 
 def gumbel_lifetime_maximum(shape, scale, n_cycles, location=0.0) -> Gumbel:
@@ -616,6 +695,11 @@ def gumbel_lifetime_maximum(shape, scale, n_cycles, location=0.0) -> Gumbel:
     :math:`F_{max}(x)=(1-Q(x))^N\\approx\\exp(-NQ(x))`; linearising :math:`NQ` about the
     mode, for :math:`Q=\\exp(-((x-x_0)/q)^h)`:
     :math:`u=x_0+q(\\ln N)^{1/h}`, :math:`\\beta=\\frac qh(\\ln N)^{1/h-1}`.
+
+    Returns
+    -------
+    Gumbel
+        ``.distribution`` is the frozen ``scipy.stats.gumbel_r(loc=u, scale=β)``.
 
     References
     ----------
@@ -811,5 +895,6 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
 
 __all__ = ["ScatterDiagram", "read_scatter", "write_scatter", "iacs_rec34", "dnv_worldwide", "OperationalProfile",
            "longterm_exceedance", "longterm_level", "mean_upcrossing_rate", "cycles_in", "weibull_fit",
-           "weibull_fit_exceedance", "weibull_exceedance", "Gumbel", "gumbel_lifetime_maximum",
+           "weibull_fit_exceedance", "weibull_exceedance", "weibull_distribution", "weibull_tail_distribution",
+           "Gumbel", "gumbel_lifetime_maximum",
            "short_term_moments", "long_term", "SECONDS_PER_YEAR", "PROBABILITY_LEVELS"]

@@ -36,7 +36,8 @@ from scipy.special import ndtr
 
 from .spectra import SpectralInputError
 
-EULER_GAMMA = 0.5772156649015329
+#: Euler's constant, the gamma_E of the largest-value formulas.
+EULER_GAMMA = np.euler_gamma
 
 
 def _arr(name, v, *, positive=False, nonneg=False):
@@ -270,7 +271,7 @@ def expected_largest(m0, n_cycles=None, *, duration=None, m2=None, epsilon=None,
 
     .. math:: \\bar a_N=\\sqrt{2m_0}\\left(\\sqrt{\\ln N}+\\frac{\\gamma_E}{2\\sqrt{\\ln N}}\\right),
 
-    :math:`\\gamma_E=0.5772`. With ``exact=True`` the mean of the largest of N
+    :math:`\\gamma_E` Euler's constant. With ``exact=True`` the mean of the largest of N
     independent Rayleigh amplitudes, :math:`\\int_0^\\infty[1-(1-e^{-a^2/2m_0})^N]da`,
     by quadrature. ``epsilon`` as in :func:`most_probable_largest`.
     """

@@ -107,6 +107,78 @@ def test_weibull_fit_of_an_exceedance_curve():
     assert h == pytest.approx(1.1, rel=1e-12) and q == pytest.approx(1.7, rel=1e-12)
 
 
+def test_weibull_distribution_is_the_documented_frozen_law():
+    """Source of truth: the closed form F(x) = 1 - exp(-((x - x0)/q)^h) (Johnson, Kotz & Balakrishnan
+    1994 §21) evaluated here by hand, and lt.weibull_exceedance for the survival function; the
+    tuple of weibull_fit is the frozen law's parameters."""
+    from scipy.stats import weibull_min
+    rng = np.random.default_rng(23)
+    x0 = 0.4
+    samples = x0 + 1.7 * rng.weibull(1.2, 400)
+    d = lt.weibull_distribution(samples, location=x0)
+    assert isinstance(d.dist, type(weibull_min))
+    h, q = d.kwds["c"], d.kwds["scale"]
+    assert d.kwds["loc"] == x0
+    assert lt.weibull_fit(samples, location=x0) == (h, q)
+    x = np.linspace(x0 + 1e-3, 12.0, 50)
+    np.testing.assert_allclose(d.cdf(x), 1 - np.exp(-((x - x0) / q) ** h), rtol=1e-13, atol=1e-15)
+    np.testing.assert_allclose(d.sf(x), lt.weibull_exceedance(x, h, q, x0), rtol=1e-12)
+    assert d.cdf(x0 - 1.0) == 0.0
+
+
+@pytest.mark.parametrize("h,q,x0", [(1.3, 2.0, 0.0), (0.8, 50.0, 3.0), (3.0, 0.5, -1.0)])
+def test_weibull_distribution_recovers_known_parameters(h, q, x0):
+    """Source of truth: 20000 samples drawn by scipy.stats.weibull_min(h, x0, q).rvs (fixed seed), an
+    independent sampler: the fit recovers shape and scale within 2 % (the standard error of the shape
+    at n = 20000 is 0.78 h / sqrt(n) = 0.55 % of h, Johnson et al. §21.6). It is the maximum of the
+    likelihood: scipy.stats.weibull_min.fit (floc, an iterative optimiser of the same likelihood) lands
+    within 1e-4 and at a log-likelihood no higher than ours."""
+    from scipy.stats import weibull_min
+    x = weibull_min(h, loc=x0, scale=q).rvs(20000, random_state=np.random.default_rng(7))
+    d = lt.weibull_distribution(x, location=x0)
+    assert abs(d.kwds["c"] / h - 1) < 0.02 and abs(d.kwds["scale"] / q - 1) < 0.02
+    assert d.kwds["loc"] == x0
+    c, loc, s = weibull_min.fit(x, floc=x0)
+    assert loc == x0
+    assert c == pytest.approx(d.kwds["c"], rel=1e-4) and s == pytest.approx(d.kwds["scale"], rel=1e-4)
+    assert d.logpdf(x).sum() >= weibull_min(c, loc, s).logpdf(x).sum() - 1e-9 * abs(d.logpdf(x).sum())
+
+
+def test_weibull_tail_distribution_of_an_exact_curve():
+    """Source of truth: Q = exp(-(x/q)^h) is a straight line in (ln x, ln(-ln Q)); the least-squares
+    law reproduces it (sf) and weibull_fit_exceedance returns its parameters."""
+    x = np.geomspace(0.2, 40.0, 60)
+    Q = np.exp(-(x / 2.3) ** 0.9)
+    d = lt.weibull_tail_distribution(x, Q, p_range=(1e-12, 0.9))
+    assert d.kwds["c"] == pytest.approx(0.9, rel=1e-12) and d.kwds["scale"] == pytest.approx(2.3, rel=1e-12)
+    assert d.kwds["loc"] == 0.0
+    np.testing.assert_allclose(d.sf(x), Q, rtol=1e-10)
+    assert lt.weibull_fit_exceedance(x, Q, p_range=(1e-12, 0.9)) == (d.kwds["c"], d.kwds["scale"])
+
+
+@pytest.mark.parametrize("u,beta", [(3.0, 0.4), (-1.0, 2.5), (1e5, 3e3)])
+def test_gumbel_wraps_the_frozen_gumbel_r(u, beta):
+    """Source of truth: the closed forms of the Gumbel law (Gumbel 1958): F = exp(-exp(-(x-u)/beta)),
+    x_p = u - beta ln(-ln p), mean u + gamma beta with gamma = 0.57721566490153286 (Euler's constant,
+    Abramowitz & Stegun 6.1.3), standard deviation pi beta / sqrt 6."""
+    from scipy.stats import gumbel_r
+    g = lt.Gumbel(u, beta)
+    assert isinstance(g.distribution.dist, type(gumbel_r))
+    assert g.distribution.kwds == {"loc": u, "scale": beta}
+    assert g.mean == pytest.approx(u + 0.57721566490153286 * beta, rel=1e-15, abs=1e-15 * beta)
+    assert g.std == pytest.approx(np.pi * beta / np.sqrt(6), rel=1e-15)
+    x = u + beta * np.linspace(-2, 8, 41)
+    np.testing.assert_allclose(g.cdf(x), np.exp(-np.exp(-(x - u) / beta)), rtol=1e-14)
+    p = np.array([1e-6, 0.1, 0.5, 0.9, 1 - 1e-8])
+    np.testing.assert_allclose(g.quantile(p), u - beta * np.log(-np.log(p)), rtol=1e-12)
+
+
+def test_euler_gamma_is_eulers_constant():
+    """Source of truth: Abramowitz & Stegun 6.1.3, gamma = 0.57721 56649 01532 86061."""
+    from stripcore import statistics
+    assert statistics.EULER_GAMMA == pytest.approx(0.5772156649015328606, rel=1e-16)
+
+
 @pytest.mark.parametrize("h", [1.0, 1.5])
 def test_gumbel_lifetime_maximum_against_monte_carlo(h):
     """Source of truth: Monte Carlo maxima of N = 2000 Weibull samples (fixed seed, 4000 lives): mean and
