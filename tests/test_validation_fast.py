@@ -41,21 +41,29 @@ def test_todd_hydrostatics():
     assert np.all(np.abs(c.curves[2].computed - 1) <= 2e-3)
 
 
-def test_box_closed_form_limits_and_report():
-    """Closed form of issue 5 (Jensen et al. 2004/2008): heave/zeta -> 1 and pitch/(k zeta) -> 1 in long head
-    waves at Fn 0; the stripcore-vs-closed-form comparison is produced (reported, no threshold)."""
+def test_box_closed_form_at_zero_speed():
+    """Closed form of Jensen et al. (2004/2008) (validation/box_closed_form.py): heave/zeta -> 1 and
+    pitch/(k zeta) -> 1 in long head waves at Fn 0. stripcore (conformal) against it at Fn 0, head and
+    bow-quartering (150 deg) seas, lambda/L 0.5-3: within 10 % of the closed form's peak. Source of the
+    threshold: the measured deviations, 4.9 % heave and 7.8 % pitch in head seas, 7.3 % and 7.1 % at 150 deg,
+    plus a margin of 2.2 points (ten times the 2e-3 of the peak by which later changes may move results); at
+    Fn 0 the fore-aft symmetric box has no heave-pitch coupling, so the difference is the closed form's
+    added-mass and damping models alone (at speed the comparison is reported only). In the longest waves
+    (lambda/L 3) both approach the hydrostatic limit: |difference| <= 0.1 (measured 0.021)."""
     w = np.array([1e-3, 5e-3])
     hv, pv = box_closed_form.closed_form(w, length=100.0, beam=20.0, draft=5.0)
     k = w**2 / 9.81
     np.testing.assert_allclose(hv, 1.0, atol=1e-3)
     np.testing.assert_allclose(pv / k, 1.0, atol=1e-3)
-    c = box_closed_form.compare(froude_numbers=(0.0,), headings_deg=(180.0,), section_method="conformal",
-                                wavelength_over_length=np.linspace(0.5, 3.0, 11))
-    assert c.threshold is None and c.passed is None
-    assert np.isfinite(c.max_deviation) and c.figure is not None
-    # long waves: both tend to the hydrostatic limit, so they must agree there (a check that can fail)
+    c = box_closed_form.compare(froude_numbers=(0.0,), headings_deg=(180.0, 150.0), section_method="conformal",
+                                wavelength_over_length=np.linspace(0.5, 3.0, 11), threshold=0.10)
+    assert len(c.curves) == 4 and set(c.threshold_on) == {cu.label for cu in c.curves}
     for cu in c.curves:
-        assert abs(cu.computed[np.argmax(cu.x)] - cu.reference[np.argmax(cu.x)]) < 0.1, cu.label
+        assert cu.mask.sum() == 11, cu.label
+        assert cu.max_deviation <= 0.10, f"{cu.label}: {cu.max_deviation:.1%}"
+        i = np.argmax(cu.x)
+        assert abs(cu.computed[i] - cu.reference[i]) < 0.1, cu.label
+    assert c.passed, c.summary()
 
 
 def test_pdstrip_series60_zero_speed_motions():

@@ -5,7 +5,12 @@ containerships", SNAME Transactions 2008, after Jensen, Mansour & Olsen (2004),
 "Estimation of ship motions using closed-form expressions", Ocean Eng. 31.
 It is an **engineering approximation** (no heave–pitch coupling, constant added
 mass equal to the displaced water, a simple damping model), so the difference
-is reported, not tuned to and not tested against a threshold.
+is not tuned to. At speed it is reported only: the coupling the closed form leaves
+out is large there. At Fn 0 the box is symmetric fore and aft with its centre of
+gravity midships, so the heave–pitch coupling is zero in stripcore too and the
+difference is the closed form's added-mass and damping models alone;
+``compare(threshold=...)`` then holds the Fn 0 curves to a threshold
+(``tests/test_validation_fast.py``: 10 % of the closed form's peak).
 
 The box: L 100 m, B 20 m, d 5 m (Cb = 1), homogeneous mass (k_yy = L/√12,
 LCG = midship), ρ 1025 kg/m³, g 9.81 m/s², stripcore with Frank sections.
@@ -77,13 +82,20 @@ def hull(n_stations=41):
 
 
 def compare(*, froude_numbers=(0.0, 0.2), headings_deg=(180.0, 150.0), section_method="frank", theory="ordinary",
-            wavelength_over_length=np.linspace(0.4, 3.0, 27), the_hull=None):
+            wavelength_over_length=np.linspace(0.4, 3.0, 27), the_hull=None, threshold=None):
     """Heave/ζ and pitch/(kζ) of the box against the closed form.
+
+    Parameters
+    ----------
+    threshold : float, optional
+        Limit of the deviation (fraction of the closed form's peak) on the Fn 0 curves;
+        None (default) = reported only.
 
     Returns
     -------
     Comparison
-        Curves ``"<heave|pitch> Fn <Fn> mu <deg>"``; reported only (threshold None).
+        Curves ``"<heave|pitch> Fn <Fn> mu <deg>"``; ``threshold_on`` the Fn 0 curves when a
+        threshold is given.
     """
     import stripcore
 
@@ -108,7 +120,12 @@ def compare(*, froude_numbers=(0.0, 0.2), headings_deg=(180.0, 150.0), section_m
                        markers_for_reference=False)
     for ax, idx in zip(fig.axes, panels):
         ax.set_title(curves[idx[0]].label.replace("heave ", ""), fontsize=9)
+    fn0 = tuple(c.label for c in curves if c.label.split()[2] == "0")
+    if threshold is None:
+        notes = "engineering approximation (no coupling, added mass = displaced water): reported, not tuned"
+    else:
+        notes = (f"engineering approximation (no coupling, added mass = displaced water), not tuned; the threshold "
+                 f"{threshold:.0%} applies at Fn 0, where the box has no heave-pitch coupling (at speed reported)")
     return Comparison("box_closed_form", "Box-shaped vessel vs the closed form of Jensen et al.", SOURCE, curves,
-                      threshold=None, domain=f"{lam.min():g} <= λ/L <= {lam.max():g}",
-                      notes="engineering approximation (no coupling, added mass = displaced water): reported, not tuned",
-                      figure=fig)
+                      threshold=threshold, threshold_on=fn0 if threshold is not None else None,
+                      domain=f"{lam.min():g} <= λ/L <= {lam.max():g}", notes=notes, figure=fig)

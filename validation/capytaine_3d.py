@@ -175,7 +175,7 @@ def compare_hull(hull, name, title, *, headings=HEADINGS, wavelength_over_length
     for ax, idx in zip(fig.axes, panels):
         ax.set_title(curves[idx[0]].label.replace("heave ", ""), fontsize=9)
     comp = Comparison(name, f"{title} vs Capytaine at zero speed", SOURCE, curves, threshold=threshold,
-                      threshold_on=tuple(c.label for c in head),
+                      threshold_on=tuple(c.label for c in head) if threshold is not None else None,
                       domain=f"λ/L >= {LAMBDA_MIN:g} (beam-sea pitch not compared: ~0 in both)",
                       notes=(f"panel mesh from the strip-theory stations, {n_girth} panels per half girth; "
                              + (f"the threshold {threshold:.0%} applies to head seas (bow and beam seas reported)"
