@@ -26,7 +26,11 @@ PACKAGES = ("sections", "stripcore")
 
 #: Edges exempt from every rule below, ``(importer, imported): reason``. An entry that no longer
 #: matches an import of the tree fails :func:`test_allow_list_is_current`. Empty: no import is exempt.
-ALLOWED_EDGES: dict[tuple[str, str], str] = {}
+ALLOWED_EDGES: dict[tuple[str, str], str] = {
+    # the public names sections.frank.benchmark / print_benchmark, resolved lazily by the package's
+    # module __getattr__ (only when asked for) to the benchmark that lives in sections.bench
+    ("sections.frank", "sections.bench"): "lazy alias of the benchmark moved to sections.bench",
+}
 
 #: Layering inside ``stripcore`` once its packages exist: ``(package, forbidden targets)``. A rule
 #: applies when ``package`` is a package directory; each forbidden target covers the module or
