@@ -211,7 +211,10 @@ def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
     >>> round(float(mu33[0]), 3)
     0.605
     """
-    return radiation_dataset(_run(section, omega, method, rho, g, None, options, "radiation"))
+    omega = _validated(section, omega, method, rho, g, "radiation")
+    # every route's Dataset form is radiation_dataset of its solver (register_solver); a route may check
+    # its options first (Frank refuses the solve-only options that leave Dataset variables out)
+    return ROUTES[method](section, omega, rho=float(rho), g=float(g), **options)
 
 
 # --------------------------------------------------------------------------- mapping routes
@@ -428,9 +431,9 @@ _DATASET_ARRAYS = ("added_mass", "radiation_damping", "wave_amplitude_ratio", "a
 def _solution_from_dataset(ds) -> SectionSolution:
     """The SectionSolution of a radiation Dataset, for routes registered only in :data:`ROUTES`.
 
-    The Frank route is solved through this adapter until it registers its
-    array-level solver in :data:`SOLVERS`; ``radiation_dataset`` of the
-    result is identical to ``ds``.
+    A route registered with :func:`register` alone (e.g. a user's own code
+    that returns the Dataset) is solved through this adapter;
+    ``radiation_dataset`` of the result is identical to ``ds``.
     """
     a_inf = ds.get("added_mass_infinite_frequency")
     diagnostics = {name: (var.dims, var.values, dict(var.attrs)) for name, var in ds.data_vars.items()
