@@ -36,6 +36,9 @@ ROUTES: dict = {}
 #: name -> solver returning a :class:`sections.solution.SectionSolution`:
 #: ``solver(section, omega, *, rho, g, dofs=None, **options)`` (see :func:`register_solver`).
 SOLVERS: dict = {}
+#: name -> {"lenient": options, "coefficients_only": options}: what the generic keywords of
+#: :func:`solve` mean for each route (filled by :func:`register_solver`).
+PRESETS: dict = {}
 
 DEFAULT_RHO = 1025.0
 DEFAULT_G = 9.81
@@ -49,14 +52,26 @@ def register(name):
     return deco
 
 
-def register_solver(name):
+def register_solver(name, *, lenient=None, coefficients_only=None):
     """Decorator registering an array-level solver (returns a SectionSolution) under ``name``.
 
     Also registers its Dataset form in :data:`ROUTES` unless a route of that
     name is there already.
+
+    Parameters
+    ----------
+    name : str
+    lenient : dict, optional
+        The solver options that :func:`solve`'s ``lenient=True`` stands for
+        on this route: take the best result where the route would raise,
+        recorded in the solution's ``attrs``.
+    coefficients_only : dict, optional
+        The options that ``coefficients_only=True`` stands for: leave out
+        what only the Dataset shows, where that saves time.
     """
     def deco(fn):
         SOLVERS[name] = fn
+        PRESETS[name] = {"lenient": dict(lenient or {}), "coefficients_only": dict(coefficients_only or {})}
         ROUTES.setdefault(name, _dataset_route(name))
         return fn
     return deco
@@ -130,8 +145,20 @@ def _run(section, omega, method, rho, g, dofs, options, caller):
     return _solver(method)(section, omega, rho=float(rho), g=float(g), **options)
 
 
+def _with_presets(method, options, lenient, coefficients_only):
+    """``options`` completed by the route's presets of the generic keywords (explicit options win)."""
+    presets = PRESETS.get(method, {})
+    for flag, key in ((lenient, "lenient"), (coefficients_only, "coefficients_only")):
+        if not isinstance(flag, bool):
+            raise ValueError(f"solve: {key} must be True or False, got {flag!r}")
+        if flag:
+            options = {**presets.get(key, {}), **options}
+    return options
+
+
 def solve(section, omega, method: str = "auto", *, dofs=None, rho: float = DEFAULT_RHO,
-          g: float = DEFAULT_G, **options) -> SectionSolution:
+          g: float = DEFAULT_G, lenient: bool = False, coefficients_only: bool = False,
+          **options) -> SectionSolution:
     """Added mass, radiation damping and radiated waves of a ship section, as arrays.
 
     Parameters
@@ -156,8 +183,21 @@ def solve(section, omega, method: str = "auto", *, dofs=None, rho: float = DEFAU
         Water density [kg/m³], default 1025.
     g : float
         Gravity [m/s²], default 9.81.
+    lenient : bool, default False
+        Take the best result the route can give where it would raise, and
+        record it: a Lewis :math:`\\sigma` outside the admissible range is
+        clipped (``attrs["lewis_clipped"]``), a multipole series that misses
+        its tolerance returns its best result (``attrs["converged"] = 0``).
+        What strip theory asks for: one bad station must not stop a hull.
+        The route's meaning of it is in :data:`PRESETS`.
+    coefficients_only : bool, default False
+        Leave out what only the Dataset shows where that saves time (Frank:
+        the infinite-frequency problem and the far-field diagnostics; the
+        solution's fields are then None or absent). Added mass and damping
+        are the same either way.
     **options
-        Passed to the solver. Mapping routes (:func:`mapped_solver`):
+        Passed to the solver (they override the presets of ``lenient`` and
+        ``coefficients_only``). Mapping routes (:func:`mapped_solver`):
         ``tolerance``, ``max_multipoles``, ``clip`` (Lewis; ``"retry"``
         clips only a :math:`\\sigma` outside the Lewis range),
         ``strict`` (``"retry"``: take the best result of a series that
@@ -181,6 +221,7 @@ def solve(section, omega, method: str = "auto", *, dofs=None, rho: float = DEFAU
     >>> round(float(a33[0] / (1025 * np.pi / 2)), 3)
     0.605
     """
+    options = _with_presets(method, options, lenient, coefficients_only)
     return _run(section, omega, method, rho, g, dofs, options, "solve")
 
 
@@ -345,8 +386,8 @@ def mapped_solver(method):
     return solver
 
 
-register_solver("lewis")(mapped_solver("lewis"))
-register_solver("conformal")(mapped_solver("conformal"))
+register_solver("lewis", lenient={"clip": "retry", "strict": "retry"})(mapped_solver("lewis"))
+register_solver("conformal", lenient={"strict": "retry"})(mapped_solver("conformal"))
 
 # --------------------------------------------------------------------------- auto
 #: ``method="auto"`` takes the conformal route only if the close fit is this good
@@ -446,6 +487,6 @@ def _solution_from_dataset(ds) -> SectionSolution:
                            diagnostics=diagnostics, attrs=dict(ds.attrs), coords=coords)
 
 
-__all__ = ["solve", "radiation", "ROUTES", "SOLVERS", "register", "register_solver", "validate_omega",
+__all__ = ["solve", "radiation", "ROUTES", "SOLVERS", "PRESETS", "register", "register_solver", "validate_omega",
            "mapped_solver", "auto_solver", "auto_route", "AUTO_MAX_RELATIVE_RMS", "AUTO_MAX_RELATIVE_DEVIATION",
            "DEFAULT_RHO", "DEFAULT_G"]

@@ -198,7 +198,7 @@ def frank_radiation(section, omega, *, rho, g, **options):
     return radiation_dataset(solve_frank(section, omega, rho=rho, g=g, **options))
 
 
-@register_solver("frank")
+@register_solver("frank", coefficients_only={"infinite_frequency": False, "far_field": False})
 def solve_frank(section, omega, *, rho=1025.0, g=9.81, dofs=None, infinite_frequency=True, far_field=True,
                 potentials=False, **options) -> SectionSolution:
     """The ``"frank"`` route as arrays: a :class:`sections.solution.SectionSolution`.

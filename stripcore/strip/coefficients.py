@@ -15,30 +15,29 @@ before the speed/heading loop and reused (docs/design.md):
 * ``frequencies="auto"`` (default): exact when there are no more distinct
   frequencies than table points, else the table.
 
-Section methods are those of :func:`sections.radiation` (``"lewis"``,
-``"conformal"``, ``"frank"``, ``"auto"``). With ``"lewis"``, a station
-outside the Lewis range is retried with ``clip=True`` and recorded; a
-multipole solve that misses its tolerance (a clipped Lewis form near a cusp)
-is retried with ``strict=False`` and recorded. A callable
-may be given instead of a name: ``provider(section, omega) -> (a33, b33)``
-(arrays over ``omega``), e.g. for a user's own section code.
+Every station is one :func:`sections.solve` call (any route: ``"lewis"``,
+``"conformal"``, ``"frank"``, ``"auto"``), heave alone, with ``lenient=True``
+(a Lewis form outside the admissible range is clipped, a multipole series
+that misses its tolerance gives its best result; both recorded per station)
+and ``coefficients_only=True``. A callable may be given instead of a name:
+``provider(section, omega) -> (a33, b33)`` (arrays over ``omega``), e.g. for a
+user's own section code.
 
 With ``keep_potentials=True`` (method ``"frank"`` only) the heave radiation
-potentials of both panellings of every station's solve are kept
-(:class:`sections.frank.ContourPotentials`, attribute ``potentials``), so that
-the STF excitation (:func:`stripcore.excitation.stf_excitation`) integrates
-them instead of solving the stations again.
+potentials of the panellings of every station's solve are kept
+(:class:`sections.frank.ContourPotentials`, attribute ``potentials``): the STF
+excitation (:func:`stripcore.strip.excitation.stf_excitation`) integrates
+exactly the potentials the coefficients were solved with.
 """
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.interpolate import CubicSpline, PchipInterpolator
 
 import sections
-from sections.dataset import DOFS
-from sections.errors import ConvergenceError, LewisRangeError
 
 #: Default relative interpolation tolerance of the frequency table.
 TABLE_TOLERANCE = 1e-3
@@ -101,51 +100,23 @@ class SectionCoefficients:
     potentials: list = None
 
 
-def _radiation(section, omega, method, rho, g, opts, index, unconverged):
-    try:
-        return sections.radiation(section, omega, method=method, rho=rho, g=g, **opts)
-    except ConvergenceError:
-        # multipole series that does not reach its tolerance (e.g. a Lewis form clipped to a cusp):
-        # take the best result and record the station; the user can choose another method
-        if method not in ("lewis", "conformal") or opts.get("strict") is False:
-            raise
-        unconverged.append(index)
-        return sections.radiation(section, omega, method=method, rho=rho, g=g, **dict(opts, strict=False))
+def _solve_station(section, omega, method, rho, g, options, keep_potentials=False):
+    """``(a33, b33, potentials, clipped, unconverged)`` of one station over ``omega``.
 
-
-def _solve_station(section, omega, method, rho, g, options, clipped, index, unconverged=None,
-                   keep_potentials=False):
-    """(a33, b33, potentials) of one station over ``omega``; potentials None unless kept (Frank)."""
+    One :func:`sections.solve` call, heave alone, ``lenient`` (a Lewis form out of range is clipped, a
+    multipole series that misses its tolerance gives its best result: both recorded, so one station does
+    not stop the hull) and ``coefficients_only``; ``potentials`` None unless kept.
+    """
     if callable(method):
         a, b = method(section, omega)
-        return np.asarray(a, float), np.asarray(b, float), None
-    unconverged = [] if unconverged is None else unconverged
-    opts = dict(options)
-    if method in ("lewis", "conformal", "frank", "auto"):
-        opts.setdefault("dofs", ("Heave",))      # strip theory of vertical motions needs heave only
-    if method == "frank":
-        # the array-level route: the same numbers without the Dataset assembly (per station)
-        from sections.frank import frank_coefficients
-
-        out = frank_coefficients(section, omega, rho=rho, g=g, return_potentials=keep_potentials, **opts)
-        a, b = out[:2]
-        heave = [d for d in DOFS if d in opts["dofs"]].index("Heave")
-        return (np.asarray(a[:, heave, heave], float), np.asarray(b[:, heave, heave], float),
-                out[2] if keep_potentials else None)
-    try:
-        ds = _radiation(section, omega, method, rho, g, opts, index, unconverged)
-    except LewisRangeError:
-        if method != "lewis" or opts.get("clip"):
-            raise
-        opts["clip"] = True
-        ds = _radiation(section, omega, method, rho, g, opts, index, unconverged)
-        clipped.append(index)
-    else:
-        if int(ds.attrs.get("lewis_clipped", 0)):
-            clipped.append(index)
-    a = ds.added_mass.sel(influenced_dof="Heave", radiating_dof="Heave").values
-    b = ds.radiation_damping.sel(influenced_dof="Heave", radiating_dof="Heave").values
-    return np.asarray(a, float), np.asarray(b, float), None
+        return np.asarray(a, float), np.asarray(b, float), None, False, False
+    opts = {"dofs": ("Heave",), **options}       # strip theory of vertical motions needs heave only
+    if keep_potentials:
+        opts["potentials"] = True
+    sol = sections.solve(section, omega, method, rho=rho, g=g, lenient=True, coefficients_only=True, **opts)
+    a, b = sol.coefficient("Heave")
+    return (np.asarray(a, float), np.asarray(b, float), sol.potentials,
+            bool(sol.attrs.get("lewis_clipped", 0)), not sol.attrs.get("converged", 1))
 
 
 def _shape_key(section):
@@ -168,16 +139,13 @@ def _memoised_solver(hull_sections, method, rho, g, options, clipped, unconverge
         sec = hull_sections[i]
         key = _shape_key(sec) + (np.asarray(freqs, float).tobytes(),)
         if key not in memo:
-            was_clipped, was_unconverged = [], []
-            ab = _solve_station(sec, freqs, method, rho, g, options, was_clipped, i, was_unconverged,
-                                keep_potentials)
-            memo[key] = (ab, bool(was_clipped), bool(was_unconverged))
-        ab, was_clipped, was_unconverged = memo[key]
+            memo[key] = _solve_station(sec, freqs, method, rho, g, options, keep_potentials)
+        a, b, pots, was_clipped, was_unconverged = memo[key]
         if was_clipped:
             clipped.append(i)
         if was_unconverged:
             unconverged.append(i)
-        return ab
+        return a, b, pots
 
     return solve
 
@@ -221,46 +189,52 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
     -------
     SectionCoefficients
     """
-    import time
-
     t0 = time.perf_counter()
     om = np.maximum(np.abs(np.asarray(omega, float)).ravel(), OMEGA_FLOOR)
     uniq = np.unique(om)
+    _check_arguments(method, frequencies, interpolation, keep_potentials)
+    interp = CubicSpline if interpolation == "spline" else PchipInterpolator
     present = [i for i, s in enumerate(hull_sections) if s is not None]
-    n_st = len(hull_sections)
-    a = np.zeros((n_st, om.size))
-    b = np.zeros((n_st, om.size))
-    clipped = []
-    unconv = []
+    clipped, unconverged = [], []
+    solve = _memoised_solver(hull_sections, method, rho, g, options, clipped, unconverged, bool(keep_potentials))
+    if frequencies == "table" or (frequencies == "auto" and uniq.size > table_points):
+        grid, err, probed = _measured_table(hull_sections, present, uniq, solve, interp, int(table_points),
+                                            table_tolerance)
+        kind = "table"
+    else:
+        grid, err, probed, kind = uniq, 0.0, {}, "exact"
+    a, b, pots = _station_coefficients(hull_sections, present, om, grid, kind, solve, interp, probed, progress,
+                                       bool(keep_potentials))
+    name = method if isinstance(method, str) else getattr(method, "__name__", "callable")
+    return SectionCoefficients(om, a, b, name, kind, float(err), grid.size, sorted(set(clipped)),
+                               time.perf_counter() - t0, sorted(set(unconverged)), grid, pots)
+
+
+def _check_arguments(method, frequencies, interpolation, keep_potentials):
+    """ValueError naming the bad argument of :func:`section_coefficients`."""
     if frequencies not in ("auto", "exact", "table"):
         raise ValueError(f"section_coefficients: frequencies must be 'auto', 'exact' or 'table', got {frequencies!r}")
     if interpolation not in ("spline", "pchip"):
         raise ValueError(f"section_coefficients: interpolation must be 'spline' or 'pchip', got {interpolation!r}")
-    interp = CubicSpline if interpolation == "spline" else PchipInterpolator
-    keep_potentials = bool(keep_potentials)
     if keep_potentials and method != "frank":
         raise ValueError(f"section_coefficients: keep_potentials needs method='frank' (the contour potentials "
                          f"of the Frank panels), got {method!r}")
-    solve = _memoised_solver(hull_sections, method, rho, g, options, clipped, unconv, keep_potentials)
-    pots = [None] * n_st if keep_potentials else None
-    use_table = frequencies == "table" or (frequencies == "auto" and uniq.size > table_points)
-    name = method if isinstance(method, str) else getattr(method, "__name__", "callable")
-    if not use_table:
-        pos = np.searchsorted(uniq, om)
-        for n, i in enumerate(present):
-            ai, bi, pi = solve(i, uniq)
-            a[i], b[i] = ai[pos], bi[pos]
-            if keep_potentials:
-                pots[i] = pi
-            if progress:
-                progress(n + 1, len(present))
-        return SectionCoefficients(om, a, b, name, "exact", 0.0, uniq.size, sorted(set(clipped)),
-                                   time.perf_counter() - t0, sorted(set(unconv)), uniq, pots)
 
+
+def _measured_table(hull_sections, present, uniq, solve, interp, table_points, table_tolerance):
+    """The frequency table and its measured interpolation error (docs/theory.md §5.11).
+
+    A table geometric in :math:`\\omega` over the run's :math:`|\\omega_e|`, refined
+    (:math:`n\\to2n-1`) until the interpolant in :math:`\\ln\\omega` of the probe stations (quarter points
+    and midship) is within ``table_tolerance`` of their largest value at the table midpoints. Returns
+    ``(grid, error, probed)``; ``probed`` maps each probe's shape to its ``(a, b, potentials)`` on the final
+    table (potentials over the sorted table and midpoints: the STF excitation measures its own
+    interpolation error there).
+    """
     lo, hi = uniq[0], uniq[-1]
     if hi <= lo * (1 + 1e-12):
         hi = lo * 1.01
-    n = int(table_points)
+    n = table_points
     probe = sorted({present[len(present) // 4], present[len(present) // 2], present[(3 * len(present)) // 4]})
     while True:
         grid = np.geomspace(lo, hi, n)
@@ -275,8 +249,6 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
             a_both, b_both = np.empty_like(both), np.empty_like(both)
             a_both[order], b_both[order], p_both = solve(i, both[order])
             ag, bg, am, bm = a_both[:n], b_both[:n], a_both[n:], b_both[n:]
-            # the potentials stay over the sorted table + midpoints: the STF excitation measures its
-            # own interpolation error at these midpoints
             probed[_shape_key(hull_sections[i])] = (ag, bg, p_both)
             lg, lm = np.log(grid), np.log(mid)
             ea = np.abs(interp(lg, ag)(lm) - am).max() / np.abs(ag).max()
@@ -288,21 +260,35 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
     if err > table_tolerance:
         raise RuntimeError(f"section_coefficients: frequency-table interpolation error {err:.2e} exceeds "
                            f"{table_tolerance:.1e} with {n} points; use frequencies='exact'")
+    return grid, err, probed
+
+
+def _station_coefficients(hull_sections, present, om, grid, kind, solve, interp, probed, progress,
+                          keep_potentials):
+    """``(a, b, potentials)`` of every station at ``om``: solved on ``grid`` and picked (exact) or
+    interpolated in :math:`\\ln\\omega` (table); zero at the ends."""
+    n_st = len(hull_sections)
+    a = np.zeros((n_st, om.size))
+    b = np.zeros((n_st, om.size))
+    pots = [None] * n_st if keep_potentials else None
+    pos = np.searchsorted(grid, om) if kind == "exact" else None
     lg, lo_ = np.log(grid), np.log(om)
-    for k, i in enumerate(present):
+    for done, i in enumerate(present):
         key = _shape_key(hull_sections[i])
         if key in probed:         # this shape was solved on the final table while measuring the error
             ag, bg, pi = probed[key]
         else:
             ag, bg, pi = solve(i, grid)
-        a[i] = interp(lg, ag)(lo_)
-        b[i] = interp(lg, bg)(lo_)
+        if kind == "exact":
+            a[i], b[i] = ag[pos], bg[pos]
+        else:
+            a[i] = interp(lg, ag)(lo_)
+            b[i] = interp(lg, bg)(lo_)
         if keep_potentials:
             pots[i] = pi
         if progress:
-            progress(k + 1, len(present))
-    return SectionCoefficients(om, a, b, name, "table", float(err), n, sorted(set(clipped)),
-                               time.perf_counter() - t0, sorted(set(unconv)), grid, pots)
+            progress(done + 1, len(present))
+    return a, b, pots
 
 
 __all__ = ["SectionCoefficients", "section_coefficients", "TABLE_TOLERANCE", "TABLE_POINTS", "OMEGA_FLOOR"]
