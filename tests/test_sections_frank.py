@@ -743,8 +743,8 @@ def test_frank_coefficients_are_the_route_without_the_dataset():
 def test_frank_coefficients_keeps_the_potentials_of_both_panellings():
     """return_potentials=True adds, without changing a and b, the potentials of the coarse N and fine 2N
     panellings on the whole contour; each equals radiation_potentials on that panelling (truth: the public
-    route, all dofs solved there) to round-off, with the same geometry (the standalone panelling(section, 2N)
-    when ``standalone``; the rectangle with a bilge has no corners, so its 2N panellings coincide)."""
+    route, all dofs solved there) to round-off, with the same geometry (the rectangle with a bilge has no
+    corners, so the fine panelling of the pair, which doubles the coarse pieces, is panelling(section, 2N))."""
     sec = Section.rectangle(20.0, 8.0, bilge_radius=2.0)
     omega = np.sqrt(G * np.array([0.2, 0.8, 1.5]) * 2 / sec.beam)
     for dofs in (("Heave",), None):
@@ -754,7 +754,7 @@ def test_frank_coefficients_keeps_the_potentials_of_both_panellings():
         np.testing.assert_array_equal(a, a2)
         np.testing.assert_array_equal(b, b2)
         coarse, fine = pots
-        assert fine.panels == 2 * coarse.panels and fine.standalone and coarse.standalone
+        assert fine.panels == 2 * coarse.panels
         for pot in pots:
             ds = frank.radiation_potentials(sec, omega, g=G, panels=pot.panels)
             for name in ("y", "z", "normal_y", "normal_z", "length"):

@@ -27,9 +27,10 @@ def test_wall_sided_box_equals_relative_motion_with_draught_as_smith_depth():
     x = np.array([-10.0, 10.0])
     om = np.linspace(0.3, 1.4, 7)
     k = om ** 2 / G
+    coef = section_coefficients(secs, om, "frank", rho=RHO, g=G, frequencies="exact", keep_potentials=True)
     for mu in (np.pi, 0.75 * np.pi, 0.5 * np.pi):
         mus = np.full(om.size, mu)
-        exc = stf_excitation(secs, x, om, k, om, mus, grid=om, rho=RHO, g=G)
+        exc = stf_excitation(secs, x, om, k, om, mus, grid=coef.grid, potentials=coef.potentials, rho=RHO, g=G)
         for i, s in enumerate(secs):
             yw = s.half_breadth
             ce = np.sinc(k * yw * np.sin(mu) / np.pi)
@@ -37,12 +38,11 @@ def test_wall_sided_box_equals_relative_motion_with_draught_as_smith_depth():
             fk = 2 * RHO * G * yw * np.exp(-k * T) * ce * phase
             np.testing.assert_allclose(exc.froude_krylov[:, i], fk, rtol=2e-5)
         if mu == np.pi:
-            coef = section_coefficients(secs, om, "frank", rho=RHO, g=G, frequencies="exact")
             for i in range(2):
                 fd = (-om ** 2 * coef.added_mass[i] + 1j * om * coef.damping[i]) * np.exp(-k * T)
                 fd = fd * np.exp(1j * k * x[i])
-                # Richardson on the integrals vs Richardson on a, b over slightly different 2N panellings
-                assert np.abs(exc.diffraction[:, i] - fd).max() <= 2e-3 * np.abs(fd).max()
+                # the same panellings and potentials as a33, b33: equal to round-off
+                assert np.abs(exc.diffraction[:, i] - fd).max() <= 1e-10 * np.abs(fd).max()
 
 
 @pytest.fixture(scope="module")
@@ -76,41 +76,34 @@ def test_stf_table_interpolation_error_measured(s60):
     assert 0.0 < ds.attrs["excitation_table_error"] <= 1e-3
 
 
-@pytest.mark.parametrize("frequencies", ["table", "exact"])
-def test_stf_with_the_recorded_potentials_equals_its_own_solves(s60, frequencies):
-    """stf_excitation on the heave potentials kept by the Frank coefficient run (keep_potentials=True) gives
-    the forces, panel counts and table error of its independent path (its own panel-count choice and
-    radiation_potentials solves; truth: that path, validated by the tests above and the VERES check) to
-    round-off, in table and exact frequency mode. The hull has stations whose standalone 2N panelling is the
-    run's fine one and stations where it is not (corners: pieces allocated differently): both branches."""
-    model = fukuda.StripModel.from_hull(s60)
-    lam = np.linspace(0.4, 3.0, 16) if frequencies == "table" else np.array([0.6, 1.0, 1.6])
-    om = np.sqrt(2 * np.pi * G / (lam * s60.length))
-    U = np.array([0.0, 0.2 * np.sqrt(G * s60.length)])
-    UU, MM, WW = np.meshgrid(U, np.radians([90.0, 135.0, 180.0]), om, indexing="ij")
-    KK = WW ** 2 / G
-    WE = WW - KK * UU * np.cos(MM)
-    coef = section_coefficients(s60.sections, np.abs(WE).ravel(), "frank", rho=RHO, g=G, frequencies=frequencies,
+@pytest.mark.parametrize("frequencies, tolerance", [("exact", 1e-10), ("table", 1e-3)])
+def test_stf_integrates_the_potentials_the_coefficients_were_solved_with(s60, frequencies, tolerance):
+    """In the long-wave limit of the integrand (k -> 0 at a finite encounter frequency, head seas) the STF
+    diffraction force is rho omega omega_e int phi_3 n_z dl = -omega omega_e a33 + i omega b33 (truth: the
+    Frank added mass and damping are that pressure integral of the same potentials, docs/theory.md §4.6,
+    §5.8). On every Series 60 station, corners included, it equals the coefficient run's a33, b33: to
+    round-off with exact frequencies (the same panellings, potentials and Richardson pair), and within the
+    measured table tolerance (0.1 %) when both are interpolated from the |omega_e| table."""
+    om = np.array([0.4, 0.7, 1.0, 1.4]) if frequencies == "exact" else np.linspace(0.35, 1.5, 25)
+    coef = section_coefficients(s60.sections, om, "frank", rho=RHO, g=G, frequencies=frequencies,
                                 keep_potentials=True)
     assert coef.frequencies == frequencies
-    plain = section_coefficients(s60.sections, np.abs(WE).ravel(), "frank", rho=RHO, g=G, frequencies=frequencies)
+    plain = section_coefficients(s60.sections, om, "frank", rho=RHO, g=G, frequencies=frequencies)
     assert plain.potentials is None
     np.testing.assert_array_equal(coef.added_mass, plain.added_mass)
+    model = fukuda.StripModel.from_hull(s60)
+    exc = stf_excitation(s60.sections, model.x, om, np.full(om.size, 1e-14), om, np.full(om.size, np.pi),
+                         grid=coef.grid, potentials=coef.potentials, rho=RHO, g=G)
+    ref = -om[:, None] ** 2 * coef.added_mass.T + 1j * om[:, None] * coef.damping.T
+    assert np.abs(exc.diffraction - ref).max() <= tolerance * np.abs(ref).max()
     recorded = [p for p in coef.potentials if p is not None]
-    assert len(recorded) == sum(s is not None for s in s60.sections)
-    assert {p[1].standalone for p in recorded} == {True, False}
-    args = (s60.sections, model.x, WW.ravel(), KK.ravel(), WE.ravel(), MM.ravel())
-    new = stf_excitation(*args, grid=coef.grid, rho=RHO, g=G, potentials=coef.potentials)
-    ref = stf_excitation(*args, grid=coef.grid, rho=RHO, g=G)
-    assert new.panels == ref.panels
-    for name in ("froude_krylov", "diffraction"):
-        a, b = getattr(new, name), getattr(ref, name)
-        assert np.abs(a - b).max() <= 1e-10 * np.abs(b).max(), name
+    assert exc.panels == [None if p is None else (p[0].panels, p[1].panels) for p in coef.potentials]
+    assert all(fine.panels == 2 * coarse.panels for coarse, fine in recorded)
     if frequencies == "table":
-        assert ref.table_error > 0.0
-        assert new.table_error == pytest.approx(ref.table_error, rel=1e-8)
-    else:
-        assert new.table_error == ref.table_error == 0.0
+        assert 0.0 < exc.table_error <= 1e-3
+    with pytest.raises(ValueError, match="potentials"):
+        stf_excitation(s60.sections, model.x, om, om ** 2 / G, om, np.full(om.size, np.pi), grid=coef.grid,
+                       potentials=None, rho=RHO, g=G)
 
 
 def test_keep_potentials_is_frank_only_and_shared_by_equal_stations():

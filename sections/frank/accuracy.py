@@ -19,7 +19,7 @@ from ..geometry import Section
 from ..mapping import ConformalMap
 from ..radiation import validate_omega
 from ._kernel import CLASS_ANTISYMMETRIC, CLASS_DIFFRACTION, CLASS_SYMMETRIC
-from .panels import _dense_contour, _node_arclengths, panelling
+from .panels import _dense_contour, panelling
 from .solution import ContourPotentials, solve_panelling
 
 #: Default relative tolerance of the coefficients (normalised, see :func:`choose_panel_count`).
@@ -211,17 +211,10 @@ class _Run:
                 raise FrankInputError(f"frank: panels must be 'auto' or an integer >= 4, got {panels!r}")
             n = int(panels)
         pm_coarse = panelling(section, n, lid=lid, **pkw)
-        fine_standalone = True
         if richardson:
+            # the fine panelling doubles every corner-to-corner piece of the coarse one exactly
             doubled = [2 * c for c in pm_coarse.piece_counts]
             pm_fine = panelling(section, 2 * n, lid=lid, piece_counts=doubled, **pkw)
-            if potentials:
-                # Whether panelling(section, 2 n) on its own would allocate the pieces the same way (the
-                # density of the contour is cached, so this costs one allocation): callers that mix this
-                # run's potentials with those of standalone panellings (stripcore.excitation) need to know
-                standalone_counts = _node_arclengths(pkw["contour"], 2 * n, float(waterline_clustering),
-                                                     float(bilge_clustering))[1]
-                fine_standalone = [int(c) for c in standalone_counts] == doubled
         else:
             pm_fine = pm_coarse
         fine = solve_panelling(pm_fine, K, singular_values=singular_values, potentials=potentials,
@@ -235,7 +228,6 @@ class _Run:
         self.tolerance = float(tolerance)
         self.error_estimate = float(estimate)
         self.fine = fine
-        self.fine_standalone = bool(fine_standalone)
         self.panels_requested = n
         self.dofs = dofs
         self.classes = classes
@@ -286,9 +278,9 @@ class _Run:
     def contour_potentials(self):
         """The potentials of the requested dofs of the panellings solved with ``potentials`` (coarse first)."""
         out = []
-        for sol, standalone in ((self.coarse, True), (self.fine, self.fine_standalone)):
+        for sol in (self.coarse, self.fine):
             if sol is not None and sol.phi.shape[0]:
-                out.append(ContourPotentials(sol, self.omega, self.dofs, standalone))
+                out.append(ContourPotentials(sol, self.omega, self.dofs))
         return tuple(out)
 
     def coefficients(self, rho):

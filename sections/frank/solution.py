@@ -284,14 +284,9 @@ class ContourPotentials:
         Body and lid panels per half-section of this panelling.
     piece_counts : tuple of int
         Body panels per corner-to-corner piece.
-    standalone : bool
-        True when this is the panelling that ``panelling(section, panels)``
-        makes on its own (always for the coarse one; the fine one of a
-        Richardson pair doubles the coarse piece counts exactly, which on
-        contours with corners may allocate the pieces differently).
     """
 
-    def __init__(self, solution, omega, dofs, standalone):
+    def __init__(self, solution, omega, dofs):
         pm = solution.panelling
         idx = [DOFS.index(d) for d in dofs]
         self.omega = np.asarray(omega, dtype=float)
@@ -302,8 +297,7 @@ class ContourPotentials:
         self.panels = int(pm.n_body)
         self.lid_panels = int(pm.n_lid)
         self.piece_counts = tuple(int(c) for c in pm.piece_counts)
-        self.standalone = bool(standalone)
 
     def __repr__(self):
         return (f"ContourPotentials(panels={self.panels}, lid_panels={self.lid_panels}, dofs={self.dofs}, "
-                f"n_omega={self.omega.size}, standalone={self.standalone})")
+                f"n_omega={self.omega.size})")

@@ -21,32 +21,16 @@ yields STF's :math:`\\frac{U}{i\\omega_e}F'_D(x_A)` transom term with
 ``end_terms=True``.
 
 Accuracy: the contour integrals are exact integrals over the straight Frank
-panels (potential constant per panel) of two panellings, :math:`N` and
-:math:`2N` (the route's automatic count for heave), combined by Richardson
-extrapolation like the route's added mass and damping. The
-potentials are those of the |omega_e| table of the section coefficients,
-interpolated per panel (cubic spline in :math:`\\ln\\omega`); the
-interpolation error of the diffraction force is measured at the table
-midpoints on the midship station (``table_error``), against potentials solved
-at the midpoints.
-
-Where the potentials come from: :func:`stripcore.rao` has the section
-coefficients keep the heave potentials of their own solves
-(``section_coefficients(..., keep_potentials=True)``: both panellings on the
-table, and on the midship probe also at the table midpoints), and
-:func:`stf_excitation` takes :math:`N`, the :math:`N` potentials and, where
-they are the same panelling, the :math:`2N` ones from there instead of
-choosing :math:`N` and solving again. Its :math:`2N` panelling is the
-standalone ``panelling(section, 2N)``, while the coefficient run's fine
-panelling doubles the coarse piece counts exactly: the same on smooth
-contours, but where corners split the contour the standalone allocation may
-differ (about half the Series 60 stations; the forces then differ by up to
-~2e-3 of a station's largest, the size of the discretisation error). There
-the :math:`2N` potentials are still solved here (heave alone, at the
-frequencies the run solved), so that the forces are those of the
-independent path to round-off. Without recorded potentials,
-:func:`stf_excitation` chooses :math:`N` and solves both panellings itself
-(:func:`sections.frank.radiation_potentials`).
+panels (potential constant per panel). The potentials are those the section
+coefficients were solved with (``section_coefficients(..., keep_potentials=True)``):
+the same panellings, :math:`N` and :math:`2N` of the route's Richardson pair
+(combined as :math:`2f_{2N}-f_N`, like the added mass and damping), or the one
+panelling of a run with ``richardson=False``, on the same frequencies. No
+station is solved again. Between the solved frequencies (the |omega_e| table)
+the potentials are interpolated per panel (cubic spline in :math:`\\ln\\omega`);
+the interpolation error of the diffraction force is measured at the table
+midpoints on the midship station (``table_error``), against the potentials
+the coefficient run solved there while measuring its own table error.
 
 Check: on a wall-sided section with a flat bottom the Froude–Krylov force is
 :math:`2\\rho g y_we^{-kT}C_e` exactly and, in head seas, the diffraction
@@ -90,25 +74,20 @@ class SectionalExcitation:
 class _Contour:
     """Panel geometry and heave potentials of one panelling on the whole contour.
 
-    The common form of :func:`sections.frank.radiation_potentials`' Dataset (the
-    fallback) and of :class:`sections.frank.ContourPotentials` (recorded by the
-    coefficient run); arrays as in both: ``y, z, normal_y, normal_z, length``
-    (panel,), ``omega`` (n,), ``phi`` (n, panel) heave potential per unit velocity.
+    The heave part of a :class:`sections.frank.ContourPotentials` recorded by the coefficient run:
+    ``y, z, normal_y, normal_z, length`` (panel,), ``omega`` (n,), ``phi`` (n, panel) heave potential
+    per unit velocity, ``panels`` body panels per half-section.
     """
 
-    def __init__(self, y, z, normal_y, normal_z, length, omega, phi):
+    def __init__(self, y, z, normal_y, normal_z, length, omega, phi, panels):
         self.y, self.z, self.normal_y, self.normal_z, self.length = y, z, normal_y, normal_z, length
-        self.omega, self.phi = omega, phi
-
-    @classmethod
-    def from_dataset(cls, pot):
-        return cls(pot.y.values, pot.z.values, pot.normal_y.values, pot.normal_z.values, pot.length.values,
-                   pot.omega.values, pot.potential.sel(radiating_dof="Heave").values)
+        self.omega, self.phi, self.panels = omega, phi, panels
 
     @classmethod
     def from_recorded(cls, pot):
         heave = pot.dofs.index("Heave")
-        return cls(pot.y, pot.z, pot.normal_y, pot.normal_z, pot.length, pot.omega, pot.potential[:, heave])
+        return cls(pot.y, pot.z, pot.normal_y, pot.normal_z, pot.length, pot.omega, pot.potential[:, heave],
+                   int(pot.panels))
 
     def rows(self, omega):
         """Indices of the frequencies ``omega`` among the solved ones, or None if one is missing."""
@@ -155,26 +134,8 @@ def _contour_sums(pot, pairs, c_mu, x, heave_phi):
     return fk * phase, fd * phase
 
 
-def _potentials(section, grid, g, n_panels, options):
-    """Heave potentials and panel geometry (:class:`_Contour`) of the standalone panelling of
-    ``n_panels`` body panels (``sections.frank.panelling(section, n_panels)``) at ``grid``."""
-    from sections.frank import radiation_potentials
-
-    return _Contour.from_dataset(radiation_potentials(section, grid, g=g, panels=n_panels, **options))
-
-
-def _standalone_fine(section, omega, g, n_panels, options):
-    """Heave potentials of the standalone panelling of ``n_panels`` at ``omega``, heave alone (the
-    recorded fine panelling is an exact doubling of the coarse one, which may differ from it)."""
-    from sections.frank import frank_coefficients
-
-    _, _, (pot,) = frank_coefficients(section, omega, g=g, panels=n_panels, richardson=False, dofs=("Heave",),
-                                      return_potentials=True, **options)
-    return _Contour.from_recorded(pot)
-
-
-def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, rho=1025.0, g=9.81,
-                   section_options=None, potentials=None) -> SectionalExcitation:
+def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, potentials, rho=1025.0,
+                   g=9.81) -> SectionalExcitation:
     """STF sectional Froude–Krylov and diffraction forces of every station (module docstring).
 
     Parameters
@@ -187,24 +148,18 @@ def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, rho=1025.0,
         Wave frequency [rad/s], wave number [rad/m], signed encounter frequency
         [rad/s] (not zero) and direction of propagation [rad] of each case.
     grid : ndarray
-        Frequencies [rad/s] at which the potentials are computed (the
-        |omega_e| table of :func:`stripcore.coefficients.section_coefficients`,
+        Frequencies [rad/s] at which the potentials were solved (the
+        |omega_e| table of :func:`stripcore.strip.coefficients.section_coefficients`,
         or all distinct |omega_e|); interpolated to each case's |omega_e|.
-    rho, g : float
-    section_options : dict, optional
-        Frank options (``tolerance``, ``irregular_frequency_removal``, panelling options).
-    potentials : sequence, optional
-        The heave potentials recorded by the coefficient run,
+    potentials : sequence
+        The heave potentials of the coefficient run,
         ``section_coefficients(..., method="frank", keep_potentials=True).potentials``:
-        per station None (end) or ``(coarse, fine)``
-        :class:`sections.frank.ContourPotentials` at (at least) the
+        per station None (end) or the tuple of
+        :class:`sections.frank.ContourPotentials` of its panellings
+        (``(coarse, fine)`` of the Richardson pair, or one) at (at least) the
         frequencies ``grid``, and on the midship station also at the table
-        midpoints for ``table_error`` (solved here if absent). Their panel
-        counts replace the automatic choice here; they must come from the
-        heave-only run with the automatic panel count, the Richardson pair
-        and the default panelling options (as :func:`stripcore.rao` checks)
-        for the result to equal the one without them. Default: choose the
-        panel count and solve every station here.
+        midpoints (for ``table_error``).
+    rho, g : float
 
     Returns
     -------
@@ -213,18 +168,16 @@ def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, rho=1025.0,
     Raises
     ------
     ValueError
-        ``potentials`` without the pair of panellings, or without a frequency of ``grid``, at a station.
+        ``potentials`` missing, or without a frequency of ``grid``, at a station.
     """
     import time
 
-    from sections.frank import choose_panel_count
-
     t0 = time.perf_counter()
-    opts = dict(section_options or {})
-    for key in ("dofs", "richardson", "panels", "singular_values"):
-        opts.pop(key, None)
     omega, k, omega_e, mu = (np.asarray(v, float).ravel() for v in (omega, k, omega_e, mu))
     grid = np.unique(np.asarray(grid, float))
+    if potentials is None or len(potentials) != len(hull_sections):
+        raise ValueError("stf_excitation: potentials must be the coefficient run's, one entry per station "
+                         "(section_coefficients(..., method='frank', keep_potentials=True).potentials)")
     s_mu, c_mu = np.sin(mu), np.cos(mu)
     awe = np.abs(omega_e)
     n_st = len(hull_sections)
@@ -232,7 +185,6 @@ def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, rho=1025.0,
     fd = np.zeros((omega.size, n_st), complex)
     panels = [None] * n_st
     exact = grid.size == np.unique(awe).size and np.allclose(np.unique(awe), grid)
-    lg = np.log(grid)
     mid = np.sqrt(grid[:-1] * grid[1:])          # formed as in section_coefficients (same floats)
     pu, inv = np.unique(np.stack([k, s_mu], axis=1), axis=0, return_inverse=True)
     pairs = (pu[:, 0], pu[:, 1], inv.ravel())
@@ -241,66 +193,51 @@ def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, rho=1025.0,
     else:
         # The spline in ln(omega) is linear in the data: its map from the table to the cases' |omega_e|,
         # formed once, replaces one spline fit per station and panelling (same values to round-off)
-        spline_c = CubicSpline(lg, np.eye(grid.size), axis=0)(np.log(awe))
+        spline_c = CubicSpline(np.log(grid), np.eye(grid.size), axis=0)(np.log(awe))
     present = [i for i, s in enumerate(hull_sections) if s is not None]
     probe = present[len(present) // 2] if present else None
     table_error = 0.0
-    lid = opts.get("irregular_frequency_removal", opts.get("lid", True))
-    tol = opts.get("tolerance")
     for i in present:
-        sec = hull_sections[i]
-        want_mid = i == probe and not exact
-        if potentials is None:
-            ckw = {"tolerance": tol} if tol is not None else {}
-            n, _ = choose_panel_count(sec, grid ** 2 / g, lid=lid, dofs=("Heave",), **ckw)
-            pair = [_potentials(sec, grid, g, m, opts) for m in (n, 2 * n)]
-            rows = [np.arange(grid.size)] * 2
-            mid_rows = None
-        else:
-            pair, rows, mid_rows, n = _recorded_pair(potentials[i], i, sec, grid, mid, want_mid, g, opts)
-        panels[i] = (n, 2 * n)
+        contours, rows = _recorded(potentials[i], i, grid)
+        panels[i] = tuple(c.panels for c in contours)
         sums = []
-        for m, pot, r in zip((n, 2 * n), pair, rows):
+        for pot, r in zip(contours, rows):
             phi = pot.phi[r]
             phi_c = phi[rows_c] if exact else spline_c @ phi
             phi_c = np.where((omega_e < 0)[:, None], phi_c.conj(), phi_c)
             sums.append(_contour_sums(pot, pairs, c_mu, x[i], phi_c))
-            if want_mid and m == 2 * n:
-                phi_m = None if mid_rows is None else pot.phi[mid_rows]
-                table_error = _table_error(sec, grid, mid, pot, phi, k, s_mu, g, m, opts, phi_m)
-        (fk_n, fd_n), (fk_2n, fd_2n) = sums
-        fk[:, i] = -rho * g * (2.0 * fk_2n - fk_n)
-        fd[:, i] = rho * omega * omega_e * (2.0 * fd_2n - fd_n)
+        if i == probe and not exact:
+            finest = contours[-1]
+            mid_rows = finest.rows(mid)
+            if mid_rows is None:
+                raise ValueError(f"stf_excitation: the potentials of station {i} (the midship probe) miss the "
+                                 "table midpoints the coefficient run measured its table error at")
+            table_error = _table_error(grid, mid, finest, finest.phi[rows[-1]], finest.phi[mid_rows], k, s_mu)
+        (fk_f, fd_f) = sums[-1]
+        if len(sums) == 2:       # the Richardson pair, combined as the coefficients are
+            (fk_c, fd_c) = sums[0]
+            fk_f, fd_f = 2.0 * fk_f - fk_c, 2.0 * fd_f - fd_c
+        fk[:, i] = -rho * g * fk_f
+        fd[:, i] = rho * omega * omega_e * fd_f
     return SectionalExcitation(fk, fd, float(table_error), panels, time.perf_counter() - t0)
 
 
-def _recorded_pair(recorded, i, section, grid, mid, want_mid, g, opts):
-    """The (N, 2N) potentials of station i from the coefficient run: (pair, grid rows, midpoint rows
-    of the fine one or None, N)."""
-    if recorded is None or len(recorded) != 2:
-        raise ValueError(f"stf_excitation: potentials[{i}] must be the (coarse, fine) pair of the Frank "
-                         f"coefficient run (richardson=True), got {recorded!r}")
-    coarse, fine = (_Contour.from_recorded(p) for p in recorded)
-    n = int(recorded[0].panels)
-    if not recorded[1].standalone:
-        # The coefficient run's fine panelling doubles the coarse piece counts exactly (its Richardson
-        # pair); on contours with corners panelling(section, 2N) alone may allocate the pieces otherwise,
-        # and that standalone panelling is the one this excitation has always used (and was validated
-        # with), so it is solved here, heave alone, at the frequencies the run solved.
-        fine = _standalone_fine(section, fine.omega, g, 2 * n, opts)
-    rows = [coarse.rows(grid), fine.rows(grid)]
-    if rows[0] is None or rows[1] is None:
+def _recorded(recorded, i, grid):
+    """The heave contours (coarse first) of station i's coefficient run and their rows at ``grid``."""
+    if recorded is None or len(recorded) not in (1, 2):
+        raise ValueError(f"stf_excitation: potentials[{i}] must be the panellings of the Frank coefficient run "
+                         f"(one, or the Richardson pair), got {recorded!r}")
+    contours = [_Contour.from_recorded(p) for p in recorded]
+    rows = [c.rows(grid) for c in contours]
+    if any(r is None for r in rows):
         raise ValueError(f"stf_excitation: the recorded potentials of station {i} miss frequencies of grid")
-    mid_rows = fine.rows(mid) if want_mid and mid.size else None
-    return (coarse, fine), rows, mid_rows, n
+    return contours, rows
 
 
-def _table_error(section, grid, mid, pot, phi, k, s_mu, g, n_panels, opts, phi_m=None):
+def _table_error(grid, mid, pot, phi, phi_m, k, s_mu):
     """Largest relative error of the interpolated diffraction integral at the table midpoints ``mid``
-    (every wave number and direction of the run), on one panelling. ``phi_m``: the potentials at the
-    midpoints on that panelling if already solved (else solved here)."""
-    if phi_m is None:
-        phi_m = _potentials(section, mid, g, n_panels, opts).phi
+    (every wave number and direction of the run) on one panelling: ``phi`` the potentials on the table,
+    ``phi_m`` those solved at the midpoints."""
     phi_i = CubicSpline(np.log(grid), phi, axis=0)(np.log(mid))
     ku = np.unique(k)
     su = np.unique(np.round(s_mu, 12))

@@ -63,32 +63,6 @@ def _as_1d(name, v, *, positive=False, nonneg=False):
     return arr
 
 
-#: Frank options at which the coefficient run solves the panellings of STF's own solves: stf_excitation
-#: pairs N with 2N always, chooses N for heave alone and with the default panelling options (only the
-#: tolerance and the lid are passed to its choice).
-_STF_NEUTRAL_OPTIONS = {"panels": "auto", "richardson": True, "dofs": ("Heave",), "waterline_clustering": 1.0,
-                        "bilge_clustering": 1.0, "interpolation": "auto"}
-
-
-def _stf_reuses_coefficient_run(options):
-    """True when the Frank coefficient run with ``options`` solves the panellings STF would choose."""
-    for key, default in _STF_NEUTRAL_OPTIONS.items():
-        if key not in options:
-            continue
-        value = options[key]
-        if key == "dofs":          # None is all dofs (the coefficients' default is heave alone)
-            ok = value is not None and not isinstance(value, str) and tuple(value) == default
-        elif key == "richardson":
-            ok = bool(value)
-        elif isinstance(default, str):
-            ok = isinstance(value, str) and value == default
-        else:
-            ok = isinstance(value, (int, float)) and not isinstance(value, bool) and float(value) == default
-        if not ok:
-            return False
-    return True
-
-
 def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength_over_length=None,
         froude_number=None, x=None, section_method="lewis", theory="ordinary", end_terms=True,
         frequencies="auto", section_options=None, progress=None, excitation="relative_motion") -> xr.Dataset:
@@ -122,7 +96,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         How the section coefficients are evaluated over :math:`|\\omega_e|`
         (:mod:`stripcore.strip.coefficients`).
     section_options : dict, optional
-        Passed to :func:`sections.radiation`.
+        Passed to :func:`sections.solve` (route options).
     progress : callable, optional
         ``progress(done, total)`` during the section solves.
     excitation : {"relative_motion", "stf"}
@@ -134,10 +108,9 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         :mod:`stripcore.strip.excitation`); needs ``section_method="frank"`` and
         ``theory="modified"`` (STF's coefficients: the ordinary form's speed
         terms do not match STF's speed term of the diffraction force). It
-        integrates the heave potentials kept from the section-coefficient
-        solves (``keep_potentials``) and re-solves only the :math:`2N`
-        panellings that differ from theirs (:mod:`stripcore.strip.excitation`):
-        about 1.4 times the relative-motion run (Series 60, 21 stations).
+        integrates the heave potentials of the section-coefficient solves
+        themselves (the same panellings and frequencies; nothing is solved
+        again).
 
     Returns
     -------
@@ -163,7 +136,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
     grid = _frequency_grid(args.speeds, args.headings, args.omega, hull.g)
     coef = _section_coefficients(hull, grid, section_method, excitation, frequencies, progress, section_options)
     model = StripModel.from_hull(hull)
-    wave_loads, excitation_attrs = _wave_loads(hull, model, grid, coef, excitation, section_options)
+    wave_loads, excitation_attrs = _wave_loads(hull, model, grid, coef, excitation)
     t_strip = time.perf_counter()
     res = run(model, coef.added_mass.T, coef.damping.T, grid.WW.ravel(), grid.KK.ravel(), grid.we_eval,
               grid.MM.ravel(), grid.UU.ravel(), args.x, theory=theory, end_terms=end_terms, wave_loads=wave_loads)
@@ -252,18 +225,14 @@ def _frequency_grid(U, mu, omega, g) -> _Grid:
 
 
 def _section_coefficients(hull, grid, section_method, excitation, frequencies, progress, section_options):
-    """Heave added mass and damping of every station at every :math:`|\\omega_e|` of the grid, solved once."""
-    # STF integrates the heave potentials of the coefficient run's own panellings (no second solve of
-    # the stations) when that run is the one STF needs: automatic panel count, Richardson pair, heave
-    # alone, default panelling (the defaults); other section options keep STF's own solves (the
-    # fallback of stf_excitation), so that the forces do not depend on whether the potentials are reused
-    reuse = excitation == "stf" and _stf_reuses_coefficient_run(section_options or {})
+    """Heave added mass and damping of every station at every :math:`|\\omega_e|` of the grid, solved once;
+    with the STF excitation also the heave potentials of the same solves, which it integrates."""
     return section_coefficients(hull.sections, np.abs(grid.WE).ravel(), section_method, rho=hull.rho, g=hull.g,
-                                frequencies=frequencies, progress=progress, keep_potentials=reuse,
+                                frequencies=frequencies, progress=progress, keep_potentials=excitation == "stf",
                                 **(section_options or {}))
 
 
-def _wave_loads(hull, model, grid, coef, excitation, section_options):
+def _wave_loads(hull, model, grid, coef, excitation):
     """The sectional wave forces :func:`~stripcore.strip.fukuda.run` is given, and their attributes.
 
     ``None`` for the relative-motion excitation (:mod:`stripcore.strip.fukuda` forms it from the
@@ -273,8 +242,7 @@ def _wave_loads(hull, model, grid, coef, excitation, section_options):
     if excitation != "stf":
         return None, attrs
     exc = stf_excitation(hull.sections, model.x, grid.WW.ravel(), grid.KK.ravel(), grid.we_eval, grid.MM.ravel(),
-                         grid=coef.grid, rho=hull.rho, g=hull.g, section_options=section_options,
-                         potentials=coef.potentials)
+                         grid=coef.grid, potentials=coef.potentials, rho=hull.rho, g=hull.g)
     attrs.update(excitation_table_error=exc.table_error, excitation_seconds=exc.seconds)
     return (exc.froude_krylov, exc.diffraction), attrs
 
