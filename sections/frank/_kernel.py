@@ -29,6 +29,9 @@ from ._linalg import _RESIDUAL_TOLERANCE, _rank_one_solve, _rdot2
 
 #: Bits of the ``classes`` argument of the kernel: symmetric class (heave), antisymmetric class
 #: (sway, roll), beam-sea diffraction (the diffraction columns of the classes solved).
+#: Euler's constant (a compile-time constant of the kernel).
+EULER_GAMMA = float(np.euler_gamma)
+
 CLASS_SYMMETRIC = 1
 CLASS_ANTISYMMETRIC = 2
 CLASS_DIFFRACTION = 4
@@ -283,7 +286,7 @@ def _node_values(K, pf, all_nodes, node_w, lw_range, centres, coef, series, asym
         if s_w[k] == 0.0:
             sgr[k] = 0.0
             sgi[k] = 0.0
-            sgpr[k] = -0.5772156649015329
+            sgpr[k] = -EULER_GAMMA
             sgpi[k] = 0.0
             ses[k] = 1.0
     # rank-one imaginary parts

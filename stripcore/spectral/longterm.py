@@ -52,7 +52,6 @@ from importlib import resources
 import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
-from scipy.stats import gumbel_r, weibull_min
 
 from .response import check_rao_dataset, response_variables, sorted_by_omega, with_relative_velocity
 from ..errors import SpectralInputError
@@ -538,6 +537,8 @@ def weibull_distribution(samples, *, location=0.0):
         raise SpectralInputError("Weibull fit needs at least 3 finite samples above the location", "weibull-samples")
     h = _weibull_profile_shape(y)
     q = float(np.mean(y ** h) ** (1.0 / h))
+    from scipy.stats import weibull_min  # ~0.3 s to import: on first use, not at `import stripcore`
+
     return weibull_min(c=h, loc=x0, scale=q)
 
 
@@ -594,6 +595,8 @@ def weibull_tail_distribution(levels, exceedance, *, p_range=(1e-9, 1e-2)):
         raise SpectralInputError("fewer than two points of the exceedance curve in p_range", "weibull-points")
     A = np.vstack([np.log(x[sel]), np.ones(sel.sum())]).T
     (h, c), *_ = np.linalg.lstsq(A, np.log(-np.log(Q[sel])), rcond=None)
+    from scipy.stats import weibull_min
+
     return weibull_min(c=float(h), loc=0.0, scale=float(np.exp(-c / h)))
 
 
@@ -649,6 +652,8 @@ class Gumbel:
         ----------
         Gumbel (1958). [unit].
         """
+        from scipy.stats import gumbel_r
+
         return gumbel_r(loc=self.location, scale=self.scale)
 
     @property
