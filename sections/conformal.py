@@ -75,11 +75,7 @@ Acceptance (every fit, see :func:`fit` for the numbers and why)
   area error; no growth over the iteration;
 * **convergence** within ``max_iterations``.
 
-Speed (measured on one core, numpy only): a 10-term fit takes 3.5–7 ms
-(rounded rectangle, 32 offsets: 3.6 ms; KCS station with 83 offsets: 5 ms;
-a 7-offset Series 60 station including the pchip resampling: 5.5 ms), in 5–10
-sweeps; :func:`fit_best` with its 10 attempts 40–70 ms per station, up to
-0.5 s on stations where every attempt fails (skegs, bulbs).
+The time a fit and :func:`fit_best` take is in docs/benchmarks.md "Current figures".
 
 A failure raises :class:`~sections.errors.MappingFitError` with a specific
 ``reason`` (§2.3: detect, do not return silent garbage), so that the caller

@@ -23,17 +23,17 @@ cut (a vertical panel at :math:`X=0`) uses the one-sided values of the side
 :math:`X>0` consistently in the :math:`g`-part and in the wave part (docs/theory.md §4.4).
 
 Two evaluations of :math:`g` are provided: the reference
-:func:`sections.special.exp_e1` (series / continued fraction / asymptotic,
-~0.3–1 µs a call), used by the scalar functions of this module, and
+:func:`sections.special.exp_e1` (series / continued fraction / asymptotic),
+used by the scalar functions of this module, and
 :func:`g_fast`, a table of Taylor expansions of :math:`g` about the nodes of a
 log-polar grid whose coefficients are generated from :math:`g` at the nodes
 (:func:`scipy.special.exp1`, which agrees with ``exp_e1`` there within 1.5e-13) by
 the exact recursion :math:`g^{(n)}=g^{(n-1)}+(-1)^n(n-1)!/u^n` (from
 :math:`g'=g-1/u`), used by the Frank solver's per-frequency assembly
-(~10 ns a call, agreement with ``scipy.special.exp1`` within 1e-12 over
+(agreement with ``scipy.special.exp1`` within 1e-12 over
 1e-5 <= |u| <= 1e3; a test);
 :func:`g_table_row` evaluates a whole row of arguments with the same
-operations, vectorised (~7-8 ns a value).
+operations, vectorised. The cost of each is in docs/benchmarks.md "Current figures".
 This is docs/theory.md §4.2's "Newman-style alternative" in its simplest form.
 """
 from __future__ import annotations
@@ -200,8 +200,8 @@ def g_table4(u0, l0, u1, l1, u2, l2, u3, l3, centres, coef):
 
     The four Horner recurrences are interleaved, so that the processor
     overlaps four independent dependency chains (one evaluation is bound by
-    the latency of its chain of complex multiply-adds); about 20 % faster per
-    value than four calls of :func:`g_table`. Same validity range
+    the latency of its chain of complex multiply-adds; docs/benchmarks.md
+    "Current figures" gives the gain). Same validity range
     (:math:`10^{-8}\\le|u|<50`).
 
     Returns
@@ -244,8 +244,9 @@ def g_table_row(K, ln_K, wr, wi, lwr, lwi, n, cell, dr, di, gr, gi, gpr, gpi):
     The same operations as :func:`g_table` in the same order (so bitwise the same values), arranged for
     SIMD: a first loop finds the table cells and the offsets from the cell centres, a second runs the
     Horner recurrences with the loop over ``k`` innermost, which LLVM vectorises with gather loads from
-    the (frozen, read-only) table; about 2x faster per value than :func:`g_table4`. Loop indices are
-    unsigned so that numba emits no negative-index wraparound, which would block the vectorisation.
+    the (frozen, read-only) table (its cost against :func:`g_table4`: docs/benchmarks.md "Current figures").
+    Loop indices are unsigned so that numba emits no negative-index wraparound, which would block the
+    vectorisation.
     Valid only for :math:`10^{-8}\\le|u_k|<50` (the caller checks the range of the row).
 
     Parameters

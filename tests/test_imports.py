@@ -9,7 +9,7 @@ Every module file is parsed with :mod:`ast` (nothing is imported), and every ``i
 ``from ... import`` statement counts: at module level, inside functions and methods, under
 ``if TYPE_CHECKING:``; absolute and relative. ``from pkg import name`` is an edge to the module
 ``pkg.name`` when that is a module file of the project, else to ``pkg`` (so
-``from . import __version__`` in ``stripcore/rao.py`` is the edge ``stripcore.rao -> stripcore``).
+``from . import __version__`` in a module ``pkg/mod.py`` is the edge ``pkg.mod -> pkg``).
 The parent packages that Python imports implicitly before a submodule are not edges; a module
 importing itself is not an edge.
 """
@@ -25,15 +25,15 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("sections", "stripcore")
 
 #: Edges exempt from every rule below, ``(importer, imported): reason``. An entry that no longer
-#: matches an import of the tree fails :func:`test_allow_list_is_current`. Empty: no import is exempt.
+#: matches an import of the tree fails :func:`test_allow_list_is_current`. One edge is exempt:
 ALLOWED_EDGES: dict[tuple[str, str], str] = {
     # the public names sections.frank.benchmark / print_benchmark, resolved lazily by the package's
     # module __getattr__ (only when asked for) to the benchmark that lives in sections.bench
-    ("sections.frank", "sections.bench"): "lazy alias of the benchmark moved to sections.bench",
+    ("sections.frank", "sections.bench"): "lazy alias of the benchmark in sections.bench",
 }
 
-#: Layering inside ``stripcore`` once its packages exist: ``(package, forbidden targets)``. A rule
-#: applies when ``package`` is a package directory; each forbidden target covers the module or
+#: Layering inside ``stripcore``: ``(package, forbidden targets)``. A rule applies when ``package``
+#: is a package directory; each forbidden target covers the module or
 #: package of that name and everything below it.
 STRIPCORE_LAYERS = [
     ("stripcore.hull", ("stripcore.spectral", "stripcore.io", "stripcore.cli")),

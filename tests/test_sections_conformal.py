@@ -275,7 +275,7 @@ def test_kcs_bow_fit_or_documented_failure(index):
 
 # --------------------------------------------------------------------------- failure modes, options
 def test_not_converged_raises_with_section_name_and_numbers():
-    """Iteration cap reached -> MappingFitError("not-converged") naming the section (issue 2 item 4)."""
+    """Iteration cap reached -> MappingFitError("not-converged") naming the section (docs/theory.md §2.3: detect, never return a bad fit)."""
     sec = Section.rectangle(2.0, 0.8, n=30, bilge_radius=0.2)
     with pytest.raises(MappingFitError) as err:
         fit(sec, 10, max_iterations=2)

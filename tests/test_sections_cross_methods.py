@@ -3,7 +3,7 @@
 Truth: each method checks the other (docs/theory.md §7 check 3). They share nothing but
 the geometry: Frank panels the offsets traced from the map (sections.frank), the
 multipoles work on the map itself (sections.multipole). Agreement within 0.5 %
-on heave, sway, roll and the sway–roll coupling is the issue's criterion.
+on heave, sway, roll and the sway–roll coupling is the criterion (validation/README.md).
 """
 import numpy as np
 import pytest

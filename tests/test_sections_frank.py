@@ -477,7 +477,7 @@ def test_dofs_automatic_count_and_errors():
 
 
 # Pinned values: sections.frank.solve_panelling on fixed panellings, from the pre-optimisation solver,
-# commit 09e54a6 (before the kernel work of issue 3: work arrays, class selection, reuse of the node
+# commit 09e54a6 (before the kernel's speed work: work arrays, class selection, reuse of the node
 # exponentials). Dof order Sway, Heave, Roll; Z = (a - i b/omega)/rho.
 PINNED = {
     # (section, panels, lid, K index into K_PIN): {quantity: value}
@@ -539,9 +539,9 @@ def test_round_off_on_a_wall_does_not_change_the_solution():
     offsets returns) give the solution of the exact wall, to round-off. Truth: the Green function
     and its panel integrals are continuous in the abscissa difference X (docs/theory.md §4.3). Regression:
     a panel from a node on a field point's vertical to one an ulp inside was given the X > 0
-    representation while its inner node carried the X < 0 branch of ln u and E1 (the sway
-    diffraction force of the rectangle was off by 1-70 %); nodes within 1e-10 (relative)
-    of a field point's vertical are now put on it, and the side follows the snapped X."""
+    representation while its inner node carried the X < 0 branch of ln u and E1 (that puts the sway
+    diffraction force of the rectangle off by 1-70 %); nodes within 1e-10 (relative)
+    of a field point's vertical are put on it, and the side follows the snapped X."""
     base = Section.rectangle(20.0, 8.0, bilge_radius=2.0)
     K = np.array([0.01, 0.05, 0.1, 0.15])
     for n in (24, 48):

@@ -1,6 +1,6 @@
 """The ``stripcore`` command line (stripcore.cli), run in subprocesses.
 
-Sources of truth: issue 4 items 6-7 (``stripcore rao`` with no arguments: embedded Series 60 Cb 0.70,
+Sources of truth: README.md and ``--help`` (``stripcore rao`` with no arguments: embedded Series 60 Cb 0.70,
 Fn 0.2, headings 90-180 deg, lambda/L 0.3-3, writes rao.nc and a PNG; ``stripcore rao case.toml``;
 ``stripcore hull info``; complete ``--help``; works straight after a non-editable ``pip install .``);
 docs/design.md 'Bad input' (one-line error naming file/station/point, no traceback).

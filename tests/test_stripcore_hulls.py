@@ -67,7 +67,7 @@ def test_kcs_particulars():
 
 
 def test_mass_options_accepted_by_embedded_hulls():
-    """Issue 4 item 3: every embedded hull accepts pitch_gyradius= and kg=."""
+    """Every embedded hull accepts pitch_gyradius= and kg=."""
     for make in (lambda **k: hulls.series60(0.7, **k), lambda **k: hulls.wigley("III", **k),
                  lambda **k: hulls.kcs(**k)):
         h0 = make()

@@ -243,7 +243,7 @@ def test_package_data_declared_for_the_tables():
     ([[np.nan, 0.5], [0.5, 0.0]], "not finite"),
 ])
 def test_bad_scatter_is_a_clear_error(cells, match):
-    """Source of truth: docs/design.md "Bad input" and issue 6 (a scatter diagram that does not sum to one)."""
+    """Source of truth: docs/design.md "Bad input" (a scatter diagram that does not sum to one)."""
     with pytest.raises(SpectralInputError, match=match) as e:
         lt.ScatterDiagram([1.0, 2.0], [5.0, 7.0], cells)
     assert isinstance(e.value, ValueError)
@@ -273,8 +273,22 @@ def test_bad_operational_profile():
         lt.long_term(ds, lt.ScatterDiagram([3.0], [8.0], [[1.0]]), years=0)
 
 
+def test_every_result_carries_the_unit_of_its_response(one):
+    """Source of truth: docs/conventions.md "Long-term statistics": the unit of a response is its RAO unit with
+    the per metre of wave amplitude dropped; relative_velocity, which long_term adds from relative_motion, is
+    i omega_e r in (m/s)/m, so its levels are in m/s."""
+    out = lt.long_term(one, lt.iacs_rec34(), n_cycles=1e8)
+    expect = {"heave": "m", "pitch": "rad", "vertical_velocity": "m/s", "relative_velocity": "m/s",
+              "vertical_bending_moment": "N m"}
+    for v, u in expect.items():
+        for suffix in ("level", "most_probable_largest", "weibull_scale", "gumbel_location", "gumbel_scale"):
+            assert out[f"{v}_{suffix}"].attrs["units"] == u, (v, suffix)
+        assert out[f"{v}_weibull_shape"].attrs["units"] == "1"
+        assert out[f"{v}_mean_upcrossing_rate"].attrs["units"] == "1/s"
+
+
 def test_rao_without_omega_is_rejected():
-    """Source of truth: issue 6 (an RAO Dataset missing omega gives a clear error)."""
+    """Source of truth: docs/design.md "Bad input" (an RAO Dataset missing omega gives a clear error)."""
     ds = synthetic_rao(mu=[np.pi], U=[5.0], x=[0.0]).isel(omega=3)
     with pytest.raises(SpectralInputError, match="omega"):
         lt.long_term(ds, lt.iacs_rec34())
@@ -282,7 +296,7 @@ def test_rao_without_omega_is_rejected():
 
 # ------------------------------------------------------------------ CLI
 def test_cli_longterm(tmp_path, capsys):
-    """Source of truth: issue 6 item 7 (longterm rao.nc scatter.csv --years 25 prints the long-term table);
+    """Source of truth: the API: ``stripcore longterm rao.nc scatter.csv --years 25`` prints the long-term table;
     the netCDF equals the API result."""
     from stripcore import cli_spectral, io
     ds = synthetic_rao(omega=np.linspace(0.2, 2.5, 60), mu=np.radians([120, 150, 180]), U=[5.0], x=[0.0, 30.0])

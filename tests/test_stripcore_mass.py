@@ -1,8 +1,8 @@
 """Mass distributions (stripcore.mass).
 
 Sources of truth: docs/theory.md §5.6 (int m_s = rho V, int m_s xi = 0, int m_s xi^2 = I_yy with the one
-quadrature), §5.10 (pitch restoring gains rho g V (KB - KG)), issue 4 item 3 (default k_yy = 0.25 L,
-default KG = KB, total mass and LCG checked against the displacement and LCB).
+quadrature), §5.10 (pitch restoring gains rho g V (KB - KG)), the documented defaults (k_yy = 0.25 L,
+KG = KB) and docs/design.md "Bad input" (total mass and LCG checked against the displacement and LCB).
 """
 import numpy as np
 import pytest

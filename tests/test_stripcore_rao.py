@@ -1,8 +1,8 @@
 """rao() orchestration and the result Dataset (stripcore.rao, stripcore.coefficients).
 
 Sources of truth: docs/conventions.md 'Dataset schema' (dims, variables, coords, conventions) and 'Data flow'
-(section coefficients once per station, never inside the heading/speed loop); issue 4 (table
-interpolation error <= 0.1 %, bad headings/speeds rejected); docs/conventions.md motion conventions
+(section coefficients once per station, never inside the heading/speed loop); docs/design.md 'Numerics' (table
+interpolation error measured, <= 0.1 %) and 'Bad input' (bad headings/speeds rejected); docs/conventions.md motion conventions
 (vertical displacement = heave - (x - x_G) pitch; hogging positive: a wave crest amidships in
 long head waves hogs the hull).
 """
@@ -105,7 +105,7 @@ def test_section_solves_once_per_station(hull):
 
 
 def test_table_interpolation_error_measured_and_small(hull):
-    """Issue 4: coefficients on a dense table with measured interpolation error <= 0.1 %; results match exact."""
+    """Coefficients on a dense table with measured interpolation error <= 0.1 %; results match exact."""
     W = np.sqrt(9.81 * 2 * np.pi / (np.linspace(0.4, 3, 40) * hull.length))
     we = np.abs(W[None, :] + W[None, :] ** 2 / 9.81 * np.array([0.0, 3.0, 6.0])[:, None]).ravel()
     t = section_coefficients(hull.sections, we, "lewis", frequencies="table")
@@ -118,7 +118,7 @@ def test_table_interpolation_error_measured_and_small(hull):
 
 
 def test_bad_requests_rejected(hull):
-    """Issue 4: out-of-range headings (e.g. degrees) and negative speeds are rejected with a clear message."""
+    """docs/design.md "Bad input": out-of-range headings (e.g. degrees) and negative speeds are rejected with a clear message."""
     with pytest.raises(CaseError, match="degrees"):
         stripcore.rao(hull, omega=[0.5], wave_direction=180.0)
     with pytest.raises(CaseError, match="negative-speed"):
@@ -145,7 +145,7 @@ def test_following_seas_zero_encounter_frequency_flagged(hull):
 
 
 def test_lewis_out_of_range_station_is_clipped_and_recorded():
-    """Issue 4 brief: Lewis route outside the Lewis range -> clip=True, recorded in the attributes."""
+    """Lewis route outside the Lewis range -> clip=True, recorded in the attributes."""
     h = stripcore.hulls.series60(0.70)
     r = stripcore.rao(h, wavelength_over_length=[1.0], wave_direction=np.pi)
     assert r.attrs["lewis_clipped_stations"] != "none"

@@ -1,6 +1,6 @@
 """Offsets readers (stripcore.readers) and their error messages.
 
-Source of truth: docs/design.md 'Bad input' and issue 4 'Done when': every damaged offsets file gives a
+Source of truth: docs/design.md 'Bad input': every damaged offsets file gives a
 ValueError subclass naming the file, the station and the point (and the rule); a good file reads back
 exactly (write_offsets_csv -> read_offsets_csv reproduces the hull's volume to round-off).
 """
@@ -116,7 +116,7 @@ KINDS = {
 
 @pytest.mark.parametrize("kind", sorted(KINDS))
 def test_damaged_offsets_files(tmp_path, kind):
-    """Issue 4: each damaged file -> OffsetsError (ValueError) naming file, station, point and rule."""
+    """docs/design.md "Bad input": each damaged file -> OffsetsError (ValueError) naming file, station, point and rule."""
     rows, header = _damage(kind)
     p = write(tmp_path, rows, name=f"damaged_{kind}.csv", header=header)
     if kind == "empty-file":
@@ -138,7 +138,7 @@ def test_damaged_offsets_files(tmp_path, kind):
 
 
 def test_masses_not_matching_displacement(tmp_path):
-    """Issue 4: a weight file whose total misses the displacement -> MassError naming the file and the totals."""
+    """docs/design.md "Bad input": a weight file whose total misses the displacement -> MassError naming the file and the totals."""
     hull_csv = write(tmp_path, good_rows())
     h = read_offsets_csv(hull_csv)
     w = tmp_path / "weights.csv"

@@ -83,7 +83,7 @@ CASES = {"head": 180, "bow": 135, "beam": 90, "quartering": 45, "following": 0}
 def test_encounter_transformation_conserves_variance(spec, case, variable):
     """Source of truth: variance is invariant under the change of variables S_e dw_e = S dw
     (St. Denis & Pierson 1953), including the folded branches of following/quartering seas.
-    Criterion 1e-6 (issue 6); measured ~1e-15."""
+    Criterion 1e-6; measured ~1e-15."""
     mu = np.radians(CASES[case])
     Sw = spec[variable].sel(wave_direction=mu, method="nearest")
     Se = spec[variable + "_encounter"].sel(wave_direction=mu, method="nearest")

@@ -42,7 +42,7 @@ HS = {"pm-tp": 5, "pm-tz": 3, "pm-t1": 8, "pm-te": 2, "bretschneider": 4, "issc"
 @pytest.mark.parametrize("name", list(SPECTRA))
 def test_every_spectrum_integrates_to_hs2_over_16(name):
     """Source of truth: Hs = 4 sqrt(m0) (Longuet-Higgins 1952; ITTC) => m0 = Hs^2/16; within 0.1 %
-    (issue 6) on w in (0, 12] rad/s (the PM tail beyond holds < 1e-4 of m0 here)."""
+    on w in (0, 12] rad/s (the PM tail beyond holds < 1e-4 of m0 here)."""
     err = m0_numeric(SPECTRA[name]()) / (HS[name] ** 2 / 16) - 1
     assert abs(err) < 1e-3
 
@@ -168,7 +168,7 @@ def test_spreading_coverage_of_a_partial_heading_set():
 
 
 def test_wave_spectrum_dataarray_has_units_and_periods():
-    """Source of truth: issue 6 ("return xarray objects with units") and the exact PM ratios."""
+    """Source of truth: docs/conventions.md "Wave spectrum" (a DataArray with units) and the exact PM ratios."""
     da = spectra.wave_spectrum(np.linspace(0.1, 3, 50), "pm", 3.0, tz=8.5)
     assert da.attrs["units"] == "m2 s/rad" and da.omega.attrs["units"] == "rad/s"
     assert abs(da.attrs["tp"] - 8.5 / 0.7103706809856611) < 1e-9
@@ -201,7 +201,7 @@ def test_bad_input_is_a_clear_value_error(call, match):
 # ------------------------------------------------------------------ wavespectra
 def test_wavespectra_hs_agrees():
     """Source of truth: the independent wavespectra package (efth in m2/Hz[/deg], freq in Hz,
-    dir coming-from): its Hs of our spectra equals ours within 0.1 % (issue 6)."""
+    dir coming-from): its Hs of our spectra equals ours within 0.1 %."""
     pytest.importorskip("wavespectra")
     from stripcore import wavespectra_interop as wi
     w = np.linspace(0.05, 4.0, 800)

@@ -57,7 +57,7 @@ def test_monte_carlo_significant_amplitude_and_upcrossing_period(mc):
     """Source of truth: Monte Carlo random-phase time series of the response (fixed seed, 6000 mean
     cycles) in the ship's frame, in head seas and in following seas where w_e(w) folds: significant
     amplitude 2 std(x) and the mean zero-up-crossing period duration/N+ within 2 % of
-    2 sqrt(m0) and 2 pi sqrt(m0/m2) from the encounter moments (issue 6)."""
+    2 sqrt(m0) and 2 pi sqrt(m0/m2) from the encounter moments."""
     name, U, mu, stats, t, x = mc
     if name == "following":
         a = U / G
@@ -176,7 +176,7 @@ def rao_file(tmp_path_factory):
 
 
 def test_cli_stats_prints_and_writes(rao_file, tmp_path, capsys):
-    """Source of truth: issue 6 item 7 (stats prints significant values and most probable maxima for
+    """Source of truth: the API (``stripcore stats`` prints significant values and most probable maxima for
     every response and writes a netCDF of the response spectra), values equal to the API."""
     from stripcore import cli_spectral, io
     out = tmp_path / "spectra.nc"

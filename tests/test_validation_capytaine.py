@@ -1,7 +1,7 @@
 """stripcore against the Capytaine 3-D panel code at zero speed (optional `validation` extra).
 
 Source of truth: Capytaine (Ancellin & Dias 2019), a 3-D linear potential-flow
-panel code, on a panel mesh of the same hull. Issue 5: Wigley hull, Fn 0, head
+panel code, on a panel mesh of the same hull. Threshold (validation/README.md): Wigley hull, Fn 0, head
 seas, heave and pitch within 10 % of the peak value for λ/L >= 0.8. The Series 60
 Cb 0.70 against Capytaine and the bow and beam seas have no threshold: they are in
 the validation report (``python -m validation``, ``capytaine_series60``), not tests.

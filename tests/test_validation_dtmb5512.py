@@ -2,7 +2,7 @@
 
 Source of truth: Irvine, Longo & Stern (2008), J. Ship Research 52(2) — IIHR
 measurements, digitised (validation/dtmb5512_irvine2008_iihr/, amplitude ±0.005).
-Issue 5: heave/ζ and pitch/(kζ) within 0.1 (absolute) of the measurements for
+Threshold (validation/README.md): heave/ζ and pitch/(kζ) within 0.1 (absolute) of the measurements for
 λ/L >= 0.8 at Fn 0 and 0.28. Two formulations, both with Frank sections:
 
 * Salvesen–Tuck–Faltinsen's complete strip theory — modified (STF) coefficients

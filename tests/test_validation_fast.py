@@ -31,7 +31,7 @@ def test_conformal_vs_frank_on_series60_stations():
 
 def test_todd_hydrostatics():
     """Todd (1963) parent particulars (validation/series60_todd1963_offsets/SOURCE.md): Cb 0.70 parent Cb and Cp
-    within 0.5 %, LCB within 0.2 % L (issue 4); all five parents Cb, Cp within 1 %, LCB within 0.2 % L."""
+    within 0.5 %, LCB within 0.2 % L; all five parents Cb, Cp within 1 %, LCB within 0.2 % L."""
     c = todd_hydrostatics.compare()
     i = list(c.curves[0].x).index(0.70)
     for cu in c.curves[:2]:

@@ -26,7 +26,7 @@ LENGTH, BEAM, DRAFT = 100.0, 20.0, 5.0
 
 
 def closed_form(omega, *, length, beam, draft, block_coefficient=1.0, froude_number=0.0, heading=np.pi, g=9.81):
-    """Closed-form heave and pitch amplitudes of a homogeneously loaded box (issue 5 text).
+    """Closed-form heave and pitch amplitudes of a homogeneously loaded box (Jensen et al. 2004, 2008).
 
     With k = ω²/g, α = 1 − Fn√(kL) cos β, k_e = |k cos β|, B → B·Cb when Cb < 1:
     A = 2 sin(½kBα²) exp(−kdα²), f = √((1 − kd)² + (A²/(kBα³))²), κ = exp(−k_e d),

@@ -141,7 +141,7 @@ def compare_hull(hull, name, title, *, headings=HEADINGS, wavelength_over_length
                  threshold=0.10, n_girth=8):
     """stripcore vs Capytaine, zero speed, heave/ζ and pitch/(kζ) per heading.
 
-    The threshold (10 % of the reference peak, issue 5, or None = reported) is on
+    The threshold (10 % of the reference peak, as in validation/README.md, or None = reported) is on
     λ/L >= 0.8 and on head seas only (bow and beam seas reported; beam-sea pitch
     is ~0 in both). ``section_method`` defaults to the close-fit conformal route
     (within 0.25 % of Frank on these stations, see ``sections2d``) for speed.

@@ -59,7 +59,7 @@ KG = 0.162
 KYY_OVER_L = 0.26
 RHO = 1000.0
 SPEEDS = (0.0, 0.19, 0.28, 0.34, 0.41)
-#: Test range and threshold of the issue: |ours − measured| <= 0.1 (non-dimensional) for λ/L >= 0.8.
+#: Test range and threshold (validation/README.md): |ours − measured| <= 0.1 (non-dimensional) for λ/L >= 0.8.
 LAMBDA_MIN = 0.8
 THRESHOLD_ABS = 0.1
 
@@ -106,8 +106,8 @@ def compare(*, speeds=SPEEDS, section_method="frank", theory="ordinary", lambda_
             excitation="relative_motion"):
     """Heave/ζ and pitch/(kζ) at the measured points, per speed.
 
-    Deviation figures over λ/L >= ``lambda_min``; the threshold is the issue's
-    absolute 0.1 (non-dimensional), applied to the Fn 0 and 0.28 curves (the
+    Deviation figures over λ/L >= ``lambda_min``; the threshold is the
+    absolute 0.1 of validation/README.md (non-dimensional), applied to the Fn 0 and 0.28 curves (the
     other speeds are reported).
 
     Parameters
@@ -155,5 +155,5 @@ def compare(*, speeds=SPEEDS, section_method="frank", theory="ordinary", lambda_
                       threshold_on=tested or None,
                       notes=(f"hull from the IIHR mesh sections (sonar-dome loop left out), ρ {RHO:g}, KG {KG} m, "
                              f"k_yy {KYY_OVER_L} L, mass = displacement of the offsets; section method "
-                             f"{section_method}, theory {theory}; the threshold (issue 5) applies to Fn 0 and 0.28, "
+                             f"{section_method}, theory {theory}; the threshold 0.1 applies to Fn 0 and 0.28, "
                              "the other speeds are reported"), figure=fig)

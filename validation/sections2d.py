@@ -51,7 +51,7 @@ def compare_semicircle_ursell(*, routes=ROUTES, ka_max_damping=1.0, radius=1.0):
     """a33*, b33* of the semicircle by every route against Ursell's file.
 
     Deviation figures: a33* over Ka 0.05–2.5, b33* over Ka 0.05–``ka_max_damping``
-    (the file's damping is biased high above Ka = 1). Threshold 0.5 % (issue 5).
+    (the file's damping is biased high above Ka = 1). Threshold 0.5 % of the peak (validation/README.md).
 
     Returns
     -------

@@ -6,7 +6,7 @@ LCB of the five parents as listed in ``series60_todd1963_offsets/SOURCE.md``
 (Cb 0.70 passes the internal checks; the nominal values of the other parents are
 "from memory of the standard table — verify").
 
-Thresholds (issue 4): Cb and Cp within 0.5 %, LCB within 0.2 % L for the Cb 0.70
+Thresholds (validation/README.md): Cb and Cp within 0.5 %, LCB within 0.2 % L for the Cb 0.70
 parent; the other parents are held to 1 % on Cb and Cp (their nominal values are
 less certain) and 0.2 % L on LCB.
 """

@@ -846,6 +846,7 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
     Wk = np.stack([profile.weights_for(h) for h in hs])                   # (K, ns_p, nd_p)
     pk = mom.probability.values[:, None, None] * Wk
     names = [n[:-3] for n in mom.data_vars if n.endswith("_m0")]
+    with_units = with_relative_velocity(ds)          # the responses the moments were taken of, with their units
     levels = np.asarray(probability_levels, float)
     out = xr.Dataset(coords={"probability": ("probability", levels, {"long_name": "exceedance probability per "
                                                                      "cycle"})})
@@ -875,7 +876,7 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
             gmb = gumbel_lifetime_maximum(h, q, N)
             res["mplv"][idx], res["h"][idx], res["q"][idx] = mplv, h, q
             res["u"][idx], res["b"][idx], res["nu"][idx], res["N"][idx] = gmb.location, gmb.scale, nub, N
-        unit = ds[n].attrs.get("units", "") if n in ds else ""
+        unit = with_units[n].attrs.get("units", "") if n in with_units else ""
         unit = unit[:-2].strip("() ") if unit.endswith("/m") else unit
         coords_other = {d: mom[d] for d in other if d in mom.coords}
         out[f"{n}_level"] = xr.DataArray(lev, dims=tuple(other) + ("probability",),
