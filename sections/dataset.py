@@ -1,7 +1,7 @@
 """Assembly of the sectional-coefficient :class:`xarray.Dataset` (the edge of the 2-D solvers).
 
 Every section route (Lewis, conformal, Frank) returns plain arrays; this
-module turns them into the Dataset of docs/design.md, with units, conventions and
+module turns them into the Dataset of docs/conventions.md "Dataset schema", with units, conventions and
 provenance in the attributes. Attribute values are restricted to str, int,
 float (and 1-D numeric arrays) so that the Dataset can be written to netCDF.
 """

@@ -69,7 +69,7 @@ def add_stats_parser(subparsers):
     """Add the ``stats`` sub-command to an :mod:`argparse` sub-parsers object; returns the parser.
 
     Options in SI units: --hs [m], --tp/--tz/--t1/--te [s], --duration [h], --station/--draft/--freeboard
-    [m]; headings in degrees only at this edge (docs/design.md).
+    [m]; headings in degrees only at this edge (docs/conventions.md "Units").
     """
     p = subparsers.add_parser("stats", help="short-term statistics of every response in a sea state",
                               description="Response spectra (wave and encounter frequency), significant values "

@@ -244,7 +244,7 @@ def with_relative_velocity(ds):
     """Return ``ds`` with ``relative_velocity`` :math:`=i\\omega_e\\,r` [(m/s)/m] if absent.
 
     From ``relative_motion`` r and the signed ``encounter_omega`` (time
-    convention :math:`e^{+i\\omega_et}`, docs/design.md). Unchanged if already
+    convention :math:`e^{+i\\omega_et}`, docs/conventions.md "Time factor and phases"). Unchanged if already
     present or if there is no relative motion.
     """
     if "relative_velocity" in ds or "relative_motion" not in ds:

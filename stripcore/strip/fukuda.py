@@ -46,7 +46,7 @@ table, which a test checks against this operator). The loads at a cut
           M(x_1)=\\int_{x_A}^{x_1}q\\,(x_1-x)\\,dx+\\int_{x_A}^{x_1}\\tau\\,dx,
 
 reported hogging positive: ``vertical_bending_moment`` :math:`=-M`,
-``vertical_shear_force`` :math:`=-Q` (docs/design.md, docs/theory.md §5.7). With the same
+``vertical_shear_force`` :math:`=-Q` (docs/conventions.md "Loads and their signs", docs/theory.md §5.7). With the same
 quadrature both vanish at :math:`x_F` to round-off (check 11).
 """
 from __future__ import annotations
