@@ -542,22 +542,11 @@ def weibull_distribution(samples, *, location=0.0):
 
 
 def weibull_fit(samples, *, location=0.0):
-    """Shape and scale of :func:`weibull_distribution` of the samples.
-
-    Parameters
-    ----------
-    samples : array_like
-        Observations (> location) [unit].
-    location : float, default 0
-        Fixed location :math:`x_0` [unit].
+    """Shape and scale of :func:`weibull_distribution` of the samples (the same parameters).
 
     Returns
     -------
     shape h [-], scale q [unit] : float
-
-    References
-    ----------
-    Johnson, Kotz & Balakrishnan (1994) §21.6.
     """
     d = weibull_distribution(samples, location=location)
     return d.kwds["c"], d.kwds["scale"]
@@ -628,7 +617,8 @@ class Gumbel:
     """Gumbel (type I) distribution :math:`F(x)=\\exp(-e^{-(x-u)/\\beta})` of a lifetime maximum.
 
     A thin wrapper over the frozen :data:`scipy.stats.gumbel_r` ``(loc=u, scale=β)`` in
-    :attr:`distribution`; the properties and methods below delegate to it.
+    :attr:`distribution`; the properties and methods below delegate to it. Levels are in the
+    unit of the response [unit], probabilities [-].
 
     Attributes
     ----------
@@ -636,6 +626,10 @@ class Gumbel:
         Mode u [unit] (the most probable largest value).
     scale : float
         β [unit].
+
+    References
+    ----------
+    Gumbel (1958).
     """
 
     location: float
@@ -643,50 +637,25 @@ class Gumbel:
 
     @cached_property
     def distribution(self):
-        """``scipy.stats.gumbel_r(loc=location, scale=scale)``, frozen.
-
-        References
-        ----------
-        Gumbel (1958). [unit].
-        """
+        """``scipy.stats.gumbel_r(loc=location, scale=scale)``, frozen."""
         return gumbel_r(loc=self.location, scale=self.scale)
 
     @property
     def mean(self):
-        """:math:`u+\\gamma_E\\beta` [unit] (:math:`\\gamma_E` Euler's constant).
-
-        References
-        ----------
-        Gumbel (1958). [unit].
-        """
+        """:math:`u+\\gamma_E\\beta` [unit] (:math:`\\gamma_E` Euler's constant)."""
         return float(self.distribution.mean())
 
     @property
     def std(self):
-        """:math:`\\pi\\beta/\\sqrt6`.
-
-        References
-        ----------
-        Gumbel (1958). [unit].
-        """
+        """:math:`\\pi\\beta/\\sqrt6` [unit]."""
         return float(self.distribution.std())
 
     def cdf(self, x):
-        """:math:`F(x)`.
-
-        References
-        ----------
-        Gumbel (1958). x [unit], F [-].
-        """
+        """:math:`F(x)` [-] at levels x [unit]."""
         return self.distribution.cdf(np.asarray(x, float))
 
     def quantile(self, p):
-        """:math:`x_p=u-\\beta\\ln(-\\ln p)`.
-
-        References
-        ----------
-        Gumbel (1958). p [-], x_p [unit].
-        """
+        """:math:`x_p=u-\\beta\\ln(-\\ln p)` [unit] at probabilities p [-]."""
         return self.distribution.ppf(np.asarray(p, float))
 
 
