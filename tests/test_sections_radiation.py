@@ -1,4 +1,4 @@
-"""Tests of sections.radiation: the Dataset contract of docs/design.md and input validation.
+"""Tests of sections.radiation: the Dataset contract of docs/conventions.md "Dataset schema" and input validation.
 
 Truths: the schema in docs/conventions.md ("Dataset schema"); dimensional analysis (Froude
 scaling of a section: a ~ rho L^2, b ~ rho L^2 omega at fixed K L); the
