@@ -543,22 +543,11 @@ def weibull_distribution(samples, *, location=0.0):
 
 
 def weibull_fit(samples, *, location=0.0):
-    """Shape and scale of :func:`weibull_distribution` of the samples.
-
-    Parameters
-    ----------
-    samples : array_like
-        Observations (> location) [unit].
-    location : float, default 0
-        Fixed location :math:`x_0` [unit].
+    """Shape and scale of :func:`weibull_distribution` of the samples (the same parameters).
 
     Returns
     -------
     shape h [-], scale q [unit] : float
-
-    References
-    ----------
-    Johnson, Kotz & Balakrishnan (1994) §21.6.
     """
     d = weibull_distribution(samples, location=location)
     return d.kwds["c"], d.kwds["scale"]
@@ -631,7 +620,8 @@ class Gumbel:
     """Gumbel (type I) distribution :math:`F(x)=\\exp(-e^{-(x-u)/\\beta})` of a lifetime maximum.
 
     A thin wrapper over the frozen :data:`scipy.stats.gumbel_r` ``(loc=u, scale=β)`` in
-    :attr:`distribution`; the properties and methods below delegate to it.
+    :attr:`distribution`; the properties and methods below delegate to it. Levels are in the
+    unit of the response [unit], probabilities [-].
 
     Attributes
     ----------
@@ -639,6 +629,10 @@ class Gumbel:
         Mode u [unit] (the most probable largest value).
     scale : float
         β [unit].
+
+    References
+    ----------
+    Gumbel (1958).
     """
 
     location: float
@@ -646,52 +640,27 @@ class Gumbel:
 
     @cached_property
     def distribution(self):
-        """``scipy.stats.gumbel_r(loc=location, scale=scale)``, frozen.
-
-        References
-        ----------
-        Gumbel (1958). [unit].
-        """
+        """``scipy.stats.gumbel_r(loc=location, scale=scale)``, frozen."""
         from scipy.stats import gumbel_r
 
         return gumbel_r(loc=self.location, scale=self.scale)
 
     @property
     def mean(self):
-        """:math:`u+\\gamma_E\\beta` [unit] (:math:`\\gamma_E` Euler's constant).
-
-        References
-        ----------
-        Gumbel (1958). [unit].
-        """
+        """:math:`u+\\gamma_E\\beta` [unit] (:math:`\\gamma_E` Euler's constant)."""
         return float(self.distribution.mean())
 
     @property
     def std(self):
-        """:math:`\\pi\\beta/\\sqrt6`.
-
-        References
-        ----------
-        Gumbel (1958). [unit].
-        """
+        """:math:`\\pi\\beta/\\sqrt6` [unit]."""
         return float(self.distribution.std())
 
     def cdf(self, x):
-        """:math:`F(x)`.
-
-        References
-        ----------
-        Gumbel (1958). x [unit], F [-].
-        """
+        """:math:`F(x)` [-] at levels x [unit]."""
         return self.distribution.cdf(np.asarray(x, float))
 
     def quantile(self, p):
-        """:math:`x_p=u-\\beta\\ln(-\\ln p)`.
-
-        References
-        ----------
-        Gumbel (1958). p [-], x_p [unit].
-        """
+        """:math:`x_p=u-\\beta\\ln(-\\ln p)` [unit] at probabilities p [-]."""
         return self.distribution.ppf(np.asarray(p, float))
 
 
@@ -851,6 +820,7 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
     Wk = np.stack([profile.weights_for(h) for h in hs])                   # (K, ns_p, nd_p)
     pk = mom.probability.values[:, None, None] * Wk
     names = [n[:-3] for n in mom.data_vars if n.endswith("_m0")]
+    with_units = with_relative_velocity(ds)          # the responses the moments were taken of, with their units
     levels = np.asarray(probability_levels, float)
     out = xr.Dataset(coords={"probability": ("probability", levels, {"long_name": "exceedance probability per "
                                                                      "cycle"})})
@@ -880,7 +850,7 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
             gmb = gumbel_lifetime_maximum(h, q, N)
             res["mplv"][idx], res["h"][idx], res["q"][idx] = mplv, h, q
             res["u"][idx], res["b"][idx], res["nu"][idx], res["N"][idx] = gmb.location, gmb.scale, nub, N
-        unit = ds[n].attrs.get("units", "") if n in ds else ""
+        unit = with_units[n].attrs.get("units", "") if n in with_units else ""
         unit = unit[:-2].strip("() ") if unit.endswith("/m") else unit
         coords_other = {d: mom[d] for d in other if d in mom.coords}
         out[f"{n}_level"] = xr.DataArray(lev, dims=tuple(other) + ("probability",),
