@@ -77,6 +77,8 @@ def test_nondimensional(ds):
     np.testing.assert_allclose(nd.vertical_bending_moment, np.abs(ds.vertical_bending_moment) / (rho * g * B * L * L))
     peak = nd.vertical_bending_moment.sel(x=0.0, method="nearest").isel(forward_speed=0, wave_direction=-1).max()
     assert 0.005 < float(peak) < 0.04          # docs/theory.md §6: 0.01-0.03 typical near lambda/L = 1
+    # every variable is a ratio of like quantities (dimensional analysis): units "1", not the RAO's m/m, N/m...
+    assert {nd[v].attrs["units"] for v in nd.data_vars} == {"1"}
 
 
 def test_section_solves_once_per_station(hull):

@@ -1,4 +1,4 @@
-"""Orchestration: speeds × headings × frequencies -> the RAO Dataset of docs/design.md (docs/theory.md App. A.3).
+"""Orchestration: speeds × headings × frequencies -> the RAO Dataset (docs/conventions.md "Dataset schema", docs/theory.md App. A.3).
 
 :func:`rao` runs these steps, one private function each:
 
@@ -358,10 +358,10 @@ def nondimensional(ds: xr.Dataset) -> xr.Dataset:
         "vertical_bending_moment": np.abs(ds.vertical_bending_moment) / (rho * g * B * L ** 2),
     })
     out["wavelength_over_length"] = ds.wavelength / L
-    out["heave"].attrs["long_name"] = "|heave|/zeta_a"
-    out["pitch"].attrs["long_name"] = "|pitch|/(k zeta_a)"
-    out["vertical_shear_force"].attrs["long_name"] = "|Q|/(rho g B L zeta_a)"
-    out["vertical_bending_moment"].attrs["long_name"] = "|M|/(rho g B L^2 zeta_a)"
+    names = {"heave": "|heave|/zeta_a", "pitch": "|pitch|/(k zeta_a)", "vertical_shear_force": "|Q|/(rho g B L zeta_a)",
+             "vertical_bending_moment": "|M|/(rho g B L^2 zeta_a)", "wavelength_over_length": "lambda/L"}
+    for name, long_name in names.items():
+        out[name].attrs = {"units": "1", "long_name": long_name}     # ratios of like quantities
     out.attrs = dict(ds.attrs)
     return out
 
