@@ -125,6 +125,45 @@ def test_strict_retry_takes_the_best_result_and_records_it():
     assert ok.attrs["converged"] == 1
 
 
+def test_lenient_is_each_routes_own_best_result_options():
+    """lenient=True stands for the options each route registered (PRESETS): on the Lewis route it equals the
+    explicit clip="retry", strict="retry" solve bit for bit (a second path), also where the plain solve raises
+    (HOLLOW is below the Lewis range, docs/theory.md §1.3); explicit options win over the presets; on Frank
+    and auto it changes nothing."""
+    from sections.radiation import PRESETS
+    assert PRESETS["lewis"]["lenient"] == {"clip": "retry", "strict": "retry"}
+    with pytest.raises(LewisRangeError):
+        sections.solve(HOLLOW, OMEGA, "lewis")
+    lenient = sections.solve(HOLLOW, OMEGA, "lewis", lenient=True)
+    explicit = sections.solve(HOLLOW, OMEGA, "lewis", clip="retry", strict="retry")
+    np.testing.assert_array_equal(lenient.added_mass, explicit.added_mass)
+    np.testing.assert_array_equal(lenient.damping, explicit.damping)
+    assert lenient.attrs["lewis_clipped"] and lenient.attrs["converged"] in (0, 1)
+    with pytest.raises(LewisRangeError):
+        sections.solve(HOLLOW, OMEGA, "lewis", lenient=True, clip=False)
+    for method, opts in (("frank", {"panels": 24}), ("auto", {})):
+        a = sections.solve(Section.semicircle(1.0), OMEGA, method, lenient=True, **opts)
+        b = sections.solve(Section.semicircle(1.0), OMEGA, method, **opts)
+        np.testing.assert_array_equal(a.added_mass, b.added_mass)
+
+
+def test_coefficients_only_keeps_the_coefficients_and_drops_the_rest():
+    """coefficients_only=True gives the added mass and damping of the full solve bit for bit (truth: the full
+    solve) and, on Frank, leaves out the infinite-frequency added mass and the far-field outputs; the mapping
+    routes, for which they cost nothing, keep them."""
+    sec = Section.rectangle(2.0, 1.0, bilge_radius=0.3)
+    for method, opts in (("frank", {"panels": 24}), ("lewis", {}), ("conformal", {})):
+        full = sections.solve(sec, OMEGA, method, dofs=("Heave",), **opts)
+        lean = sections.solve(sec, OMEGA, method, dofs=("Heave",), coefficients_only=True, **opts)
+        np.testing.assert_array_equal(lean.added_mass, full.added_mass)
+        np.testing.assert_array_equal(lean.damping, full.damping)
+        if method == "frank":
+            assert lean.added_mass_infinite_frequency is None and lean.wave_amplitude_ratio is None
+            assert full.added_mass_infinite_frequency is not None
+        else:
+            np.testing.assert_array_equal(lean.added_mass_infinite_frequency, full.added_mass_infinite_frequency)
+
+
 @pytest.mark.parametrize("kwargs, fragment", [
     ({"omega": [1.0, -2.0]}, "solve: omega[1] = "),
     ({"omega": []}, "solve: omega is empty"),
@@ -133,6 +172,8 @@ def test_strict_retry_takes_the_best_result_and_records_it():
     ({"method": "panel"}, "solve: unknown method 'panel'; available: ['auto', 'conformal', 'frank', 'lewis']"),
     ({"method": "lewis", "clip": "yes"}, "solve: clip must be True, False or 'retry', got 'yes'"),
     ({"method": "lewis", "strict": "no"}, "solve: strict must be True, False or 'retry', got 'no'"),
+    ({"method": "lewis", "lenient": "yes"}, "solve: lenient must be True or False, got 'yes'"),
+    ({"method": "frank", "coefficients_only": 1}, "solve: coefficients_only must be True or False, got 1"),
 ])
 def test_solve_rejects_bad_input_with_one_clear_line(kwargs, fragment):
     kwargs = {"omega": OMEGA, **kwargs}
