@@ -19,7 +19,6 @@ Symbols (docs/theory.md §0): waterline half-breadth :math:`y_w`, beam
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
 
 
 class InvalidSectionError(ValueError):
@@ -43,12 +42,45 @@ class ZeroAreaSectionError(InvalidSectionError):
     """A section whose immersed area is zero (an end station of a hull)."""
 
 
+def _pchip_slopes(h, m):
+    """Fritsch–Butland node derivatives of a PCHIP (the rule of scipy's PchipInterpolator).
+
+    ``h`` interval widths, ``m`` secant slopes (n-1 each); returns n derivatives.
+    """
+    n = m.size + 1
+    d = np.zeros(n)
+    if n == 2:
+        d[:] = m[0]
+        return d
+    w1 = 2.0 * h[1:] + h[:-1]
+    w2 = h[1:] + 2.0 * h[:-1]
+    same = (np.sign(m[1:]) * np.sign(m[:-1]) > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = (w1 / m[:-1] + w2 / m[1:]) / (w1 + w2)
+        d[1:-1] = np.where(same, 1.0 / inv, 0.0)
+
+    def edge(h0, h1, m0, m1):
+        e = ((2.0 * h0 + h1) * m0 - h0 * m1) / (h0 + h1)
+        if np.sign(e) != np.sign(m0):
+            return 0.0
+        if np.sign(m0) != np.sign(m1) and abs(e) > abs(3.0 * m0):
+            return 3.0 * m0
+        return e
+
+    d[0] = edge(h[0], h[1], m[0], m[1])
+    d[-1] = edge(h[-1], h[-2], m[-1], m[-2])
+    return d
+
+
 def pchip(x, ys, xi):
     """Piecewise cubic Hermite interpolation, shape preserving (Fritsch & Carlson 1980).
 
-    :class:`scipy.interpolate.PchipInterpolator` (Fritsch–Butland
-    derivatives, non-overshooting one-sided end rule) over several ordinates
-    on one abscissa.
+    The same interpolant as :class:`scipy.interpolate.PchipInterpolator`
+    (Fritsch–Butland derivatives, non-overshooting one-sided end rule; a test
+    holds the two to 1e-13), for several ordinates on one abscissa. Written
+    out because scipy's interpolator object costs about twice as much per call
+    and every section is resampled at least twice per hull run (hull build,
+    Frank's dense contour): 4 % of the warm standard case (docs/benchmarks.md).
 
     Parameters
     ----------
@@ -64,8 +96,24 @@ def pchip(x, ys, xi):
     list of ndarray
         The interpolated ordinates, one per entry of ``ys``.
     """
-    values = np.vstack([np.asarray(y, float) for y in ys])
-    return list(PchipInterpolator(np.asarray(x, float), values, axis=1)(np.asarray(xi, float)))
+    x = np.asarray(x, float)
+    xi = np.asarray(xi, float)
+    h = np.diff(x)
+    k = np.clip(np.searchsorted(x, xi, side="right") - 1, 0, x.size - 2)
+    t = (xi - x[k]) / h[k]
+    t2 = t * t
+    t3 = t2 * t
+    h00 = 2.0 * t3 - 3.0 * t2 + 1.0
+    h10 = t3 - 2.0 * t2 + t
+    h01 = -2.0 * t3 + 3.0 * t2
+    h11 = t3 - t2
+    out = []
+    for y in ys:
+        y = np.asarray(y, float)
+        d = _pchip_slopes(h, np.diff(y) / h)
+        out.append(h00 * y[k] + h10 * h[k] * d[k] + h01 * y[k + 1] + h11 * h[k] * d[k + 1])
+    return out
+
 
 #: Relative tolerance (of the section size) for "on the centreline", "on the waterline".
 GEOMETRY_RTOL = 1e-9

@@ -200,6 +200,27 @@ def test_linear_self_intersection_rule_agrees_with_brute_force(steps):
     assert not np.any(np.triu(hit, k=2))
 
 
+def test_pchip_matches_scipy_pchip_interpolator():
+    """geometry.pchip is scipy's PchipInterpolator (second implementation as the truth), incl. flat
+    runs, sign changes (zero derivatives) and two-point pieces."""
+    from scipy.interpolate import PchipInterpolator
+
+    from sections.geometry import pchip
+
+    rng = np.random.default_rng(7)
+    for trial in range(300):
+        x = np.unique(rng.uniform(0.0, 10.0, rng.integers(2, 12)))
+        if x.size < 2:
+            continue
+        y = rng.normal(size=x.size)
+        if trial % 3 == 0:
+            y = np.cumsum(np.abs(y))                   # monotone data
+        if trial % 5 == 0:
+            y[rng.integers(0, x.size)] = y[0]          # a repeated value (zero secant)
+        xi = np.linspace(x[0], x[-1], 41)
+        np.testing.assert_allclose(pchip(x, (y,), xi)[0], PchipInterpolator(x, y)(xi), rtol=0, atol=1e-13)
+
+
 def test_pchip_interpolates_and_preserves_shape():
     """geometry.pchip is a shape-preserving Hermite cubic (Fritsch & Carlson 1980): it passes
     through the nodes, is monotone on every interval where the data are, and stays within the
