@@ -142,18 +142,58 @@ def _run(section, omega, method, rho, g, dofs, options, caller):
     omega = _validated(section, omega, method, rho, g, caller)
     if dofs is not None:
         options["dofs"] = dofs
-    return _solver(method)(section, omega, rho=float(rho), g=float(g), **options)
+    solver = _solver(method)
+    try:
+        return solver(section, omega, rho=float(rho), g=float(g), **options)
+    except TypeError:
+        _refuse_unknown_options(solver, method, options, caller)
+        raise
 
 
-def _with_presets(method, options, lenient, coefficients_only):
-    """``options`` completed by the route's presets of the generic keywords (explicit options win)."""
+def _refuse_unknown_options(solver, method, options, caller):
+    """ValueError naming the options ``solver`` does not take (a route with ``**options`` checks its own)."""
+    import inspect
+
+    params = inspect.signature(solver).parameters
+    if any(p.kind is p.VAR_KEYWORD for p in params.values()):
+        return
+    allowed = sorted(n for n, p in params.items() if p.kind is p.KEYWORD_ONLY and n not in ("rho", "g"))
+    unknown = sorted(set(options) - set(allowed))
+    if unknown:
+        raise ValueError(f"{caller}: unknown option(s) {unknown} for method {method!r}; allowed: {allowed}") from None
+
+
+def _with_presets(method, options, lenient, coefficients_only, caller="solve"):
+    """``options`` completed by the route's presets of the generic keywords (explicit options win; a
+    dict-valued option such as auto's ``frank_options`` is completed key by key)."""
     presets = PRESETS.get(method, {})
     for flag, key in ((lenient, "lenient"), (coefficients_only, "coefficients_only")):
         if not isinstance(flag, bool):
-            raise ValueError(f"solve: {key} must be True or False, got {flag!r}")
+            raise ValueError(f"{caller}: {key} must be True or False, got {flag!r}")
         if flag:
-            options = {**presets.get(key, {}), **options}
+            merged = dict(options)
+            for name, value in presets.get(key, {}).items():
+                given = options.get(name)
+                if isinstance(value, dict) and isinstance(given, dict):
+                    merged[name] = {**value, **given}
+                elif name not in options or given is None:
+                    merged[name] = value
+            options = merged
     return options
+
+
+#: Options of :func:`solve` that leave variables out of the solution: :func:`radiation` refuses them.
+SOLVE_ONLY_OPTIONS = ("coefficients_only", "potentials", "infinite_frequency", "far_field")
+
+
+def _refuse_solve_only(options):
+    """ValueError for an option that would leave variables out of the radiation Dataset."""
+    frank_options = options.get("frank_options")
+    for where, opts in (("", options), ("frank_options: ", frank_options if isinstance(frank_options, dict) else {})):
+        bad = [key for key in SOLVE_ONLY_OPTIONS if key in opts]
+        if bad:
+            raise ValueError(f"radiation: {where}option {bad[0]!r} belongs to sections.solve only (the Dataset "
+                             "holds every output of a full solve and no contour potentials)")
 
 
 def solve(section, omega, method: str = "auto", *, dofs=None, rho: float = DEFAULT_RHO,
@@ -226,12 +266,14 @@ def solve(section, omega, method: str = "auto", *, dofs=None, rho: float = DEFAU
 
 
 def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
-              g: float = DEFAULT_G, **options):
+              g: float = DEFAULT_G, lenient: bool = False, **options):
     """Added mass, radiation damping and radiated waves of a ship section, as a Dataset.
 
     ``radiation_dataset(solve(section, omega, method, rho=rho, g=g,
     **options))``: the parameters are those of :func:`solve` (``dofs`` among
-    the options).
+    the options), except those that leave variables out of the Dataset
+    (:data:`SOLVE_ONLY_OPTIONS`: ``coefficients_only``, ``potentials``,
+    ``infinite_frequency``, ``far_field``), which raise a ``ValueError``.
 
     Returns
     -------
@@ -253,8 +295,9 @@ def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
     0.605
     """
     omega = _validated(section, omega, method, rho, g, "radiation")
-    # every route's Dataset form is radiation_dataset of its solver (register_solver); a route may check
-    # its options first (Frank refuses the solve-only options that leave Dataset variables out)
+    _refuse_solve_only(options)
+    options = _with_presets(method, options, lenient, False, "radiation")
+    # every route's Dataset form is radiation_dataset of its solver (register_solver)
     return ROUTES[method](section, omega, rho=float(rho), g=float(g), **options)
 
 
@@ -459,7 +502,8 @@ def auto_solver(section, omega, *, rho, g, tolerance=None, dofs=None, frank_opti
     return _as_auto(sol, None, auto_choice="frank", auto_reason=reason)
 
 
-register_solver("auto")(auto_solver)
+register_solver("auto", coefficients_only={"frank_options": {"infinite_frequency": False, "far_field": False}})(
+    auto_solver)
 
 
 # --------------------------------------------------------------------------- Dataset adapter
@@ -487,6 +531,6 @@ def _solution_from_dataset(ds) -> SectionSolution:
                            diagnostics=diagnostics, attrs=dict(ds.attrs), coords=coords)
 
 
-__all__ = ["solve", "radiation", "ROUTES", "SOLVERS", "PRESETS", "register", "register_solver", "validate_omega",
+__all__ = ["solve", "radiation", "ROUTES", "SOLVERS", "PRESETS", "SOLVE_ONLY_OPTIONS", "register", "register_solver", "validate_omega",
            "mapped_solver", "auto_solver", "auto_route", "AUTO_MAX_RELATIVE_RMS", "AUTO_MAX_RELATIVE_DEVIATION",
            "DEFAULT_RHO", "DEFAULT_G"]

@@ -804,7 +804,7 @@ def test_solve_frank_arrays_equal_the_radiation_dataset(dofs):
     a, b = frank.frank_coefficients(sec, omega, rho=RHO, g=G, dofs=dofs, panels=18)
     np.testing.assert_array_equal(a, lean.added_mass)
     np.testing.assert_array_equal(b, lean.damping)
-    with pytest.raises(frank.FrankInputError):
+    with pytest.raises(ValueError, match="'far_field' belongs to sections.solve only"):
         sections.radiation(sec, omega, method="frank", far_field=False)
     with pytest.raises(frank.FrankInputError):
         frank.solve_frank(sec, omega, rho=-1.0)

@@ -189,3 +189,22 @@ def test_section_lewis_form_is_the_lewis_factory():
     b = sections.lewis.lewis_form(2.0, 1.0, 0.85, n=31)
     assert a == b and a.name == "Lewis form"
     assert abs(a.area_coefficient - 0.85) < 2e-3
+
+
+def test_unknown_and_solve_only_options_are_named():
+    """docs/design.md "Bad input": an option a route does not take is a ValueError naming it (not a
+    TypeError), and radiation() refuses the options that would leave variables out of its Dataset, also
+    inside auto's frank_options."""
+    sec = Section.semicircle(1.0)
+    for method in ("lewis", "conformal", "auto"):
+        with pytest.raises(ValueError, match=r"solve: unknown option\(s\) \['bogus'\] for method"):
+            sections.solve(sec, OMEGA, method, bogus=1)
+    with pytest.raises(ValueError, match="frank_options: option 'far_field' belongs to sections.solve only"):
+        sections.radiation(BULB, OMEGA, "auto", frank_options={"far_field": False})
+    with pytest.raises(ValueError, match="option 'coefficients_only' belongs to sections.solve only"):
+        sections.radiation(sec, OMEGA, "lewis", coefficients_only=True)
+    lean = sections.solve(BULB, OMEGA, "auto", dofs=("Heave",), coefficients_only=True, frank_options={"panels": 24})
+    full = sections.solve(BULB, OMEGA, "auto", dofs=("Heave",), frank_options={"panels": 24})
+    assert lean.attrs["auto_choice"] == "frank" and lean.added_mass_infinite_frequency is None
+    np.testing.assert_array_equal(lean.added_mass, full.added_mass)
+    assert lean.attrs["panels"] == full.attrs["panels"] == 48      # the user's frank_options kept

@@ -74,3 +74,24 @@ def test_identical_stations_are_solved_once(frequencies):
         while n < res.n_solved:
             n, levels = 2 * n - 1, levels + 1
         assert len(calls) == 2 * levels
+
+
+def test_route_options_that_strip_theory_sets_are_refused_or_merged():
+    """docs/design.md "Bad input": section options are merged over strip theory's own (no TypeError); the
+    potentials and a dofs set without heave are refused with one line, as is a section_options that is not a
+    dict in rao()."""
+    import stripcore
+    from stripcore.errors import CaseError
+
+    sec = [sections.Section.semicircle(5.0)]
+    om = np.array([0.5, 1.0])
+    a = section_coefficients(sec, om, "lewis", frequencies="exact", lenient=False).added_mass
+    b = section_coefficients(sec, om, "lewis", frequencies="exact").added_mass
+    np.testing.assert_array_equal(a, b)
+    with pytest.raises(ValueError, match="'potentials' is not a route option here"):
+        section_coefficients(sec, om, "frank", potentials=True)
+    with pytest.raises(ValueError, match="leaves out 'Heave'"):
+        section_coefficients(sec, om, "lewis", dofs=("Sway",))
+    hull = stripcore.hulls.series60(0.70, n_stations=11)
+    with pytest.raises(CaseError, match="section_options must be a dict"):
+        stripcore.rao(hull, omega=[0.6], section_options="lid")

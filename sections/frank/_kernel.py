@@ -25,13 +25,11 @@ import numba
 import numpy as np
 
 from ..green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row
+from ..special import EULER_GAMMA
 from ._linalg import _RESIDUAL_TOLERANCE, _rank_one_solve, _rdot2
 
 #: Bits of the ``classes`` argument of the kernel: symmetric class (heave), antisymmetric class
 #: (sway, roll), beam-sea diffraction (the diffraction columns of the classes solved).
-#: Euler's constant (a compile-time constant of the kernel).
-EULER_GAMMA = float(np.euler_gamma)
-
 CLASS_SYMMETRIC = 1
 CLASS_ANTISYMMETRIC = 2
 CLASS_DIFFRACTION = 4

@@ -182,7 +182,7 @@ class _Run:
 
     def __init__(self, section, omega, g, *, panels="auto", tolerance=DEFAULT_TOLERANCE,
                  irregular_frequency_removal=True, lid=None, richardson=True, singular_values=False,
-                 potentials=False, potentials_coarse=False, waterline_clustering=1.0, bilge_clustering=1.0,
+                 potentials=False, waterline_clustering=1.0, bilge_clustering=1.0,
                  interpolation="auto", dofs=None, diffraction=True, infinite_frequency=True):
         section = _as_section(section)
         dofs = _dof_selection(dofs)
@@ -222,17 +222,14 @@ class _Run:
         self.section = section
         self.omega = omega
         self.K = K
-        self.g = float(g)
         self.lid = lid
         self.richardson = bool(richardson)
         self.tolerance = float(tolerance)
         self.error_estimate = float(estimate)
         self.fine = fine
-        self.panels_requested = n
         self.dofs = dofs
-        self.classes = classes
         if richardson:
-            coarse = solve_panelling(pm_coarse, K, potentials=potentials_coarse, classes=classes,
+            coarse = solve_panelling(pm_coarse, K, potentials=potentials, classes=classes,
                                      infinite_frequency=infinite_frequency)
             self.coarse = coarse
             self.Z = 2 * fine.Z - coarse.Z

@@ -80,10 +80,9 @@ def _attrs(run):
 def frank_coefficients(section, omega, *, rho=1025.0, g=9.81, return_potentials=False, **options):
     """Added mass and damping of the ``"frank"`` route as plain arrays (no Dataset).
 
-    The numerics of :func:`frank_radiation` without its xarray assembly and
-    diagnostics, for callers that solve many sections (strip theory: one call
-    per station); optionally with the radiation potentials of the panellings
-    solved (strip theory's STF excitation integrates them over the contour).
+    A thin form of :func:`solve_frank` (``infinite_frequency=False,
+    far_field=False``) that returns the arrays alone; optionally with the
+    radiation potentials of the panellings solved.
 
     Parameters
     ----------
@@ -253,7 +252,7 @@ def solve_frank(section, omega, *, rho=1025.0, g=9.81, dofs=None, infinite_frequ
     sv = bool(options.pop("singular_values", False))
     keep = bool(potentials)
     run = _Run(section, validate_omega(omega), g, dofs=dofs, singular_values=sv, diffraction=False,
-               infinite_frequency=bool(infinite_frequency), potentials=keep, potentials_coarse=keep, **options)
+               infinite_frequency=bool(infinite_frequency), potentials=keep, **options)
     a, b = run.coefficients(rho)
     idx = [DOFS.index(d) for d in run.dofs]
     diagnostics, coords = {}, {}

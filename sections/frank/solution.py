@@ -179,7 +179,8 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
         as in the full solve (to round-off).
     infinite_frequency : bool
         Also solve the infinite-frequency problem (``Z_inf``; default True).
-        The accuracy pilots and :func:`frank_coefficients` do not need it.
+        The accuracy pilots and the lean solves of strip theory
+        (``solve_frank(..., infinite_frequency=False)``) do not need it.
     _first_path : int
         Private (tests): first solver path tried per class, 0 real LU with Sherman–Morrison
         (default), 1 the shifted real split, 2 the complex LU.
@@ -255,11 +256,11 @@ def _mirror_potentials(phi, parity):
 class ContourPotentials:
     """Radiation potentials of one panelling on the whole contour, as arrays (no Dataset).
 
-    What :func:`frank_coefficients` keeps with ``return_potentials=True``:
-    the array form of :func:`radiation_potentials` for the panellings of the
-    coefficient run itself (coarse :math:`N` and fine :math:`2N` with the
-    default Richardson pair), so that a caller that integrates the potentials
-    over the contour (strip theory's STF excitation) needs no second solve.
+    What :func:`solve_frank` keeps with ``potentials=True``: the array form of
+    :func:`radiation_potentials` for the panellings of the run itself (coarse
+    :math:`N` and fine :math:`2N` with the default Richardson pair), so that a
+    caller that integrates the potentials over the contour (strip theory's STF
+    excitation) integrates exactly what the coefficients were solved with.
 
     Attributes
     ----------

@@ -52,15 +52,6 @@ def _read_rao(path):
     return io.read(path)
 
 
-def _units(ds, name):
-    u = ds[name].attrs.get("units", "") if name in ds else ""
-    if u.endswith("/m"):
-        u = u[:-2].strip()
-        if u.startswith("(") and u.endswith(")"):
-            u = u[1:-1]
-    return u
-
-
 def _fmt(v):
     return f"{v:11.4g}"
 

@@ -56,7 +56,7 @@ from scipy.optimize import brentq
 from .response import check_rao_dataset, response_variables, sorted_by_omega, with_relative_velocity
 from ..errors import SpectralInputError
 from .spectra import spectrum_values, spreading_weights
-from .statistics import EULER_GAMMA
+from .statistics import EULER_GAMMA  # noqa: F401  (stripcore.longterm.EULER_GAMMA is public)
 
 SECONDS_PER_YEAR = 365.25 * 86400.0
 #: Default tolerance on the sum of a scatter diagram (published tables are rounded).

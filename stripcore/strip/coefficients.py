@@ -110,10 +110,11 @@ def _solve_station(section, omega, method, rho, g, options, keep_potentials=Fals
     if callable(method):
         a, b = method(section, omega)
         return np.asarray(a, float), np.asarray(b, float), None, False, False
-    opts = {"dofs": ("Heave",), **options}       # strip theory of vertical motions needs heave only
+    # strip theory of vertical motions needs heave only; the route options may override these
+    opts = {"dofs": ("Heave",), "lenient": True, "coefficients_only": True, **options}
     if keep_potentials:
         opts["potentials"] = True
-    sol = sections.solve(section, omega, method, rho=rho, g=g, lenient=True, coefficients_only=True, **opts)
+    sol = sections.solve(section, omega, method, rho=rho, g=g, **opts)
     a, b = sol.coefficient("Heave")
     return (np.asarray(a, float), np.asarray(b, float), sol.potentials,
             bool(sol.attrs.get("lewis_clipped", 0)), not sol.attrs.get("converged", 1))
@@ -163,7 +164,7 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         Frequencies :math:`|\\omega_e|` [rad/s], >= 0 (values below
         :data:`OMEGA_FLOOR` are evaluated at the floor; the caller flags them).
     method : str or callable
-        Section method of :func:`sections.radiation`, or
+        Section route of :func:`sections.solve`, or
         ``provider(section, omega) -> (a33, b33)``.
     rho, g : float
         Density [kg/m³], gravity [m/s²].
@@ -179,11 +180,12 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
         ``progress(done, total)`` after each station.
     keep_potentials : bool, default False
         Method ``"frank"`` only: keep the heave radiation potentials of every
-        station's two panellings (attribute ``potentials``; for
-        :func:`stripcore.excitation.stf_excitation`). The coefficients are
-        the same either way.
+        station's panellings (attribute ``potentials``; for
+        :func:`stripcore.strip.excitation.stf_excitation`). The coefficients
+        are the same either way.
     **options
-        Passed to :func:`sections.radiation`.
+        Route options passed to :func:`sections.solve` (they may override its
+        ``dofs``, ``lenient`` and ``coefficients_only``).
 
     Returns
     -------
@@ -192,7 +194,7 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
     t0 = time.perf_counter()
     om = np.maximum(np.abs(np.asarray(omega, float)).ravel(), OMEGA_FLOOR)
     uniq = np.unique(om)
-    _check_arguments(method, frequencies, interpolation, keep_potentials)
+    _check_arguments(method, frequencies, interpolation, keep_potentials, options)
     interp = CubicSpline if interpolation == "spline" else PchipInterpolator
     present = [i for i, s in enumerate(hull_sections) if s is not None]
     clipped, unconverged = [], []
@@ -210,7 +212,22 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
                                time.perf_counter() - t0, sorted(set(unconverged)), grid, pots)
 
 
-def _check_arguments(method, frequencies, interpolation, keep_potentials):
+def midship_probe(present):
+    """The probe station at midship: the middle one of the immersed stations ``present``."""
+    return present[len(present) // 2]
+
+
+def probe_stations(present):
+    """The stations whose table interpolation error is measured: quarter points and midship."""
+    return sorted({present[len(present) // 4], midship_probe(present), present[(3 * len(present)) // 4]})
+
+
+def table_midpoints(grid):
+    """The geometric midpoints of the frequency table, where its interpolation error is measured."""
+    return np.sqrt(grid[:-1] * grid[1:])
+
+
+def _check_arguments(method, frequencies, interpolation, keep_potentials, options):
     """ValueError naming the bad argument of :func:`section_coefficients`."""
     if frequencies not in ("auto", "exact", "table"):
         raise ValueError(f"section_coefficients: frequencies must be 'auto', 'exact' or 'table', got {frequencies!r}")
@@ -219,6 +236,12 @@ def _check_arguments(method, frequencies, interpolation, keep_potentials):
     if keep_potentials and method != "frank":
         raise ValueError(f"section_coefficients: keep_potentials needs method='frank' (the contour potentials "
                          f"of the Frank panels), got {method!r}")
+    if "potentials" in options:
+        raise ValueError("section_coefficients: 'potentials' is not a route option here; keep_potentials=True "
+                         "keeps the potentials of the coefficient run")
+    dofs = options.get("dofs")
+    if dofs is not None and "Heave" not in (dofs if not isinstance(dofs, str) else (dofs,)):
+        raise ValueError(f"section_coefficients: dofs={dofs!r} leaves out 'Heave', which strip theory needs")
 
 
 def _measured_table(hull_sections, present, uniq, solve, interp, table_points, table_tolerance):
@@ -235,10 +258,10 @@ def _measured_table(hull_sections, present, uniq, solve, interp, table_points, t
     if hi <= lo * (1 + 1e-12):
         hi = lo * 1.01
     n = table_points
-    probe = sorted({present[len(present) // 4], present[len(present) // 2], present[(3 * len(present)) // 4]})
+    probe = probe_stations(present)
     while True:
         grid = np.geomspace(lo, hi, n)
-        mid = np.sqrt(grid[:-1] * grid[1:])
+        mid = table_midpoints(grid)
         err = 0.0
         probed = {}
         for i in probe:
@@ -291,4 +314,4 @@ def _station_coefficients(hull_sections, present, om, grid, kind, solve, interp,
     return a, b, pots
 
 
-__all__ = ["SectionCoefficients", "section_coefficients", "TABLE_TOLERANCE", "TABLE_POINTS", "OMEGA_FLOOR"]
+__all__ = ["SectionCoefficients", "section_coefficients", "probe_stations", "midship_probe", "table_midpoints", "TABLE_TOLERANCE", "TABLE_POINTS", "OMEGA_FLOOR"]

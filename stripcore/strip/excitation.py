@@ -12,11 +12,11 @@ amplitude:
           \\int_C\\hat\\varphi_3\\,(n_z-in_y\\sin\\mu)\\,e^{kz}e^{-iky\\sin\\mu}\\,dl,
 
 with :math:`\\hat\\varphi_3` the 2-D heave radiation potential per unit
-velocity at the encounter frequency (Frank, :func:`sections.frank.radiation_potentials`;
-for :math:`\\omega_e<0` its complex conjugate, the convention of the signed
+velocity at the encounter frequency (the Frank potentials of the section-coefficient run,
+:class:`sections.frank.ContourPotentials`; for :math:`\\omega_e<0` its complex conjugate, the convention of the signed
 encounter frequency, §5.1). The speed part of the diffraction force is STF's
 :math:`-\\frac{U}{i\\omega_e}\\partial_xF'_D`, an exact derivative that the
-engine integrates to boundary values (:func:`stripcore.fukuda.operator`); it
+engine integrates to boundary values (:func:`stripcore.strip.fukuda.operator`); it
 yields STF's :math:`\\frac{U}{i\\omega_e}F'_D(x_A)` transom term with
 ``end_terms=True``.
 
@@ -44,6 +44,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from .coefficients import midship_probe, table_midpoints
+
 EXCITATIONS = ("relative_motion", "stf")
 
 
@@ -59,7 +61,8 @@ class SectionalExcitation:
     table_error : float
         Measured relative interpolation error of :math:`F'_D` (0 if exact).
     panels : list of tuple
-        (N, 2N) body panels per half-section of each station (None for an end).
+        Body panels per half-section of the panellings of each station: (N, 2N) for the
+        Richardson pair, (N,) for a single panelling; None for an end.
     seconds : float
         Wall time.
     """
@@ -134,8 +137,8 @@ def _contour_sums(pot, pairs, c_mu, x, heave_phi):
     return fk * phase, fd * phase
 
 
-def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, potentials, rho=1025.0,
-                   g=9.81) -> SectionalExcitation:
+def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, potentials=None, rho=1025.0,
+                   g=9.81, section_options=None) -> SectionalExcitation:
     """STF sectional Froude–Krylov and diffraction forces of every station (module docstring).
 
     Parameters
@@ -160,6 +163,9 @@ def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, potentials,
         frequencies ``grid``, and on the midship station also at the table
         midpoints (for ``table_error``).
     rho, g : float
+    section_options : dict, optional
+        Must be empty: the potentials carry the route options of the run
+        that solved them (nothing is solved here).
 
     Returns
     -------
@@ -175,6 +181,9 @@ def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, potentials,
     t0 = time.perf_counter()
     omega, k, omega_e, mu = (np.asarray(v, float).ravel() for v in (omega, k, omega_e, mu))
     grid = np.unique(np.asarray(grid, float))
+    if section_options:
+        raise ValueError(f"stf_excitation: section_options {sorted(section_options)} have no effect: the potentials "
+                         "carry the options of the coefficient run that solved them")
     if potentials is None or len(potentials) != len(hull_sections):
         raise ValueError("stf_excitation: potentials must be the coefficient run's, one entry per station "
                          "(section_coefficients(..., method='frank', keep_potentials=True).potentials)")
@@ -185,7 +194,7 @@ def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, potentials,
     fd = np.zeros((omega.size, n_st), complex)
     panels = [None] * n_st
     exact = grid.size == np.unique(awe).size and np.allclose(np.unique(awe), grid)
-    mid = np.sqrt(grid[:-1] * grid[1:])          # formed as in section_coefficients (same floats)
+    mid = table_midpoints(grid)
     pu, inv = np.unique(np.stack([k, s_mu], axis=1), axis=0, return_inverse=True)
     pairs = (pu[:, 0], pu[:, 1], inv.ravel())
     if exact:
@@ -195,7 +204,7 @@ def stf_excitation(hull_sections, x, omega, k, omega_e, mu, *, grid, potentials,
         # formed once, replaces one spline fit per station and panelling (same values to round-off)
         spline_c = CubicSpline(np.log(grid), np.eye(grid.size), axis=0)(np.log(awe))
     present = [i for i, s in enumerate(hull_sections) if s is not None]
-    probe = present[len(present) // 2] if present else None
+    probe = midship_probe(present) if present else None
     table_error = 0.0
     for i in present:
         contours, rows = _recorded(potentials[i], i, grid)

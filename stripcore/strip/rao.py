@@ -132,7 +132,7 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
     """
     t_start = time.perf_counter()
     args = _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_over_length, froude_number, x,
-                              section_method, theory, excitation)
+                              section_method, theory, excitation, section_options)
     grid = _frequency_grid(args.speeds, args.headings, args.omega, hull.g)
     coef = _section_coefficients(hull, grid, section_method, excitation, frequencies, progress, section_options)
     model = StripModel.from_hull(hull)
@@ -157,7 +157,7 @@ class _Arguments:
 
 
 def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_over_length, froude_number, x,
-                       section_method, theory, excitation) -> _Arguments:
+                       section_method, theory, excitation, section_options=None) -> _Arguments:
     """The arguments of :func:`rao` as arrays, or :class:`~stripcore.errors.RaoInputError` naming the bad one."""
     g, L = hull.g, hull.length
     if (omega is None) == (wavelength_over_length is None):
@@ -190,6 +190,9 @@ def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_ov
         # 0.8 instead of 0 in beam seas at Fn 0.2)
         raise RaoInputError("excitation='stf' is Salvesen–Tuck–Faltinsen's and pairs with their coefficients, "
                             "theory='modified' (docs/theory.md §5.8)", "excitation")
+    if section_options is not None and not isinstance(section_options, dict):
+        raise RaoInputError(f"section_options must be a dict of section-route options (sections.solve), got "
+                            f"{type(section_options).__name__}", "section-options")
     xo = np.asarray(hull.x, float) if x is None else _as_1d("x", x)
     return _Arguments(omega, mu, U, xo)
 
