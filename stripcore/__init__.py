@@ -26,12 +26,18 @@ import sys
 
 from ._version import __version__
 
-from . import _aliases, cli, hull, io, spectral, strip
+from . import _aliases, hull, io, spectral, strip
 from .errors import CaseError, HullInputError, MassError, OffsetsError, RaoInputError, SpectralInputError
 from .hull import Hull, Hydrostatics, MassDistribution
 from .strip import nondimensional, rao
 
 _aliases.register(sys.modules[__name__])
+
+
+def __getattr__(name):
+    """The command line and its old module paths, on first use (:mod:`stripcore._aliases`)."""
+    return _aliases.attribute(__name__, name)
+
 
 __all__ = ["__version__", "Hull", "Hydrostatics", "MassDistribution", "rao", "nondimensional", "hulls", "io",
            "waves", "fukuda", "spectra", "response", "statistics", "slamming", "longterm", "HullInputError",
