@@ -86,6 +86,13 @@ from .route import (frank_coefficients, frank_radiation, irregular_wavenumbers, 
                     radiation_potentials, solve_frank, wave_excitation)
 from .solution import ContourPotentials, FrankSolution, solve_panelling
 
+# names that were importable from sections.frank as a single module (public names are a contract)
+from ..dataset import radiation_dataset, select_dofs  # noqa: E402,F401
+from ..errors import InvalidSectionError  # noqa: E402,F401
+from ..geometry import Section  # noqa: E402,F401
+from ..green import TABLE_LOG_RANGE, TWO_PI, fast_table, g_fast, g_table_row  # noqa: E402,F401
+from ..radiation import register, validate_omega  # noqa: E402,F401
+
 #: Names provided by :mod:`sections.bench` (looked up on first access: bench imports this package).
 _BENCH_NAMES = {"benchmark": "frank_benchmark", "print_benchmark": "print_frank_benchmark"}
 

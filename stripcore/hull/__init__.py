@@ -24,6 +24,11 @@ from .mass import MassDistribution, mass_distribution
 from .offsets import WaterlineOffsets
 from .readers import read_hull
 
+# names that were importable from stripcore.hull as a single module (public names are a contract)
+from sections import InvalidSectionError, Section, ZeroAreaSectionError  # noqa: E402,F401
+from ..errors import OffsetsError  # noqa: E402,F401
+from .quadrature import station_positions, trapezoid_weights  # noqa: E402,F401
+
 
 def _from_offsets(cls, path, **options) -> Hull:
     """Hull from an offsets file: long-format CSV, Series 60 fractional table or TOML case file.

@@ -38,6 +38,8 @@ import numpy as np
 from scipy.interpolate import CubicSpline, PchipInterpolator
 
 import sections
+from sections.dataset import DOFS  # noqa: F401  (importable from here before the package layout)
+from sections.errors import ConvergenceError, LewisRangeError  # noqa: F401  (likewise)
 
 #: Default relative interpolation tolerance of the frequency table.
 TABLE_TOLERANCE = 1e-3

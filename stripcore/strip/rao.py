@@ -24,7 +24,7 @@ import xarray as xr
 
 from .._version import __version__
 from .coefficients import OMEGA_FLOOR, section_coefficients
-from ..errors import RaoInputError
+from ..errors import CaseError, RaoInputError  # noqa: F401  (CaseError: importable from here before)
 from .excitation import EXCITATIONS, stf_excitation
 from .fukuda import THEORIES, StripModel, run
 from .waves import froude_number as _froude, omega_from_wavelength, speed_from_froude
