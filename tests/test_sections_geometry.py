@@ -200,15 +200,9 @@ def test_linear_self_intersection_rule_agrees_with_brute_force(steps):
     assert not np.any(np.triu(hit, k=2))
 
 
-def test_pchip_matches_scipy_pchip_interpolator():
-    """geometry.pchip is scipy's PchipInterpolator (second implementation as the truth), incl. flat
-    runs, sign changes (zero derivatives) and two-point pieces."""
-    from scipy.interpolate import PchipInterpolator
-
-    from sections.geometry import pchip
-
-    rng = np.random.default_rng(7)
-    for trial in range(300):
+def _pchip_cases(rng, n=300):
+    """Random PCHIP data: 2-11 nodes, every third set monotone, every fifth with a repeated value."""
+    for trial in range(n):
         x = np.unique(rng.uniform(0.0, 10.0, rng.integers(2, 12)))
         if x.size < 2:
             continue
@@ -217,6 +211,18 @@ def test_pchip_matches_scipy_pchip_interpolator():
             y = np.cumsum(np.abs(y))                   # monotone data
         if trial % 5 == 0:
             y[rng.integers(0, x.size)] = y[0]          # a repeated value (zero secant)
+        yield x, y
+
+
+def test_pchip_matches_scipy_pchip_interpolator():
+    """geometry.pchip is scipy's PchipInterpolator (second implementation as the truth), incl. flat
+    runs, sign changes (zero derivatives) and two-point pieces."""
+    from scipy.interpolate import PchipInterpolator
+
+    from sections.geometry import pchip
+
+    rng = np.random.default_rng(7)
+    for x, y in _pchip_cases(rng):
         xi = np.linspace(x[0], x[-1], 41)
         np.testing.assert_allclose(pchip(x, (y,), xi)[0], PchipInterpolator(x, y)(xi), rtol=0, atol=1e-13)
 
@@ -228,15 +234,7 @@ def test_pchip_interpolates_and_preserves_shape():
     from sections.geometry import pchip
 
     rng = np.random.default_rng(7)
-    for trial in range(300):
-        x = np.unique(rng.uniform(0.0, 10.0, rng.integers(2, 12)))
-        if x.size < 2:
-            continue
-        y = rng.normal(size=x.size)
-        if trial % 3 == 0:
-            y = np.cumsum(np.abs(y))                   # monotone data
-        if trial % 5 == 0:
-            y[rng.integers(0, x.size)] = y[0]          # a repeated value (zero secant)
+    for x, y in _pchip_cases(rng):
         np.testing.assert_allclose(pchip(x, (y,), x)[0], y, rtol=0, atol=1e-13)
         for a, b, ya, yb in zip(x[:-1], x[1:], y[:-1], y[1:]):
             v = pchip(x, (y,), np.linspace(a, b, 17))[0]
