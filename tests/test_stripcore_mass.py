@@ -35,6 +35,8 @@ def test_gyradius_range(hull):
     h = hull.with_mass(pitch_gyradius=0.22 * hull.length)
     assert h.mass.pitch_gyradius == pytest.approx(0.22 * hull.length, rel=1e-12)
     with pytest.raises(MassError, match=r"attainable \[.*\] L"):
+        hull.with_mass(pitch_gyradius=0.45 * hull.length, accept_unusual_mass=True)
+    with pytest.raises(MassError, match="gyradius-implausible"):
         hull.with_mass(pitch_gyradius=0.45 * hull.length)
 
 

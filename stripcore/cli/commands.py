@@ -8,8 +8,8 @@ import numpy as np
 
 from ..hull import embedded
 from ..io import netcdf
-from ..io.case import Case, read_case
-from ..strip.rao import rao
+from ..io.case import Case, check_outputs, read_case
+from ..strip.rao import FREQUENCY_MODES, rao
 from .bench import main as bench_main
 from .hull_info import add_hull_parser, cmd_hull_info
 
@@ -21,6 +21,12 @@ KG = KB, pitch gyradius 0.25 L, Fn 0.2, headings 90, 105, ..., 180 deg (180 = he
 With CASE (a TOML file, see 'python -c "import stripcore.io.case; help(stripcore.io.case)"'):
 hull, masses, speeds or Froude numbers, headings in degrees, frequencies or lambda/L, cuts,
 section method and output names come from the file.
+--frequencies chooses how the section coefficients are evaluated over |omega_e|: exact (every
+distinct frequency), table (a table with a measured interpolation error) or auto (exact when
+there are few; the netCDF attribute section_frequencies says which). A KG or pitch gyradius
+implausible for the hull (a unit slip such as KG in mm) is refused; --accept-unusual-mass keeps
+an unusual but intended value (GM_L <= 0 is refused all the same). The netCDF file and the plot
+must be two different files.
 """
 
 
@@ -46,7 +52,13 @@ def _default_case():
 
 
 def cmd_rao(args):
-    case = read_case(args.case) if args.case else _default_case()
+    accept = True if getattr(args, "accept_unusual_mass", False) else None
+    if args.case:
+        case = read_case(args.case, accept_unusual_mass=accept)
+    else:
+        case = _default_case()
+        if accept:
+            case.hull = case.hull.with_mass(accept_unusual_mass=True)
     if args.output:
         case.netcdf = args.output
     if args.plot is not None:
@@ -59,6 +71,9 @@ def cmd_rao(args):
         case.run["theory"] = args.theory
     if args.excitation:
         case.run["excitation"] = args.excitation
+    if getattr(args, "frequencies", None):
+        case.run["frequencies"] = args.frequencies
+    check_outputs(case.netcdf, case.plot, inputs=(args.case,) if args.case else ())
     show = args.progress or (args.progress is None and sys.stderr.isatty())
     if not args.quiet:
         print(f"stripcore rao: {case.title or case.hull.name}")
@@ -68,7 +83,7 @@ def cmd_rao(args):
         netcdf.write(ds, case.netcdf)
     if case.plot:
         from .plot import plot_rao
-        plot_rao(ds, case.plot)
+        plot_rao(ds, case.plot, written=(case.netcdf,) if case.netcdf else ())
     if not args.quiet:
         n = ds.heave.size
         print(f"  {n} cases ({ds.sizes['forward_speed']} speeds x {ds.sizes['wave_direction']} headings x "
@@ -104,6 +119,12 @@ def add_rao_parser(sub):
     r.add_argument("--excitation", choices=["relative_motion", "stf"],
                    help="wave excitation: relative motion with the Smith factor (default) or STF's Froude-Krylov + "
                         "diffraction from the Frank potentials (with --section-method frank --theory modified)")
+    r.add_argument("--frequencies", choices=list(FREQUENCY_MODES),
+                   help="section coefficients over |omega_e|: exact, table (measured interpolation error) or auto "
+                        "(default; exact when there are few frequencies)")
+    r.add_argument("--accept-unusual-mass", action="store_true",
+                   help="keep a KG or pitch gyradius outside the plausible range for the hull (an unusual but "
+                        "intended value; GM_L <= 0 is refused all the same)")
     r.add_argument("--progress", action="store_true", default=None, help="show a progress bar (default on a terminal)")
     r.add_argument("-q", "--quiet", action="store_true", help="print nothing on success")
     r.set_defaults(func=cmd_rao)

@@ -16,11 +16,14 @@
 """
 from __future__ import annotations
 
+import difflib
 import time
 from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
+
+from sections.radiation import ROUTES, SOLVERS
 
 from .._version import __version__
 from .coefficients import OMEGA_FLOOR, section_coefficients
@@ -46,8 +49,20 @@ CONVENTIONS = (
 LOW_ENCOUNTER_THRESHOLD = 0.5
 
 
+#: How the section coefficients are evaluated over |omega_e| (:mod:`stripcore.strip.coefficients`).
+FREQUENCY_MODES = ("auto", "exact", "table")
+
+
 def _as_1d(name, v, *, positive=False, nonneg=False):
-    arr = np.atleast_1d(np.asarray(v, dtype=float))
+    try:
+        raw = np.asarray(v) if not isinstance(v, (str, bytes, dict, set)) else None
+    except (TypeError, ValueError):             # ragged nested lists
+        raw = None
+    if raw is None or raw.dtype.kind not in "iuf":
+        what = type(v).__name__ if raw is None or raw.dtype.kind != "b" else "booleans"
+        raise RaoInputError(f"{name} must be a number or a 1-D array of numbers, got {what} {v!r}"[:200],
+                            "not-a-number")
+    arr = np.atleast_1d(raw.astype(float))
     if arr.ndim != 1 or arr.size == 0:
         raise RaoInputError(f"{name} must be a scalar or a non-empty 1-D array", "shape")
     bad = ~np.isfinite(arr)
@@ -92,9 +107,13 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         modified (Tasai/Söding) strip theory (docs/theory.md §5.3, §5.8).
     end_terms : bool, default True
         Keep the transom end terms (STF) or drop them (KKJ) (docs/theory.md §5.8).
+        ``True`` or ``False`` only (strings such as ``"no"`` are refused).
     frequencies : {"auto", "exact", "table"}
         How the section coefficients are evaluated over :math:`|\\omega_e|`
-        (:mod:`stripcore.strip.coefficients`).
+        (:mod:`stripcore.strip.coefficients`): ``"exact"`` at every distinct
+        :math:`|\\omega_e|`, ``"table"`` on a table with a measured interpolation
+        error, ``"auto"`` exact when there are no more distinct frequencies than
+        table points; the Dataset attribute ``section_frequencies`` reports the choice.
     section_options : dict, optional
         Passed to :func:`sections.solve` (route options).
     progress : callable, optional
@@ -128,11 +147,14 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
     ------
     RaoInputError
         A :class:`~stripcore.errors.CaseError`: bad frequencies, headings (outside :math:`[0,2\\pi]`,
-        e.g. degrees), negative speeds, both or neither of a pair of alternatives, bad options.
+        e.g. degrees), negative speeds, both or neither of a pair of alternatives, bad options: an
+        enumeration outside its values (named in the message), a boolean that is not ``True``/``False``,
+        a number that is not a number, a hull that is not a :class:`~stripcore.Hull`.
     """
     t_start = time.perf_counter()
     args = _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_over_length, froude_number, x,
-                              section_method, theory, excitation, section_options)
+                              section_method, theory, excitation, section_options, end_terms=end_terms,
+                              frequencies=frequencies, progress=progress)
     grid = _frequency_grid(args.speeds, args.headings, args.omega, hull.g)
     coef = _section_coefficients(hull, grid, section_method, excitation, frequencies, progress, section_options)
     model = StripModel.from_hull(hull)
@@ -156,9 +178,45 @@ class _Arguments:
     x: np.ndarray           # output positions [m], midship axes
 
 
+def _choice(name, value, allowed):
+    """``value`` if it is one of the strings ``allowed``, else :class:`RaoInputError` naming them (and the nearest)."""
+    if isinstance(value, str) and value in allowed:
+        return value
+    near = difflib.get_close_matches(value, list(allowed), n=1) if isinstance(value, str) else []
+    hint = f" (did you mean {near[0]!r}?)" if near else ""
+    raise RaoInputError(f"{name} must be one of {', '.join(repr(a) for a in allowed)}, got {value!r}{hint}", name)
+
+
+def _check_options(hull, section_method, theory, excitation, section_options, end_terms, frequencies, progress):
+    """The options of :func:`rao` (hull, enumerations, booleans, callables), or :class:`RaoInputError`."""
+    if not all(hasattr(hull, a) for a in ("x", "sections", "length", "rho", "g", "mass", "draft")):
+        raise RaoInputError(f"hull must be a stripcore.Hull (stripcore.Hull.from_offsets, stripcore.hulls...), got "
+                            f"{type(hull).__name__}", "hull")
+    if not isinstance(end_terms, (bool, np.bool_)):
+        raise RaoInputError(f"end_terms must be True or False, got {type(end_terms).__name__} {end_terms!r} "
+                            "(a string such as 'false' or 'no' is not read as a boolean)", "not-a-boolean")
+    _choice("theory", theory, THEORIES)
+    _choice("excitation", excitation, EXCITATIONS)
+    _choice("frequencies", frequencies, FREQUENCY_MODES)
+    if not callable(section_method):
+        _choice("section_method", section_method, tuple(sorted(set(SOLVERS) | set(ROUTES))))
+    if progress is not None and not callable(progress):
+        raise RaoInputError(f"progress must be a callable progress(done, total) or None, got "
+                            f"{type(progress).__name__}", "progress")
+    if section_options is not None and not isinstance(section_options, dict):
+        raise RaoInputError(f"section_options must be a dict of section-route options (sections.solve), got "
+                            f"{type(section_options).__name__}", "section-options")
+
+
 def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_over_length, froude_number, x,
-                       section_method, theory, excitation, section_options=None) -> _Arguments:
-    """The arguments of :func:`rao` as arrays, or :class:`~stripcore.errors.RaoInputError` naming the bad one."""
+                       section_method, theory, excitation, section_options=None, *, end_terms=True,
+                       frequencies="auto", progress=None) -> _Arguments:
+    """The arguments of :func:`rao` as arrays, or :class:`~stripcore.errors.RaoInputError` naming the bad one.
+
+    Enumerations must be one of their strings (the message names the allowed ones), booleans must be
+    ``True``/``False`` (``"false"`` and ``"no"`` are refused, not read as true), numbers must be numbers.
+    """
+    _check_options(hull, section_method, theory, excitation, section_options, end_terms, frequencies, progress)
     g, L = hull.g, hull.length
     if (omega is None) == (wavelength_over_length is None):
         raise RaoInputError("give exactly one of omega and wavelength_over_length", "frequencies")
@@ -177,10 +235,6 @@ def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_ov
         U = speed_from_froude(_as_1d("froude_number", froude_number, nonneg=True), L, g)
     else:
         U = _as_1d("forward_speed", forward_speed, nonneg=True)
-    if theory not in THEORIES:
-        raise RaoInputError(f"theory must be one of {THEORIES}, got {theory!r}", "theory")
-    if excitation not in EXCITATIONS:
-        raise RaoInputError(f"excitation must be one of {EXCITATIONS}, got {excitation!r}", "excitation")
     if excitation == "stf" and section_method != "frank":
         raise RaoInputError(f"excitation='stf' integrates the Frank heave potentials over the contours: it needs "
                             f"section_method='frank' (got {section_method!r})", "excitation")
@@ -190,9 +244,6 @@ def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_ov
         # 0.8 instead of 0 in beam seas at Fn 0.2)
         raise RaoInputError("excitation='stf' is Salvesen–Tuck–Faltinsen's and pairs with their coefficients, "
                             "theory='modified' (docs/theory.md §5.8)", "excitation")
-    if section_options is not None and not isinstance(section_options, dict):
-        raise RaoInputError(f"section_options must be a dict of section-route options (sections.solve), got "
-                            f"{type(section_options).__name__}", "section-options")
     xo = np.asarray(hull.x, float) if x is None else _as_1d("x", x)
     return _Arguments(omega, mu, U, xo)
 
@@ -369,4 +420,4 @@ def nondimensional(ds: xr.Dataset) -> xr.Dataset:
     return out
 
 
-__all__ = ["rao", "nondimensional", "CONVENTIONS", "LOW_ENCOUNTER_THRESHOLD"]
+__all__ = ["rao", "nondimensional", "CONVENTIONS", "LOW_ENCOUNTER_THRESHOLD", "FREQUENCY_MODES"]
