@@ -14,9 +14,16 @@ runs at the two ends of the hull.
 All integrals along x use the trapezoid rule on the stations
 (:mod:`stripcore.hull.quadrature`), the same rule as the motion equations and the
 loads (docs/theory.md §5.10).
+
+A station given with more than :data:`MAX_STATION_POINTS` contour points (a CAD export
+digitised every millimetre) is resampled along its arc length to that many points on
+entry, and ``notes`` say which stations: the section solvers' work grows with the square
+of the point count, and strip theory gains nothing from such density.
 """
 from __future__ import annotations
 
+import sys
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,6 +38,46 @@ from .quadrature import station_positions, trapezoid_weights
 
 DEFAULT_RHO = 1025.0
 DEFAULT_G = 9.81
+
+#: Most contour points a station keeps; denser stations are resampled to this many on entry
+#: (arc length, linear between the given points, clustered toward the waterline; corners kept).
+MAX_STATION_POINTS = 1000
+
+#: Seconds of hull work (reading, resampling) after which progress is shown on a terminal (stderr).
+PROGRESS_DELAY = 1.0
+
+
+class _Progress:
+    """Progress of long hull work as one line on stderr, rewritten in place.
+
+    Shown only when stderr is a terminal and the work has run longer than :data:`PROGRESS_DELAY`
+    seconds; :meth:`close` clears the line, so pipes, logs and short runs see nothing.
+    """
+
+    def __init__(self, what, total, stream=None):
+        self.what = what
+        self.total = int(total)
+        self.stream = sys.stderr if stream is None else stream
+        self.start = time.monotonic()
+        self.shown = False
+        try:
+            self.tty = bool(self.stream.isatty())
+        except (AttributeError, ValueError):
+            self.tty = False
+
+    def update(self, done):
+        """Report ``done`` of ``total`` items (written only past the delay, on a terminal)."""
+        if self.tty and time.monotonic() - self.start > PROGRESS_DELAY:
+            self.stream.write(f"\r{self.what}: {done}/{self.total}")
+            self.stream.flush()
+            self.shown = True
+
+    def close(self):
+        """Clear the progress line, if one was written."""
+        if self.shown:
+            self.stream.write("\r" + " " * (len(self.what) + 2 * len(str(self.total)) + 3) + "\r")
+            self.stream.flush()
+            self.shown = False
 
 
 # --------------------------------------------------------------------------- hydrostatics
@@ -173,6 +220,9 @@ class Hull:
         labels = list(labels) if labels is not None else list(range(len(sections)))
         self.file = file
         _check_stations(x, sections, labels, file)
+        sections, note = _bound_station_points(sections, labels)
+        if note:
+            notes = tuple(notes) + (note,)
         if not (np.isfinite(length) and length > 0):
             raise OffsetsError(f"length must be positive, got {length!r}", "length", file=file)
         for name_, v in (("rho", rho), ("g", g)):
@@ -320,7 +370,12 @@ class Hull:
         else:
             offsets = self.offsets
         xs = station_positions(n_stations, self.x[0], self.x[-1], clustering)
-        secs = offsets.sections(xs)
+        progress = _Progress(f"{self.name}: resampling", xs.size)
+        secs = []
+        for k, v in enumerate(xs):
+            secs.append(offsets.section(float(v), name=f"x={v:.4g} m"))
+            progress.update(k + 1)
+        progress.close()
         mass = dict(self._mass_options)
         if "mass_per_length" in mass and mass.get("mass_x") is None:
             raise ValueError("Hull.resample: a weight curve given at the old stations cannot be carried over; "
@@ -399,6 +454,35 @@ class Hull:
                 f"stations={self.n_stations}, volume={self.volume:.6g} m3)")
 
 
+def _bound_station_points(sections, labels):
+    """Sections with at most :data:`MAX_STATION_POINTS` points each, and the note naming those resampled.
+
+    A denser section is resampled along its arc length (:meth:`sections.Section.resample`, linear
+    between the given points, so the new points lie on the given contour; waterline clustering as
+    default). Corners are kept as points unless the contour has so many (digitising noise) that
+    they would crowd out the rest. Returns ``(sections, note)``; ``note`` is ``None`` if no station
+    was resampled.
+    """
+    dense = [i for i, s in enumerate(sections) if s is not None and s.n_points > MAX_STATION_POINTS]
+    if not dense:
+        return sections, None
+    out = list(sections)
+    most = max(sections[i].n_points for i in dense)
+    for i in dense:
+        sec = sections[i]
+        corner_angle = np.radians(25.0)
+        if sec.corner_indices(corner_angle).size > MAX_STATION_POINTS // 10:
+            corner_angle = np.pi            # no turn exceeds pi: noise is not kept as corners
+        out[i] = sec.resample(MAX_STATION_POINTS, bilge_clustering=0.0, interpolation="linear",
+                              corner_angle=corner_angle)
+    names = [str(labels[i]) for i in dense]
+    which = (f"stations {', '.join(names)}" if len(names) <= 8
+             else f"{len(names)} stations ({names[0]} ... {names[-1]})")
+    note = (f"{which} had up to {most} contour points; resampled along the arc length to "
+            f"{MAX_STATION_POINTS} points each (MAX_STATION_POINTS)")
+    return out, note
+
+
 def _check_stations(x, sections, labels, file):
     """Station positions and sections that can form a hull, or :class:`OffsetsError` naming the station.
 
@@ -438,4 +522,4 @@ def _check_stations(x, sections, labels, file):
                            file=file, station=labels[i], x=x[i])
 
 
-__all__ = ["Hull", "Hydrostatics", "DEFAULT_RHO", "DEFAULT_G"]
+__all__ = ["Hull", "Hydrostatics", "DEFAULT_RHO", "DEFAULT_G", "MAX_STATION_POINTS", "PROGRESS_DELAY"]

@@ -23,12 +23,20 @@ Columns (case-insensitive, any order, extra columns ignored): ``station``
 (``station_index, x_from_AP_m, y_half_breadth_m, z_above_baseline_m``) are
 accepted; ``x_from_AP_m`` implies ``x_origin = AP``.
 
+The file is UTF-8 text (a leading byte-order mark, as Excel's "CSV UTF-8" writes it, is
+skipped), comma separated, with ``.`` as decimal point. Other encodings (Latin-1/Windows-1252
+bytes, UTF-16), binary files, ``;``- or tab-separated fields and decimal commas are refused with
+one line naming the file, the line and what was found. A station digitised more densely than
+:data:`~stripcore.hull.hull.MAX_STATION_POINTS` points (a CAD export) is resampled by
+:class:`~stripcore.Hull` and noted in ``hull.notes``.
+
 Series 60 fractional tables are read by :mod:`stripcore.hull.series60`; :func:`read_hull`
-recognises them by their header.
+recognises them by their header (:func:`hull_file_format`).
 """
 from __future__ import annotations
 
 import csv
+import math
 import os
 import re
 
@@ -37,7 +45,7 @@ import numpy as np
 from sections import InvalidSectionError, Section, ZeroAreaSectionError
 
 from ..errors import OffsetsError, wrap_section_error
-from .hull import Hull
+from .hull import Hull, _Progress
 from .offsets import WaterlineOffsets
 from .series60 import read_series60_table
 
@@ -47,6 +55,9 @@ _ALIASES = {
     "y": ("y", "y_m", "y_half_breadth_m", "half_breadth"),
     "z": ("z", "z_m", "z_above_baseline_m"),
 }
+
+#: What ``detached=`` of :func:`read_offsets_csv` accepts (``stripcore hull info --detached``).
+DETACHED_CHOICES = ("error", "drop", "bridge")
 
 #: Largest plausible half-breadth and height, as fractions of L (beyond: mixed units).
 MAX_HALF_BREADTH_OVER_L = 0.5
@@ -124,7 +135,7 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
     if x_origin.lower() not in ("ap", "midship"):
         raise OffsetsError(f"x_origin must be AP or midship, got {x_origin!r}", "header", file=file)
     from_ap = x_origin.lower() == "ap"
-    if detached not in ("error", "drop", "bridge"):
+    if detached not in DETACHED_CHOICES:
         raise ValueError(f"read_offsets_csv: detached must be 'error', 'drop' or 'bridge', got {detached!r}")
 
     stations = _station_rows(data_lines[1:], cols, idx, scale, file)
@@ -133,12 +144,15 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
     _check_labels(stations, file)
     xs = _station_x(stations, L, from_ap, file)
     secs, used, dropped = [], [], []
-    for st, xi in zip(stations, xs):
+    progress = _Progress(f"{file}: sections", len(stations))
+    for k, (st, xi) in enumerate(zip(stations, xs)):
         y, z, lines_used, cut = _station_offsets(st, xi, L, T, detached, neck, file)
         if cut:
             dropped.append(st["label"])
         used.append((y, z))
         secs.append(_station_section(y, z, T, file=file, label=st["label"], x=xi, lines=lines_used))
+        progress.update(k + 1)
+    progress.close()
     _check_mixed_units(secs, stations, xs, file)
 
     notes = [f"offsets read from {file} (units {units})"]
@@ -156,16 +170,77 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
 
 
 def _read_lines(path, file):
-    """The lines of the file, or :class:`OffsetsError` if it cannot be read or holds no offsets."""
-    try:
-        with open(path, newline="") as fh:
-            text = fh.read()
-    except OSError as e:
-        raise OffsetsError(f"cannot read the file: {e.strerror}", "unreadable", file=file) from None
-    lines = text.splitlines()
+    """The lines of the file, or :class:`OffsetsError` if it cannot be read, is not UTF-8 text or holds no offsets."""
+    lines = read_text(path, file).splitlines()
     if not any(ln.strip() and not ln.strip().startswith("#") for ln in lines):
         raise OffsetsError("the file is empty (no header, no offsets)", "empty-file", file=file, line=1)
     return lines
+
+
+def read_text(path, file=None):
+    """The text of an offsets file: UTF-8, a leading byte-order mark skipped.
+
+    Parameters
+    ----------
+    path : str, path-like or file-like
+        A file name, or an open file (text or binary) whose ``read()`` gives its content.
+    file : str, optional
+        Name used in messages; default the base name of ``path``.
+
+    Raises
+    ------
+    OffsetsError
+        The file cannot be read (rule ``unreadable``), holds binary data (``binary-file``), is UTF-16/32
+        text (``encoding``) or bytes that are not UTF-8 (``not-utf8``, e.g. a Latin-1 or Windows-1252
+        export), each naming the file and the line.
+    """
+    if file is None:
+        file = os.path.basename(str(getattr(path, "name", path)))
+    if hasattr(path, "read"):
+        data = path.read()
+    else:
+        try:
+            with open(path, "rb") as fh:
+                data = fh.read()
+        except OSError as e:
+            raise OffsetsError(f"cannot read the file: {e.strerror or e}", "unreadable", file=file) from None
+    if isinstance(data, str):
+        return data[1:] if data.startswith("\ufeff") else data
+    return decode_text(data, file)
+
+
+#: Byte-order marks of encodings other than UTF-8 (UTF-32 first: its LE mark starts with UTF-16's).
+_OTHER_BOMS = ((b"\xff\xfe\x00\x00", "UTF-32"), (b"\x00\x00\xfe\xff", "UTF-32"),
+               (b"\xff\xfe", "UTF-16"), (b"\xfe\xff", "UTF-16"))
+_SAVE_AS_UTF8 = "save it as UTF-8 (Excel: 'CSV UTF-8 (comma delimited)')"
+
+
+def decode_text(data: bytes, file=None) -> str:
+    """``data`` decoded as UTF-8 text (a leading byte-order mark dropped), or :class:`OffsetsError`.
+
+    Binary content (a NUL byte or another control character than tab, line feed, form feed and
+    carriage return), a UTF-16/32 byte-order mark and bytes that are not valid UTF-8 are refused,
+    naming the line and the byte (see :func:`read_text`).
+    """
+    for bom, enc in _OTHER_BOMS:
+        if data.startswith(bom):
+            raise OffsetsError(f"{enc} text (byte-order mark {bom.hex(' ').upper()}); the reader needs UTF-8: "
+                               f"{_SAVE_AS_UTF8}", "encoding", file=file, line=1)
+    ctrl = re.search(rb"[\x00-\x08\x0b\x0e-\x1f\x7f]", data)
+    if ctrl:
+        pos = ctrl.start()
+        raise OffsetsError(f"binary data, not a text file: byte 0x{data[pos]:02X} at offset {pos} (a spreadsheet "
+                           "workbook or another binary format? export it as CSV)", "binary-file", file=file,
+                           line=data.count(b"\n", 0, pos) + 1)
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        pos = e.start
+        line = data.count(b"\n", 0, pos) + 1
+        col = pos - (data.rfind(b"\n", 0, pos) + 1) + 1
+        guess = data[pos:pos + 1].decode("cp1252", errors="replace")
+        raise OffsetsError(f"byte 0x{data[pos]:02X} at column {col} is not UTF-8 (Latin-1/Windows-1252 text, "
+                           f"{guess!r}?); {_SAVE_AS_UTF8}", "not-utf8", file=file, line=line) from None
 
 
 def _header(meta, length, draft, units, file):
@@ -185,6 +260,7 @@ def _header(meta, length, draft, units, file):
 def _columns(header, file):
     """``(line, columns, index of station/x/y/z)`` of the header line ``(line, text)``."""
     header_line, text = header
+    check_separator(text, file, header_line)
     cols = [c.strip().lower() for c in next(csv.reader([text]))]
     idx = {}
     for key, names in _ALIASES.items():
@@ -199,16 +275,50 @@ def _columns(header, file):
     return header_line, cols, idx
 
 
+def check_separator(header, file, line):
+    """:class:`OffsetsError` (rule ``separator``) if the header line ``header`` is not comma separated.
+
+    A header whose first field (up to the first comma) holds ``;`` or a tab is a semicolon- or
+    tab-separated export (the decimal comma usually comes with the semicolon, so commas may be there
+    too); the message says what was found.
+    """
+    first = header.split(",", 1)[0]
+    for sep, what in ((";", "';' separated fields"), ("\t", "tab-separated fields")):
+        if sep in first:
+            raise OffsetsError(f"{what} — the reader needs comma-separated values with '.' as decimal point "
+                               "(in a spreadsheet: save as 'CSV UTF-8 (comma delimited)' with '.' as the decimal "
+                               "separator)", "separator", file=file, line=line)
+
+
+def _number_hint(s):
+    """What a field that is not a number looks like, if it is a known slip (decimal comma, other separator)."""
+    if re.fullmatch(r"\s*[-+]?\d*,\d+\s*", s):
+        return " (decimal comma? the reader needs '.' as decimal point)"
+    if ";" in s or "\t" in s:
+        return " (';' or tab inside a field? the reader needs comma-separated values)"
+    return ""
+
+
 def _station_rows(data_lines, cols, idx, scale, file):
     """Rows grouped by station: dicts ``label``, ``x``, ``y``, ``z`` (lists, metres) and ``lines``."""
     stations = []
     seen = {}
-    for lineno, ln in data_lines:
-        row = next(csv.reader([ln]))
-        if len(row) < len(cols):
-            raise OffsetsError(f"{len(row)} fields, the header has {len(cols)}", "wrong-columns", file=file,
-                               line=lineno)
+    ncols = len(cols)
+    progress = _Progress(f"{file}: rows", len(data_lines))
+    for k, (lineno, ln) in enumerate(data_lines):
+        if k % 20000 == 0:
+            progress.update(k)
+        # each line on its own (an unbalanced quote cannot swallow the next lines); csv only for quoted fields
+        row = next(csv.reader([ln])) if '"' in ln else ln.split(",")
+        if len(row) != ncols:
+            if len(row) < ncols or any(f.strip() for f in row[ncols:]):
+                hint = (_number_hint(",".join(row)) if len(row) < ncols else
+                        " (decimal commas? the reader needs comma-separated values with '.' as decimal point)")
+                raise OffsetsError(f"{len(row)} fields, the header has {ncols}{hint}", "wrong-columns", file=file,
+                                   line=lineno)
         label = row[idx["station"]].strip()
+        if not label:
+            raise OffsetsError("the station label is empty", "not-a-number", file=file, line=lineno)
         if not stations or stations[-1]["label"] != label:
             if label in seen:
                 raise OffsetsError(f"rows of this station are not contiguous (it appeared before, line "
@@ -224,9 +334,10 @@ def _station_rows(data_lines, cols, idx, scale, file):
             try:
                 v = float(s)
             except ValueError:
-                raise OffsetsError(f"{key} = {s!r} is not a number", "not-a-number", file=file, station=label,
-                                   point=point, line=lineno) from None
-            if not np.isfinite(v):
+                what = "is empty" if not s else "is not a number"
+                raise OffsetsError(f"{key} = {s!r} {what}{_number_hint(s)}", "not-a-number", file=file,
+                                   station=label, point=point, line=lineno) from None
+            if not math.isfinite(v):
                 raise OffsetsError(f"{key} = {s} is not finite (NaN or inf)", "not-finite", file=file,
                                    station=label, point=point, line=lineno)
             vals.append(v * scale)
@@ -234,6 +345,7 @@ def _station_rows(data_lines, cols, idx, scale, file):
         st["y"].append(vals[1])
         st["z"].append(vals[2])
         st["lines"].append(lineno)
+    progress.close()
     return stations
 
 
@@ -354,8 +466,14 @@ def _station_section(y, z, draft, *, file, label, x, lines=None, smooth=False):
     except ZeroAreaSectionError:
         return None
     except InvalidSectionError as err:
-        raise wrap_section_error(err, file=file, station=label, x=x, point_offset=offset,
-                                 line_of_point=lines) from None
+        e = wrap_section_error(err, file=file, station=label, x=x, point_offset=offset, line_of_point=lines)
+        # the wrapped error names station, point and line of the file: drop the section's own (trimmed) ones
+        detail = re.sub(r"^section offsets of station [^:]*:\s*", "", e.detail)
+        detail = re.sub(r"\s*\(point \d+\)$", "", detail)
+        if e.rule == "touches-centreline":
+            detail += ("; a shaft boss or bulb detached from the hull: read it with detached='drop' or 'bridge' "
+                       "(stripcore hull info --detached drop|bridge)")
+        raise OffsetsError(detail, e.rule, file=file, station=label, point=e.point, line=e.line, x=x) from None
     if smooth and sec.n_points >= 3:
         sec = sec.resample(41, interpolation="pchip", waterline_clustering=0.0)
     return sec
@@ -394,28 +512,45 @@ def register_suffix(suffix: str, reader) -> None:
     SUFFIX_READERS[suffix.lower()] = reader
 
 
+def hull_file_format(path) -> str:
+    """The format :func:`read_hull` reads ``path`` as: ``"suffix"``, ``"series60-table"`` or ``"long-csv"``.
+
+    ``"suffix"``: a suffix in :data:`SUFFIX_READERS` (``.toml``, a case file); ``"series60-table"``:
+    the first line that is neither blank nor a comment starts ``station,wl_`` (Todd's fractional
+    table; also with ``;`` or a tab in place of the comma, which its reader then refuses with a line
+    naming the separator); ``"long-csv"``: anything else.
+
+    Raises
+    ------
+    OffsetsError
+        The file cannot be read or is not UTF-8 text (see :func:`read_text`).
+    """
+    p = str(path)
+    if os.path.splitext(p)[1].lower() in SUFFIX_READERS:
+        return "suffix"
+    text = read_text(p, os.path.basename(p))
+    head = next((ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")), "")
+    if re.match(r"station[,;\t]wl_", head.replace(" ", "").lower()):
+        return "series60-table"
+    return "long-csv"
+
+
 def read_hull(path, **options):
     """Read a hull from ``path``, recognising the format from the suffix and the content.
 
     A suffix in :data:`SUFFIX_READERS` -> its reader (``.toml``: a case file, its hull,
     :func:`stripcore.io.case.read_case`); a CSV whose header starts ``station,wl_`` ->
     Series 60 table (:func:`read_series60_table`); any other CSV -> long format
-    (:func:`read_offsets_csv`).
+    (:func:`read_offsets_csv`). See :func:`hull_file_format`.
     """
     p = str(path)
-    file = os.path.basename(p)
-    suffix = os.path.splitext(p)[1].lower()
-    if suffix in SUFFIX_READERS:
-        return SUFFIX_READERS[suffix](path, **options)
-    try:
-        with open(p) as fh:
-            head = [ln for ln in fh.read(65536).splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
-    except OSError as e:
-        raise OffsetsError(f"cannot read the file: {e.strerror}", "unreadable", file=file) from None
-    if head and head[0].replace(" ", "").lower().startswith("station,wl_"):
+    kind = hull_file_format(p)
+    if kind == "suffix":
+        return SUFFIX_READERS[os.path.splitext(p)[1].lower()](path, **options)
+    if kind == "series60-table":
         return read_series60_table(p, **options)
     return read_offsets_csv(p, **options)
 
 
 __all__ = ["read_offsets_csv", "read_series60_table", "read_hull", "write_offsets_csv", "register_suffix",
-           "SUFFIX_READERS"]
+           "SUFFIX_READERS", "hull_file_format", "read_text", "decode_text", "check_separator", "DETACHED_CHOICES"]

@@ -8,6 +8,10 @@ fractions of B/2. Needs ``length``, ``beam`` and ``draft``. x = (10 - station)/2
 (midship axes). The Tan column is the flat of bottom at the baseline.
 Sections are rebuilt with a shape-preserving cubic through the offsets
 (closer to the faired bilge than straight lines).
+
+The file rules are those of the long-format reader (:mod:`stripcore.hull.readers`): UTF-8
+(a byte-order mark is skipped), comma separated, ``.`` as decimal point; anything else is
+refused with one line naming the file and the line.
 """
 from __future__ import annotations
 
@@ -25,7 +29,7 @@ from .hull import Hull
 from .offsets import WaterlineOffsets, _section_from_levels
 
 
-def read_series60_table(path, *, length, beam, draft, n_stations=None, rho=1025.0, g=9.81, name=None,
+def read_series60_table(path, *, length=None, beam=None, draft=None, n_stations=None, rho=1025.0, g=9.81, name=None,
                         smooth=True, **mass):
     """Read a Series 60 fractional offsets table (Todd 1963 layout, module docstring).
 
@@ -33,7 +37,8 @@ def read_series60_table(path, *, length, beam, draft, n_stations=None, rho=1025.
     ----------
     path : str, path-like or file-like
     length, beam, draft : float
-        L between perpendiculars, B and T [m].
+        L between perpendiculars, B and T [m]; all three are required (the table holds
+        fractions only), a missing one is an :class:`~stripcore.errors.OffsetsError` naming it.
     n_stations : int, optional
         Resample to this many stations (denser toward the ends); default the
         table's own stations (0, 0.5, 1, 1.5, 2, 3, ..., 18, 18.5, 19, 19.5, 20).
@@ -74,16 +79,21 @@ def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
     source = str(getattr(path, "name", path))
     file = os.path.basename(source)
     text = _read_text(path, file)
-    for key, v in (("length", length), ("beam", beam), ("draft", draft)):
-        if v is None or not (np.isfinite(v) and v > 0):
+    given = (("length", length), ("beam", beam), ("draft", draft))
+    missing = [k for k, v in given if v is None]
+    if missing:
+        raise OffsetsError(f"a Series 60 fractional table holds fractions only: length, beam and draft [m] are "
+                           f"needed to scale it; missing {', '.join(missing)}", "missing-parameter", file=file)
+    for key, v in given:
+        if not (np.isfinite(v) and v > 0):
             raise OffsetsError(f"{key} must be a positive number for a fractional table, got {v!r}",
                                "missing-parameter", file=file)
     rows = [(i + 1, r) for i, r in enumerate(csv.reader(io.StringIO(text)))
-            if r and not r[0].lstrip().startswith("#")]
+            if r and not r[0].lstrip().startswith("#") and any(c.strip() for c in r)]
     if not rows:
         raise OffsetsError("the file is empty", "empty-file", file=file, line=1)
     wl_cols, levels = _waterlines(rows[0], file)
-    labels, fr, lines, maxrow = _fraction_rows(rows[1:], wl_cols, levels, file)
+    labels, fr, lines, maxrow = _fraction_rows(rows[1:], wl_cols, levels, file, ncols=len(rows[0][1]))
     st = _station_numbers(labels, lines, file)
     y = np.asarray(fr) * maxrow[None, :] * (0.5 * beam)
     # reverse to aft -> forward, x midship axes
@@ -100,42 +110,61 @@ def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
 
 
 def _read_text(path, file):
-    """The text of a path or an open file."""
-    if hasattr(path, "read"):
-        return path.read()
-    try:
-        with open(path) as fh:
-            return fh.read()
-    except OSError as e:
-        raise OffsetsError(f"cannot read the file: {e.strerror}", "unreadable", file=file) from None
+    """The text of a path or an open file (:func:`stripcore.hull.readers.read_text`: UTF-8, checked)."""
+    from .readers import read_text     # here, not at the top: readers imports this module
+    return read_text(path, file)
 
 
 def _waterlines(header_row, file):
     """Columns of the waterlines and their heights as fractions of the draft, from the header ``(line, row)``."""
+    from .readers import check_separator
     hline, header = header_row
+    check_separator(",".join(header), file, hline)
     wl_cols = [j for j, c in enumerate(header) if c.strip().lower().startswith("wl_")]
     if header[0].strip().lower() != "station" or not wl_cols:
-        raise OffsetsError(f"wrong columns for a Series 60 table: {header}", "wrong-columns", file=file,
-                           line=hline)
+        raise OffsetsError(f"wrong columns for a Series 60 table: {header} (need 'station' and waterline "
+                           "columns 'wl_<height/T>')", "wrong-columns", file=file, line=hline)
     levels = []
     for j in wl_cols:
-        m = re.match(r"wl_([0-9.]+)", header[j].strip().lower())
+        m = re.match(r"wl_(\d+(?:\.\d*)?|\.\d+)(?![\d.])", header[j].strip().lower())
+        if not m:
+            raise OffsetsError(f"waterline column {header[j].strip()!r} does not give its height: need "
+                               "'wl_<height/T>', e.g. 'wl_0.50'", "wrong-columns", file=file, line=hline)
         levels.append(float(m.group(1)))
-    return wl_cols, np.asarray(levels)
+    levels = np.asarray(levels)
+    if np.any(np.diff(levels) <= 0):
+        k = int(np.argmax(np.diff(levels) <= 0)) + 1
+        raise OffsetsError(f"waterline heights must increase from the baseline up; "
+                           f"{header[wl_cols[k]].strip()!r} follows {header[wl_cols[k - 1]].strip()!r}",
+                           "wrong-columns", file=file, line=hline)
+    return wl_cols, levels
 
 
-def _fraction_rows(rows, wl_cols, levels, file):
-    """Station labels, half-breadth fractions, line numbers and the row of maxima (fractions of B/2)."""
+def _fraction_rows(rows, wl_cols, levels, file, ncols=None):
+    """Station labels, half-breadth fractions, line numbers and the row of maxima (fractions of B/2).
+
+    A row with more non-empty fields than the header (``ncols``) is refused: a decimal comma
+    (``0,5``) splits one value in two and would shift every value after it.
+    """
     labels, fr, lines, maxrow = [], [], [], None
     for lineno, r in rows:
         lab = r[0].strip()
+        if ncols is not None and len(r) > ncols and any(c.strip() for c in r[ncols:]):
+            raise OffsetsError(f"{len(r)} fields, the header has {ncols} (decimal commas? the reader needs "
+                               "comma-separated values with '.' as decimal point)", "wrong-columns", file=file,
+                               station=lab, line=lineno)
         vals = []
         for p, j in enumerate(wl_cols):
-            s = r[j].strip() if j < len(r) else ""
+            if j >= len(r):
+                raise OffsetsError(f"{len(r)} fields, the header has {max(wl_cols) + 1} or more (no value at "
+                                   f"waterline {levels[p]:g} T)", "wrong-columns", file=file, station=lab,
+                                   point=p, line=lineno)
+            s = r[j].strip()
             try:
                 v = float(s)
             except ValueError:
-                raise OffsetsError(f"half-breadth fraction {s!r} at waterline {levels[p]:g} T is not a number",
+                what = "is empty" if not s else "is not a number"
+                raise OffsetsError(f"half-breadth fraction {s!r} at waterline {levels[p]:g} T {what}",
                                    "not-a-number", file=file, station=lab, point=p, line=lineno) from None
             if not np.isfinite(v):
                 raise OffsetsError(f"value {s} is not finite", "not-finite", file=file, station=lab, point=p,
@@ -160,8 +189,13 @@ def _station_numbers(labels, lines, file):
     try:
         st = np.asarray([float(s) for s in labels])
     except ValueError:
-        bad = next(s for s in labels if not _isfloat(s))
-        raise OffsetsError(f"station label {bad!r} is not a number", "not-a-number", file=file, station=bad)
+        k = next(i for i, s in enumerate(labels) if not _isfloat(s))
+        raise OffsetsError(f"station label {labels[k]!r} is not a number", "not-a-number", file=file,
+                           station=labels[k] or None, line=lines[k]) from None
+    if not np.all(np.isfinite(st)):
+        k = int(np.argmax(~np.isfinite(st)))
+        raise OffsetsError(f"station number {labels[k]} is not finite", "not-finite", file=file, station=labels[k],
+                           line=lines[k])
     if not np.all(np.diff(st) > 0):
         i = int(np.argmax(np.diff(st) <= 0)) + 1
         rule = "duplicated-station" if st[i] == st[i - 1] else "unsorted-x"
