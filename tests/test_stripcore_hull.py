@@ -101,3 +101,83 @@ def test_bad_hull_inputs_name_station():
         stripcore.Hull.from_sections([0.0, 1.0], [s, s], length=1.0)
     h = stripcore.Hull.from_sections([0.0, 1.0, 2.0, 3.0], [None, s, s, None], length=3.0)
     assert h.area[0] == 0 and h.area[-1] == 0 and h.smith_depth[0] == 0
+
+
+# ----------------------------------------------------------------------------- dense stations, progress
+from stripcore.hull import hull as hull_module  # noqa: E402
+
+
+def semicircle(r, n):
+    """Half of a circle of radius r (keel to waterline), n points: area pi r^2 / 2, beam 2 r, draft r."""
+    t = np.linspace(0.0, 0.5 * np.pi, n)
+    return sections.Section(r * np.sin(t), -r * np.cos(t))
+
+
+def test_dense_stations_are_resampled_with_a_note():
+    """A CAD export with 42,000 points per station is bounded to MAX_STATION_POINTS points per station (noted in
+    hull.notes); the resampled contour lies on the given one, so area (pi r^2/2 for a semicircle), beam and draft
+    stay those of the dense polyline to the chord error of MAX_STATION_POINTS points (< 1e-5)."""
+    limit = hull_module.MAX_STATION_POINTS
+    x = np.linspace(-50.0, 50.0, 5)
+    r = 6.0 * (1.0 - 0.5 * (2 * x / 100.0) ** 2)
+    dense = [semicircle(ri, 42000) for ri in r]
+    h = stripcore.Hull.from_sections(x, dense, length=100.0)
+    assert all(s.n_points <= limit for s in h.sections)
+    for s, ri in zip(h.sections, r):
+        assert s.area == pytest.approx(0.5 * np.pi * ri ** 2, rel=1e-5)
+        assert s.half_breadth == pytest.approx(ri, rel=1e-12) and s.draft == pytest.approx(ri, rel=1e-12)
+        rad = np.hypot(np.asarray(s.y), np.asarray(s.z))       # every new point on the circle (chord sag only)
+        assert np.all(np.abs(rad - ri) <= ri * (1 - np.cos(0.25 * np.pi / 41999)) + 1e-12)
+    note = [n for n in h.notes if "MAX_STATION_POINTS" in n]
+    assert len(note) == 1 and "42000" in note[0] and str(limit) in note[0]
+    # derived hulls carry the note once and do not resample again
+    assert [n for n in h.with_mass(pitch_gyradius=25.0).notes if "MAX_STATION_POINTS" in n] == note
+
+
+def test_stations_within_the_limit_are_untouched():
+    """Stations with MAX_STATION_POINTS points or fewer are the very Section objects given, and no note is added."""
+    limit = hull_module.MAX_STATION_POINTS
+    secs = [semicircle(5.0, limit), semicircle(6.0, 21), semicircle(5.0, limit)]
+    h = stripcore.Hull.from_sections([-10.0, 0.0, 10.0], secs, length=20.0)
+    assert all(a is b for a, b in zip(h.sections, secs))
+    assert not any("MAX_STATION_POINTS" in n for n in h.notes)
+
+
+class FakeTerminal:
+    """A stream that says it is a terminal and records what is written."""
+
+    def __init__(self, tty=True):
+        self.text, self.tty = "", tty
+
+    def isatty(self):
+        return self.tty
+
+    def write(self, s):
+        self.text += s
+
+    def flush(self):
+        pass
+
+
+def test_progress_only_on_a_terminal_and_after_the_delay(monkeypatch):
+    """Progress is written to a terminal once the work has run longer than PROGRESS_DELAY, and its line is cleared
+    at the end; nothing is written to a stream that is not a terminal, or before the delay."""
+    term, pipe = FakeTerminal(), FakeTerminal(tty=False)
+    monkeypatch.setattr(hull_module, "PROGRESS_DELAY", 3600.0)
+    p = hull_module._Progress("work", 10, stream=term)
+    p.update(5)
+    p.close()
+    assert term.text == ""
+    monkeypatch.setattr(hull_module, "PROGRESS_DELAY", -1.0)
+    for stream in (term, pipe):
+        p = hull_module._Progress("work", 10, stream=stream)
+        p.update(4)
+        p.update(10)
+        p.close()
+    assert pipe.text == ""
+    assert "\rwork: 4/10" in term.text and "\rwork: 10/10" in term.text and term.text.endswith("\r")
+    # Hull.resample reports its stations on stderr
+    monkeypatch.setattr(hull_module.sys, "stderr", term)
+    term.text = ""
+    stripcore.hulls.series60(0.7).resample(9)
+    assert "resampling: 9/9" in term.text

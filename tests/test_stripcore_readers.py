@@ -196,3 +196,226 @@ def test_case_file_errors(tmp_path):
     c.write_text('[hull\nembedded = "series60"\n')
     with pytest.raises(HullInputError, match="toml-syntax"):
         read_case(c)
+
+
+# ----------------------------------------------------------------------------- encodings and separators
+def good_text():
+    return "\n".join(HEADER + [",".join(r) for r in good_rows()]) + "\n"
+
+
+def test_utf8_byte_order_mark_is_accepted(tmp_path):
+    """Excel's "CSV UTF-8" starts with a byte-order mark: the file reads to exactly the hull without it."""
+    plain = tmp_path / "plain.csv"
+    plain.write_text(good_text(), encoding="utf-8")
+    bom = tmp_path / "bom.csv"
+    bom.write_text(good_text(), encoding="utf-8-sig")
+    assert bom.read_bytes()[:3] == b"\xef\xbb\xbf"
+    a, b = read_offsets_csv(plain), read_offsets_csv(bom)
+    assert np.array_equal(a.x, b.x) and a.volume == b.volume and np.array_equal(a.area, b.area)
+    assert read_hull(bom).volume == a.volume
+
+
+@pytest.mark.parametrize("kind, rule, line, words", [
+    ("latin1", "not-utf8", 3, ["0xE4", "UTF-8"]),
+    ("cp1252-data", "not-utf8", 9, ["0xB0", "UTF-8"]),
+    ("utf16", "encoding", 1, ["UTF-16", "UTF-8"]),
+    ("nul", "binary-file", 1, ["binary", "0x00"]),
+    ("xlsx", "binary-file", 1, ["binary"]),
+])
+def test_text_that_is_not_utf8_is_refused(tmp_path, kind, rule, line, words):
+    """The rule "UTF-8 text": Latin-1/Windows-1252 bytes, UTF-16 and binary files are refused with one line
+    naming the file, the line of the first offending byte (counted in the bytes written) and what was found."""
+    text = good_text().splitlines()
+    if kind == "latin1":
+        data = "\n".join(text[:2] + ["# Schiffslänge in m"] + text[2:]).encode("latin-1")
+    elif kind == "cp1252-data":
+        text[8] = text[8] + ",45°"
+        data = "\n".join(text).encode("cp1252")
+    elif kind == "utf16":
+        data = "\n".join(text).encode("utf-16")
+    elif kind == "nul":
+        data = b"\x00" + "\n".join(text).encode()
+    else:
+        data = b"PK\x03\x04\x14\x00\x06\x00" + bytes(range(256))
+    p = tmp_path / f"{kind}.csv"
+    p.write_bytes(data)
+    for reader in (read_offsets_csv, read_hull):
+        with pytest.raises(OffsetsError) as ei:
+            reader(p)
+        msg = str(ei.value)
+        assert ei.value.rule == rule and ei.value.file == f"{kind}.csv" and ei.value.line == line, msg
+        assert "\n" not in msg and all(w in msg for w in words), msg
+
+
+def test_semicolon_tab_and_decimal_comma_are_refused(tmp_path):
+    """The rule "comma separated, '.' as decimal point": ';' or tab separated headers are refused at the header's
+    line saying what was found; a decimal comma inside a quoted field or splitting a row into extra fields is
+    refused at its line, never read as two numbers."""
+    text = good_text()
+    lines = text.splitlines()
+    header_line = len(HEADER)
+    cases = {
+        "semicolon": text.replace(",", ";"),
+        "semicolon-decimal-comma": "\n".join(HEADER[:-1] + ["station;x;y;z"] + [
+            ";".join(c.replace(".", ",") for c in r) for r in good_rows()]) + "\n",
+        "tab": text.replace(",", "\t"),
+    }
+    for name, t in cases.items():
+        p = tmp_path / f"{name}.csv"
+        p.write_text(t)
+        with pytest.raises(OffsetsError) as ei:
+            read_hull(p)
+        assert ei.value.rule == "separator" and ei.value.line == header_line, str(ei.value)
+        assert ("';' separated" if "semicolon" in name else "tab-separated") in str(ei.value)
+        assert "'.' as decimal point" in str(ei.value)
+    # quoted decimal comma: one field that is not a number
+    rows = good_rows()
+    rows[3][2] = '"' + rows[3][2].replace(".", ",") + '"'
+    p = tmp_path / "quoted.csv"
+    p.write_text("\n".join(HEADER + [",".join(r) for r in rows]) + "\n")
+    with pytest.raises(OffsetsError) as ei:
+        read_offsets_csv(p)
+    assert ei.value.rule == "not-a-number" and ei.value.line == header_line + 4 and "decimal comma" in str(ei.value)
+    # unquoted decimal comma: more fields than the header
+    rows = good_rows()
+    rows[5][3] = rows[5][3].replace(".", ",")
+    p = tmp_path / "split.csv"
+    p.write_text("\n".join(HEADER + [",".join(r) for r in rows]) + "\n")
+    with pytest.raises(OffsetsError) as ei:
+        read_offsets_csv(p)
+    assert ei.value.rule == "wrong-columns" and ei.value.line == header_line + 6 and "decimal comma" in str(ei.value)
+    assert lines  # the good text itself reads
+    p.write_text(text)
+    assert read_offsets_csv(p).n_stations == 7
+
+
+@pytest.mark.parametrize("kind", ["empty-field", "inf", "single-station", "header-only", "comments-only",
+                                  "short-row", "long-row", "empty-label", "directory"])
+def test_more_damaged_files_give_one_line(tmp_path, kind):
+    """docs/design.md "Bad input": each of these damaged files -> one-line OffsetsError naming the file (and
+    the line where there is one), never another exception and never a hull."""
+    rows = good_rows()
+    header = list(HEADER)
+    if kind == "empty-field":
+        rows[8][2] = ""
+    elif kind == "inf":
+        rows[8][3] = "-inf"
+    elif kind == "single-station":
+        rows = [r for r in rows if r[0] == "4"]
+    elif kind == "header-only":
+        rows = []
+    elif kind == "comments-only":
+        header, rows = HEADER[:-1], []
+    elif kind == "short-row":
+        rows[8] = rows[8][:2]
+    elif kind == "long-row":
+        rows[8] = rows[8] + ["7", "8"]
+    elif kind == "empty-label":
+        rows[8][0] = ""
+    p = write(tmp_path, rows, name=f"{kind}.csv", header=header)
+    if kind == "directory":
+        p.unlink()
+        p.mkdir()
+    with pytest.raises(OffsetsError) as ei:
+        read_hull(p)
+    msg = str(ei.value)
+    assert ei.value.file == f"{kind}.csv" and msg.startswith(f"{kind}.csv") and "\n" not in msg
+    if kind in ("empty-field", "inf", "short-row", "long-row", "empty-label"):
+        assert ei.value.line == len(HEADER) + 9, msg
+    expected = {"empty-field": "not-a-number", "inf": "not-finite", "single-station": "missing-stations",
+                "header-only": "empty-file", "comments-only": "empty-file", "short-row": "wrong-columns",
+                "long-row": "wrong-columns", "empty-label": "not-a-number", "directory": "unreadable"}
+    assert ei.value.rule == expected[kind], msg
+
+
+def test_trailing_empty_fields_are_accepted(tmp_path):
+    """Spreadsheets pad rows with empty cells: empty fields beyond the header's columns change nothing."""
+    rows = good_rows()
+    a = read_offsets_csv(write(tmp_path, rows, name="a.csv"))
+    b = read_offsets_csv(write(tmp_path, [r + ["", ""] for r in rows], name="b.csv"))
+    assert a.volume == b.volume and np.array_equal(a.area, b.area)
+
+
+def test_detached_contour_error_says_how_to_read_it():
+    """A contour returning to the centreline below the waterline is refused naming the file's point and line once,
+    and says which option reads it (detached='drop' or 'bridge')."""
+    from importlib import resources
+    with resources.as_file(resources.files("stripcore").joinpath("data", "kcs", "kcs_offsets_body_plan.csv")) as p:
+        with pytest.raises(OffsetsError) as ei:
+            read_offsets_csv(p, length=230.0, draft=10.8, x_origin="AP")
+        lines = open(p).read().splitlines()
+    err = ei.value
+    assert err.rule == "touches-centreline" and "detached='drop' or 'bridge'" in str(err)
+    assert str(err).count("point ") == 1 and err.line is not None
+    # the line named holds the point named: the half-breadth there is on the centreline
+    assert float(lines[err.line - 1].split(",")[3]) == 0.0
+
+
+# ----------------------------------------------------------------------------- Series 60 tables
+S60 = os.path.join(os.path.dirname(stripcore.__file__), "data", "series60", "series60_cb070_4212W_offsets_fraction.csv")
+DIMS = dict(length=121.92, beam=121.92 / 7, draft=121.92 / 17.5)
+
+
+def _s60_lines():
+    text = open(S60).read().splitlines()
+    first = next(i for i, ln in enumerate(text) if not ln.startswith("#"))
+    return text, first
+
+
+def test_series60_table_encodings_and_separators(tmp_path):
+    """Series 60 tables follow the file rules: a UTF-8 BOM reads to the same hull; Latin-1 bytes, ';' separated
+    headers and decimal commas (which would shift every value after them) are refused naming file and line."""
+    ref = read_series60_table(S60, **DIMS)
+    text, first = _s60_lines()
+    p = tmp_path / "bom.csv"
+    p.write_text("\n".join(text) + "\n", encoding="utf-8-sig")
+    h = read_hull(p, **DIMS)
+    assert h.volume == ref.volume and np.array_equal(h.x, ref.x)
+    p = tmp_path / "latin1.csv"
+    p.write_bytes(("# Länge\n" + "\n".join(text)).encode("latin-1"))
+    with pytest.raises(OffsetsError) as ei:
+        read_hull(p, **DIMS)
+    assert ei.value.rule == "not-utf8" and ei.value.line == 1
+    p = tmp_path / "semi.csv"
+    p.write_text("\n".join(text[:first] + [ln.replace(",", ";").replace(".", ",") for ln in text[first:]]) + "\n")
+    with pytest.raises(OffsetsError) as ei:
+        read_hull(p, **DIMS)
+    assert ei.value.rule == "separator" and ei.value.line == first + 1 and "';' separated" in str(ei.value)
+    # one decimal comma in a comma-separated row: refused at its line, not read as shifted values
+    rows = list(text)
+    rows[first + 3] = rows[first + 3].replace(".", ",", 2)
+    p = tmp_path / "deccomma.csv"
+    p.write_text("\n".join(rows) + "\n")
+    with pytest.raises(OffsetsError) as ei:
+        read_hull(p, **DIMS)
+    assert ei.value.rule == "wrong-columns" and ei.value.line == first + 4 and "decimal comma" in str(ei.value)
+
+
+def test_series60_table_damaged_headers_and_rows(tmp_path):
+    """Series 60 table: a waterline column without a height, waterlines out of order, a short row, an empty value
+    and missing dimensions each give one OffsetsError naming the file (and line), never another exception."""
+    text, first = _s60_lines()
+    head = text[first]
+
+    def damaged(name, lines):
+        p = tmp_path / f"{name}.csv"
+        p.write_text("\n".join(lines) + "\n")
+        with pytest.raises(OffsetsError) as ei:
+            read_series60_table(p, **DIMS)
+        assert ei.value.file == f"{name}.csv" and "\n" not in str(ei.value)
+        return ei.value
+
+    e = damaged("wl-name", text[:first] + [head.replace("wl_0.075", "wl_abc")] + text[first + 1:])
+    assert e.rule == "wrong-columns" and "wl_abc" in str(e) and e.line == first + 1
+    e = damaged("wl-order", text[:first] + [head.replace("wl_0.25", "wl_0.05")] + text[first + 1:])
+    assert e.rule == "wrong-columns" and e.line == first + 1
+    short = text[first + 2].split(",")[:4]
+    e = damaged("short-row", text[:first + 2] + [",".join(short)] + text[first + 3:])
+    assert e.rule == "wrong-columns" and e.line == first + 3
+    row = text[first + 2].split(",")
+    row[3] = ""
+    e = damaged("empty-value", text[:first + 2] + [",".join(row)] + text[first + 3:])
+    assert e.rule == "not-a-number" and e.line == first + 3 and "empty" in str(e)
+    with pytest.raises(OffsetsError) as ei:
+        read_series60_table(S60, length=100.0)
+    assert ei.value.rule == "missing-parameter" and "beam, draft" in str(ei.value)
