@@ -73,3 +73,81 @@ def test_kg_enters_pitch_restoring(hull):
     xi = model.xi
     C0 = 2 * h.rho * h.g * (h.weights @ (h.half_breadth * xi ** 2))
     assert c["C"][0] == pytest.approx(C0 + expect, rel=1e-12)
+
+
+def test_gm_l_not_positive_is_always_refused(hull):
+    """GM_L = KB + BM_L - KG <= 0 is refused even with accept_unusual_mass; just below the limit it is kept.
+    The limit is the hydrostatics' own KB + BM_L, and there the restoring determinant
+    C33 C55 - C35^2 = (rho g)^2 Awp V GM_L (docs/theory.md §5.10 with I_L about the LCF) stays positive."""
+    hs = hull.hydrostatics()
+    limit = hs.kb + hs.bm_l
+    with pytest.raises(MassError, match="gm-l-not-positive"):
+        hull.with_mass(kg=1.001 * limit, accept_unusual_mass=True)
+    h = hull.with_mass(kg=0.99 * limit, accept_unusual_mass=True)
+    gm = h.hydrostatics().gm_l
+    assert gm == pytest.approx(0.01 * limit, rel=1e-9)
+    model = fukuda.StripModel.from_hull(h)
+    a = np.zeros((1, h.n_stations))
+    c = fukuda.coefficients(model, a, a, np.array([0.6]), np.zeros(1))
+    det = c["c"][0] * c["C"][0] - c["g"][0] * c["G"][0]
+    rg = h.rho * h.g
+    assert det == pytest.approx(rg ** 2 * hs.waterplane_area * h.volume * gm, rel=1e-9)
+    assert c["C"][0] > 0
+
+
+def test_kg_unit_slip_named(hull):
+    """KG typed in mm (6500 on a 7 m draught) or cm: refused naming the value, the draught, the height rule
+    and the slip; KG below the keel names the baseline."""
+    with pytest.raises(MassError) as ei:
+        hull.with_mass(kg=6500.0)
+    msg = str(ei.value)
+    assert ei.value.rule == "kg-implausible" and "KG = 6500 m" in msg and f"T = {hull.draft:.4g} m" in msg
+    assert "typed in mm" in msg and "6.5 m would be plausible" in msg and "accept_unusual_mass" in msg
+    assert "933 times the draught" in msg                       # 6500 / 6.967
+    assert "typed in cm" in str(pytest.raises(MassError, hull.with_mass, kg=650.0).value)
+    assert "keel" in str(pytest.raises(MassError, hull.with_mass, kg=-1.0).value)
+
+
+def test_kg_height_rule():
+    """The upper KG limit is max(2 H, 3 T), H = max(largest z of the offsets, T): a hull whose sections stop
+    at the waterline (Wigley, no offsets grid) has H = T, the Series 60 table reaches 1.5 T."""
+    from stripcore.hull.mass import hull_height
+    w = stripcore.hulls.wigley("I", n_stations=21)
+    assert hull_height(w) == w.draft
+    s60 = stripcore.hulls.series60(0.70)
+    assert hull_height(s60) == pytest.approx(float(np.max(s60.offsets.z)))
+    assert hull_height(s60) == pytest.approx(1.5 * s60.draft, rel=1e-9)
+    T = w.draft
+    assert w.with_mass(kg=2.99 * T).mass.kg == pytest.approx(2.99 * T)
+    with pytest.raises(MassError, match="kg-implausible"):
+        w.with_mass(kg=3.01 * T)
+    assert w.with_mass(kg=3.01 * T, accept_unusual_mass=True).mass.kg == pytest.approx(3.01 * T)
+    with pytest.raises(MassError, match="kg-implausible"):
+        w.with_mass(kg=0.09 * T)
+
+
+def test_gyradius_unit_slips_named(hull):
+    """k_yy typed in mm (30480 for 0.25 L) and the ratio 0.25 given as metres are refused naming the slip."""
+    e = pytest.raises(MassError, hull.with_mass, pitch_gyradius=30480.0).value
+    assert e.rule == "gyradius-implausible" and "typed in mm" in str(e) and "30.48 m" in str(e)
+    e = pytest.raises(MassError, hull.with_mass, pitch_gyradius=0.25).value
+    assert "pitch_gyradius_over_length = 0.25" in str(e)
+
+
+def test_weight_curve_and_lcg_slips_named(hull):
+    """A weight curve in t/m (1/1000 of the kg/m displacement) and an LCG measured from the AP are named."""
+    w = hull.rho * np.asarray(hull.area)
+    e = pytest.raises(MassError, hull.with_mass, mass_per_length=w / 1000).value
+    assert e.rule == "mass-mismatch" and "t/m" in str(e)
+    e = pytest.raises(MassError, hull.with_mass, lcg=hull.lcb + 0.5 * hull.length).value
+    assert e.rule == "lcg-mismatch" and "from the AP" in str(e)
+
+
+def test_mass_arguments_must_be_numbers(hull):
+    """Strings, booleans and NaN are refused as KG, and accept_unusual_mass must be a boolean."""
+    for bad, rule in (("six", "not-a-number"), (True, "not-a-number"), (float("nan"), "not-finite")):
+        with pytest.raises(MassError, match=rule):
+            hull.with_mass(kg=bad)
+    with pytest.raises(MassError, match="not-a-boolean"):
+        hull.with_mass(accept_unusual_mass="yes")
+    assert hull.with_mass(kg=np.float64(6.0)).mass.kg == 6.0

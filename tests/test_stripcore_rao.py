@@ -151,3 +151,34 @@ def test_lewis_out_of_range_station_is_clipped_and_recorded():
     h = stripcore.hulls.series60(0.70)
     r = stripcore.rao(h, wavelength_over_length=[1.0], wave_direction=np.pi)
     assert r.attrs["lewis_clipped_stations"] != "none"
+
+
+def test_booleans_and_enumerations_strict(hull):
+    """docs/design.md "Bad input": end_terms must be True/False (the strings "no"/"false" are refused, not read
+    as true); every enumerated option names its allowed values; non-numbers and non-hulls are refused."""
+    for bad in ("no", "false", 1, None):
+        with pytest.raises(CaseError, match="not-a-boolean"):
+            stripcore.rao(hull, omega=[0.5], end_terms=bad)
+    for name, bad, allowed in (("theory", "modifed", "'ordinary', 'modified'"),
+                               ("frequencies", "tables", "'auto', 'exact', 'table'"),
+                               ("excitation", "STF", "'relative_motion', 'stf'"),
+                               ("section_method", "lewiss", "'lewis'")):
+        with pytest.raises(CaseError) as ei:
+            stripcore.rao(hull, omega=[0.5], **{name: bad})
+        assert name in str(ei.value) and allowed in str(ei.value)
+    for kw in (dict(omega="abc"), dict(omega=[0.5], wave_direction=[True]), dict(omega=[[0.5], [0.6, 0.7]])):
+        with pytest.raises(CaseError, match="not-a-number"):
+            stripcore.rao(hull, **kw)
+    with pytest.raises(CaseError, match="hull must be a stripcore.Hull"):
+        stripcore.rao("hull.csv", omega=[0.5])
+    with pytest.raises(CaseError, match="progress"):
+        stripcore.rao(hull, omega=[0.5], progress=3)
+
+
+def test_frequencies_mode_reported(hull):
+    """frequencies="exact" / "table" is what section_frequencies reports; end_terms=False is recorded as 0."""
+    om = np.linspace(0.4, 1.2, 5)
+    e = stripcore.rao(hull, omega=om, frequencies="exact", end_terms=False)
+    t = stripcore.rao(hull, omega=om, frequencies="table", end_terms=np.bool_(False))
+    assert e.attrs["section_frequencies"] == "exact" and t.attrs["section_frequencies"] == "table"
+    assert e.attrs["end_terms"] == 0 and t.attrs["end_terms"] == 0

@@ -53,6 +53,8 @@ def _default_case():
 
 def cmd_rao(args):
     accept = True if getattr(args, "accept_unusual_mass", False) else None
+    if args.output and args.plot and not args.no_plot:
+        check_outputs(args.output, args.plot)           # before the case file's hull is built
     if args.case:
         case = read_case(args.case, accept_unusual_mass=accept)
     else:
