@@ -129,3 +129,93 @@ def wrap_section_error(err, *, file, station, x, point_offset=0, line_of_point=N
 
 __all__ = ["HullInputError", "OffsetsError", "MassError", "CaseError", "RaoInputError", "SpectralInputError",
            "wrap_section_error"]
+
+
+class OutputError(OSError):
+    """A result file that could not be written: the directory is missing or read-only, the target is a
+    directory, the disk is full.
+
+    Raised by the atomic writers (:func:`stripcore.io.write`, the plot of ``stripcore rao``) after the
+    temporary file is removed. It names the target the user asked for, never the hidden temporary file.
+    The command line prints it as one line with exit status 1 (a file-system fault, not bad input).
+
+    Parameters
+    ----------
+    target : str or path-like
+        The file that was to be written.
+    reason : str
+        What went wrong, e.g. ``"directory 'out' does not exist"``.
+    cause : OSError, optional
+        The error of the operating system; its ``errno`` is kept.
+    written : sequence of str, optional
+        Files of the same command that were written before the fault (they are complete); the message
+        says so first.
+
+    Examples
+    --------
+    ``cannot write out/rao.nc: directory 'out' does not exist``
+
+    ``wrote rao.nc; the file rao.png could not be written: permission denied (directory '/data' is not
+    writable)``
+    """
+
+    def __init__(self, target, reason: str, *, cause=None, written=()):
+        self.target = str(target)
+        self.reason = reason
+        self.written = tuple(str(w) for w in written)
+        if self.written:
+            message = f"wrote {', '.join(self.written)}; the file {self.target} could not be written: {reason}"
+        else:
+            message = f"cannot write {self.target}: {reason}"
+        super().__init__(message)
+        self.errno = getattr(cause, "errno", None)
+
+    def __str__(self):
+        return self.args[0]
+
+
+class ResultFileError(ValueError):
+    """A result file (netCDF) that cannot be read back: missing data, empty, not netCDF, damaged (a checksum
+    mismatch), truncated, or a netCDF file not written by stripcore.
+
+    Parameters
+    ----------
+    file : str or path-like
+        The file read.
+    message : str
+        What is wrong with it.
+    rule : str
+        Short machine-readable rule name (``"empty-file"``, ``"not-netcdf"``, ``"damaged-netcdf"``,
+        ``"checksum-mismatch"``, ``"foreign-netcdf"``, ...).
+
+    Examples
+    --------
+    ``rao.nc: the data of variable 'heave' fail their checksum: the file is damaged [rule: checksum-mismatch]``
+    """
+
+    def __init__(self, file, message: str, rule: str):
+        self.file = str(file)
+        self.rule = rule
+        self.detail = message
+        super().__init__(f"{self.file}: {message} [rule: {rule}]")
+
+
+class Interrupted(BaseException):
+    """The process received SIGTERM (or SIGINT) while a command ran.
+
+    A :class:`BaseException`, like :class:`KeyboardInterrupt`, so that no ``except Exception`` turns it into
+    an error message of the solver; the atomic writers remove their temporary files on it. The command line
+    raises it from its SIGTERM handler and exits with ``128 + signum`` (143 for SIGTERM).
+
+    Parameters
+    ----------
+    signum : int
+        The signal received.
+    """
+
+    def __init__(self, signum: int):
+        self.signum = int(signum)
+        super().__init__(f"interrupted by signal {self.signum}")
+
+
+__all__ += ["OutputError", "ResultFileError", "Interrupted"]

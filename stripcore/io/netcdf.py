@@ -1,4 +1,4 @@
-"""netCDF input/output of result Datasets: complex-safe, exact, atomic; Capytaine convention export.
+"""netCDF input/output of result Datasets: complex-safe, exact, checksummed, atomic; Capytaine convention export.
 
 netCDF4 has no complex type. :func:`write` stores every complex variable (or
 coordinate) ``v`` as a float64 variable with a trailing dimension
@@ -7,19 +7,44 @@ booleans become int8 with ``stripcore_dtype = "bool"``. :func:`read` undoes
 both, so ``read(write(ds))`` equals ``ds`` exactly (``xarray.Dataset.identical``),
 values bit for bit.
 
-The write is atomic: the file is written to a hidden temporary file in the
-same directory, flushed to disk, then renamed over the target with
-:func:`os.replace`. An interrupted write (exception, Ctrl-C, kill) never
-leaves a partial file under the target name; on an exception the temporary
-file is removed (after ``kill -9`` a hidden ``.<name>.*.tmp`` may remain).
+Every variable with a dimension is written with the HDF5 ``fletcher32``
+checksum filter, so that a damaged data chunk is refused on reading instead of
+read as wrong numbers (0-d variables cannot carry an HDF5 filter). Files without
+checksums (written before the filter was used) are read as before; the checksum
+is checked where it is present. The global attribute ``stripcore_netcdf`` marks
+a file written by :func:`write`; :func:`read` removes it again.
+
+The write is atomic (:func:`atomic_output`): the file is written to a hidden
+temporary file in the same directory, flushed to disk, then renamed over the
+target with :func:`os.replace`. An interrupted write (exception, Ctrl-C,
+SIGTERM, kill) never leaves a partial file under the target name; on an
+exception, ``KeyboardInterrupt`` or ``SystemExit`` the temporary file is
+removed (after ``kill -9`` a hidden ``.<name>.*.tmp`` may remain). The
+temporary file is created with mode ``0o666`` less the umask (the kernel applies
+the umask and any default ACL), so a result file has the permissions of any
+other file the user creates. A fault of the file system (missing or read-only
+directory, a directory as target, a full disk) raises
+:class:`~stripcore.errors.OutputError` naming the target.
+
+:func:`read` refuses, with one :class:`~stripcore.errors.ResultFileError` line
+naming the file, an empty file, a file that is not netCDF (text, random
+bytes), a truncated or damaged one (a failed checksum) and a valid netCDF file
+that was not written by stripcore.
 """
 from __future__ import annotations
 
+import contextlib
+import errno
 import os
+import secrets
+import shutil
+import stat
 import tempfile
 
 import numpy as np
 import xarray as xr
+
+from ..errors import OutputError, ResultFileError
 
 COMPLEX_DIM = "complex"
 
@@ -77,8 +102,166 @@ def _decode(ds: xr.Dataset) -> xr.Dataset:
     return out
 
 
+FORMAT_ATTR = "stripcore_netcdf"
+"""Global attribute that marks a file written by :func:`write` (value: version of the encoding)."""
+FORMAT_VERSION = 1
+
+_HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
+_CLASSIC_SIGNATURES = (b"CDF\x01", b"CDF\x02", b"CDF\x05")
+
+
+def _reason(exc: OSError, directory: str) -> str:
+    """A short phrase for the OS error ``exc`` met while writing into ``directory``."""
+    code = getattr(exc, "errno", None)
+    if code in (errno.EACCES, errno.EPERM):
+        return f"permission denied (directory {directory!r} is not writable)"
+    if code == errno.EROFS:
+        return f"directory {directory!r} is on a read-only file system"
+    if code == errno.ENOENT:
+        if os.path.isdir(directory):
+            return f"no file can be created in directory {directory!r} ({exc.strerror})"
+        return f"directory {directory!r} does not exist"
+    if code == errno.ENOTDIR:
+        return f"{directory!r} is not a directory"
+    if code == errno.ENOSPC:
+        return "no space left on the device"
+    if code == getattr(errno, "EDQUOT", None):
+        return "disk quota exceeded"
+    if code == errno.EISDIR:
+        return "it is a directory"
+    return getattr(exc, "strerror", None) or str(exc)
+
+
+def check_output_path(path) -> str:
+    """Refuse an output ``path`` that cannot be written, before any work is done.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file to be written.
+
+    Returns
+    -------
+    str
+        The directory the file goes into (absolute).
+
+    Raises
+    ------
+    stripcore.errors.OutputError
+        If ``path`` names a directory, or its directory does not exist, is not a directory or is not
+        writable (checked with :func:`os.access`; the write itself still reports what the file system says).
+    """
+    path = os.fspath(path)
+    if path == "" or os.path.isdir(path):
+        raise OutputError(path, "it is a directory, not a file name" if path else "the file name is empty")
+    directory = os.path.dirname(os.path.abspath(path))
+    shown = os.path.dirname(path) or "."
+    if not os.path.exists(directory):
+        raise OutputError(path, f"directory {shown!r} does not exist")
+    if not os.path.isdir(directory):
+        raise OutputError(path, f"{shown!r} is not a directory")
+    if not _is_special(path) and not os.access(directory, os.W_OK | os.X_OK):
+        raise OutputError(path, f"permission denied (directory {shown!r} is not writable)")
+    return directory
+
+
+def _is_special(path: str) -> bool:
+    """True if ``path`` exists and is not a regular file (a device such as /dev/null or /dev/full, a FIFO)."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return False
+    return not stat.S_ISREG(mode) and not stat.S_ISDIR(mode)
+
+
+def _create_temporary(directory: str, base: str, suffix: str) -> str:
+    """Create a new hidden file ``.<base>.<random><suffix>`` in ``directory`` with mode 0o666 & ~umask."""
+    for _ in range(100):
+        tmp = os.path.join(directory, f".{base}.{secrets.token_hex(4)}{suffix}")
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+        except FileExistsError:
+            continue
+        os.close(fd)
+        return tmp
+    raise FileExistsError(errno.EEXIST, "no unused temporary file name", directory)
+
+
+def _remove(path):
+    try:
+        os.unlink(path)
+    except OSError:
+        pass
+
+
+@contextlib.contextmanager
+def atomic_output(path, suffix=".tmp", written=()):
+    """Context manager: yield a temporary path next to ``path``; on success rename it over ``path``.
+
+    The body writes the complete file to the yielded path. On leaving the block
+    the file is flushed to disk (``fsync``) and renamed over ``path``
+    (:func:`os.replace`, atomic on POSIX). On any exception, including
+    ``KeyboardInterrupt``, ``SystemExit`` and :class:`~stripcore.errors.Interrupted`,
+    the temporary file is removed and the target is left as it was. If
+    ``path`` is a device or FIFO (``/dev/null``, ``/dev/full``), the file is
+    built in the temporary directory and its bytes are copied into ``path``;
+    the device is never replaced.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The target file.
+    suffix : str
+        Suffix of the temporary file (e.g. ``".png"`` where the writer chooses the format by suffix).
+    written : sequence of str
+        Files already written by the same command, named in the error message.
+
+    Raises
+    ------
+    stripcore.errors.OutputError
+        For every fault of the file system (see :func:`check_output_path`; also a full disk), with the
+        cause's ``errno``.
+    """
+    path = os.fspath(path)
+    try:
+        directory = check_output_path(path)
+    except OutputError as exc:
+        if not written:
+            raise
+        raise OutputError(path, exc.reason, written=written) from None
+    special = _is_special(path)
+    shown = os.path.dirname(path) or "."
+    try:
+        tmp = _create_temporary(tempfile.gettempdir() if special else directory, os.path.basename(path), suffix)
+    except OSError as exc:
+        raise OutputError(path, _reason(exc, shown), cause=exc, written=written) from None
+    try:
+        yield tmp
+        if special:
+            with open(tmp, "rb") as src, open(path, "wb") as dst:
+                shutil.copyfileobj(src, dst)
+            _remove(tmp)
+        else:
+            with open(tmp, "rb+") as fh:
+                os.fsync(fh.fileno())
+            os.replace(tmp, path)
+    except OSError as exc:
+        _remove(tmp)
+        if isinstance(exc, OutputError):
+            raise
+        raise OutputError(path, _reason(exc, shown), cause=exc, written=written) from None
+    except BaseException:
+        _remove(tmp)
+        raise
+
+
+def _encoding(enc: xr.Dataset) -> dict:
+    """The netCDF4 encoding of every variable: the fletcher32 checksum where HDF5 allows a filter."""
+    return {name: {"fletcher32": True} for name in enc.variables if enc[name].ndim > 0}
+
+
 def write(ds: xr.Dataset, path) -> str:
-    """Write ``ds`` to netCDF4 at ``path`` atomically (module docstring).
+    """Write ``ds`` to netCDF4 at ``path``, checksummed and atomically (module docstring).
 
     Parameters
     ----------
@@ -91,31 +274,142 @@ def write(ds: xr.Dataset, path) -> str:
     -------
     str
         The path written.
+
+    Raises
+    ------
+    stripcore.errors.OutputError
+        If the file cannot be written (missing or read-only directory, a directory as target, a full
+        disk); no temporary file is left behind.
     """
     path = os.fspath(path)
-    directory = os.path.dirname(os.path.abspath(path))
+    check_output_path(path)             # before encoding: a bad target is reported at once
     enc = _encode(ds)
-    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=".tmp", dir=directory)
-    os.close(fd)
-    try:
-        enc.to_netcdf(tmp, engine="netcdf4", format="NETCDF4")
-        with open(tmp, "rb+") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
+    enc.attrs[FORMAT_ATTR] = FORMAT_VERSION
+    with atomic_output(path) as tmp:
         try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+            enc.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=_encoding(enc))
+        except RuntimeError as exc:       # the netCDF/HDF5 library: a failed write, e.g. a full disk
+            raise OSError(_library_write_fault(tmp, exc)) from exc
+        except OSError as exc:
+            if exc.errno is None or exc.errno < 0:      # netCDF error codes are negative
+                raise OSError(_library_write_fault(tmp, exc)) from exc
+            raise
     return path
 
 
-def read(path) -> xr.Dataset:
-    """Read a Dataset written by :func:`write` (complex and boolean variables restored), fully loaded."""
-    with xr.open_dataset(os.fspath(path), engine="netcdf4") as f:
+def _library_write_fault(tmp: str, exc: BaseException) -> str:
+    """The reason of a write the netCDF library could not complete (a full disk if the device has no room)."""
+    try:
+        st = os.statvfs(os.path.dirname(tmp))
+        full = st.f_bavail * st.f_frsize < 1 << 20
+    except OSError:
+        full = False
+    cause = getattr(exc, "strerror", None) or str(exc)
+    return f"no space left on the device ({cause})" if full else f"the netCDF library failed to write it ({cause})"
+
+
+def _describe_unreadable(path: str, exc: BaseException) -> ResultFileError:
+    """The error for a file the netCDF library cannot open: what its first bytes show it is."""
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(512)
+        size = os.path.getsize(path)
+    except OSError:
+        head, size = b"", -1
+    cause = getattr(exc, "strerror", None) or str(exc)
+    if head.startswith(_HDF5_SIGNATURE) or head.startswith(_CLASSIC_SIGNATURES):
+        return ResultFileError(path, f"a netCDF file that is damaged or truncated ({size} bytes; {cause})",
+                               "damaged-netcdf")
+    try:
+        text = head.decode("utf-8")
+        is_text = all(c.isprintable() or c in "\r\n\t" for c in text)
+    except UnicodeDecodeError:
+        is_text = False
+    if is_text:
+        first = text.splitlines()[0][:40] if text.strip() else ""
+        return ResultFileError(path, f"not a netCDF file: it is text (starts {first!r})", "not-netcdf")
+    return ResultFileError(path, f"not a netCDF file: {size} bytes without a netCDF/HDF5 signature ({cause})",
+                           "not-netcdf")
+
+
+def _is_stripcore(ds: xr.Dataset) -> bool:
+    """True if ``ds`` (as stored) was written by stripcore: the format mark, or the encoding of older files."""
+    if FORMAT_ATTR in ds.attrs or "stripcore_version" in ds.attrs:
+        return True
+    return any("stripcore_complex" in v.attrs or "stripcore_dtype" in v.attrs for v in ds.variables.values())
+
+
+def _library_fault(exc: BaseException) -> bool:
+    """True for an error of the netCDF/HDF5 stack (not of the operating system: those carry an errno > 0)."""
+    if isinstance(exc, OSError):
+        return exc.errno is None or exc.errno <= 0
+    return isinstance(exc, (RuntimeError, ValueError, KeyError, IndexError, TypeError))
+
+
+def read(path, *, accept_foreign: bool = False) -> xr.Dataset:
+    """Read a Dataset written by :func:`write` (complex and boolean variables restored), fully loaded.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A netCDF file written by :func:`write` (with or without checksums).
+    accept_foreign : bool, default False
+        Also read a netCDF file that was not written by stripcore (no stripcore attributes).
+
+    Returns
+    -------
+    xarray.Dataset
+
+    Raises
+    ------
+    FileNotFoundError
+        If ``path`` does not exist (the message names it).
+    stripcore.errors.ResultFileError
+        One line naming the file for a directory, an empty file, a file that is not netCDF, a truncated or
+        damaged file (a failed fletcher32 checksum), a file not written by stripcore (unless
+        ``accept_foreign``), or stripcore encodings that do not fit their variables.
+    PermissionError
+        If the file cannot be opened for reading.
+    """
+    path = os.fspath(path)
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: no such file")
+    if os.path.isdir(path):
+        raise ResultFileError(path, "is a directory, not a netCDF file", "not-a-file")
+    if os.path.getsize(path) == 0:
+        raise ResultFileError(path, "is empty (0 bytes), not a netCDF file", "empty-file")
+    try:
+        f = xr.open_dataset(path, engine="netcdf4")
+    except OSError as exc:
+        if not _library_fault(exc):
+            raise
+        raise _describe_unreadable(path, exc) from None
+    except (RuntimeError, ValueError, KeyError, IndexError, TypeError) as exc:
+        raise ResultFileError(path, f"a netCDF file that cannot be decoded ({exc})", "damaged-netcdf") from None
+    with f:
+        for name in list(f.variables):
+            try:
+                f[name].load()
+            except Exception as exc:
+                if not _library_fault(exc):
+                    raise
+                checked = f[name].encoding.get("fletcher32", False)
+                what = "fail their fletcher32 checksum" if checked else "cannot be read"
+                raise ResultFileError(path, f"the data of variable {name!r} {what}: the file is damaged "
+                                      f"({getattr(exc, 'strerror', None) or exc})",
+                                      "checksum-mismatch" if checked else "damaged-netcdf") from None
         ds = f.load()
-    return _decode(ds)
+    if not accept_foreign and not _is_stripcore(ds):
+        names = ", ".join(list(ds.data_vars)[:5]) or "none"
+        raise ResultFileError(path, f"a netCDF file, but not one written by stripcore (no stripcore_version or "
+                              f"{FORMAT_ATTR} attribute, no stripcore-encoded variables; variables: {names})",
+                              "foreign-netcdf")
+    ds.attrs.pop(FORMAT_ATTR, None)
+    try:
+        return _decode(ds)
+    except (ValueError, KeyError, IndexError, TypeError) as exc:
+        raise ResultFileError(path, f"the stripcore encoding of its variables is inconsistent ({exc})",
+                              "damaged-netcdf") from None
 
 
 def to_capytaine(ds: xr.Dataset) -> xr.Dataset:
@@ -136,4 +430,5 @@ def to_capytaine(ds: xr.Dataset) -> xr.Dataset:
     return out
 
 
-__all__ = ["write", "read", "to_capytaine", "COMPLEX_DIM"]
+__all__ = ["write", "read", "to_capytaine", "COMPLEX_DIM", "FORMAT_ATTR", "atomic_output",
+           "check_output_path"]
