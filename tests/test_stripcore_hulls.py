@@ -101,3 +101,31 @@ def test_series60_with_n_stations_equals_the_resampled_table_hull(cb):
     assert hd.keys() == hr.keys() and {"displacement", "lcb", "gm_l"} <= set(hd)
     for key in hd:
         assert hd[key] == hr[key], key
+
+
+@pytest.mark.parametrize("call, words", [
+    (lambda: hulls.series60("x"), ["block_coefficient", "'x'"]),
+    (lambda: hulls.series60(0.7, beam=0.0), ["beam"]),
+    (lambda: hulls.series60(0.7, length=float("nan")), ["length"]),
+    (lambda: hulls.series60(0.7, n_stations=2.5), ["n_stations", "2.5"]),
+    (lambda: hulls.series60(0.7, n_stations=True), ["n_stations"]),
+    (lambda: hulls.wigley(length=0.0), ["wigley", "length"]),
+    (lambda: hulls.wigley(beam=float("nan")), ["wigley", "beam"]),
+    (lambda: hulls.wigley(n_stations=2), ["wigley", "n_stations"]),
+    (lambda: hulls.wigley(points=1), ["wigley", "points"]),
+    (lambda: hulls.kcs(scale=0.0), ["kcs", "scale"]),
+    (lambda: hulls.kcs(scale=-2.0), ["kcs", "scale"]),
+    (lambda: hulls.kcs(n_stations=3.5), ["kcs", "n_stations"]),
+])
+def test_embedded_hull_arguments_are_checked(call, words):
+    """Embedded hulls refuse bad dimensions, scales and station counts with a ValueError naming the function and
+    the argument (a station count of 2.5 is not truncated to 2, a zero scale does not divide by zero)."""
+    with pytest.raises(ValueError) as ei:
+        call()
+    assert all(w in str(ei.value) for w in words), str(ei.value)
+
+
+def test_whole_float_station_counts_are_accepted():
+    """n_stations = 21.0 is the whole number 21: the same hull as n_stations = 21."""
+    a, b = hulls.series60(0.7, n_stations=21), hulls.series60(0.7, n_stations=21.0)
+    assert a.n_stations == b.n_stations == 21 and a.volume == b.volume

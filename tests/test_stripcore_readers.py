@@ -419,3 +419,22 @@ def test_series60_table_damaged_headers_and_rows(tmp_path):
     with pytest.raises(OffsetsError) as ei:
         read_series60_table(S60, length=100.0)
     assert ei.value.rule == "missing-parameter" and "beam, draft" in str(ei.value)
+
+
+def test_reader_arguments_are_checked(tmp_path):
+    """read_offsets_csv refuses bad arguments with one line naming them (not an AttributeError or a truncation):
+    a non-string x_origin, a length that is not a number, a non-integer station count, a negative neck, and a
+    draft above every offset (the stations would not reach the waterline: the message says where they end)."""
+    p = write(tmp_path, good_rows())
+    with pytest.raises(OffsetsError, match="x_origin"):
+        read_offsets_csv(p, x_origin=5)
+    with pytest.raises(OffsetsError, match="length = 'a' is not a number"):
+        read_offsets_csv(p, length="a")
+    with pytest.raises(ValueError, match="n_stations.*3.7"):
+        read_offsets_csv(p, n_stations=3.7)
+    with pytest.raises(ValueError, match="neck"):
+        read_offsets_csv(p, detached="bridge", neck=-1.0)
+    with pytest.raises(OffsetsError) as ei:
+        read_offsets_csv(p, draft=100.0)
+    top = max(float(r[3]) for r in good_rows() if r[0] == "2")
+    assert ei.value.rule == "open-at-waterline" and f"z = {top:g} m" in str(ei.value) and "draft 100 m" in str(ei.value)

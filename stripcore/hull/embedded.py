@@ -15,7 +15,7 @@ import numpy as np
 
 from sections import Section
 
-from .hull import Hull
+from .hull import Hull, check_station_count
 from .offsets import WaterlineOffsets
 from .quadrature import station_positions
 from .readers import read_offsets_csv
@@ -32,6 +32,16 @@ SERIES60_PARENTS = {
 
 #: Default length of the Series 60 hulls [m] (400 ft, the customary ship scale).
 SERIES60_LENGTH = 121.92
+
+
+def _check_lengths(who, **lengths):
+    """``ValueError`` naming the first of ``lengths`` (None = default) that is not a positive finite number [m]."""
+    for key, v in lengths.items():
+        if v is None:
+            continue
+        ok = isinstance(v, (int, float, np.number)) and not isinstance(v, bool) and np.isfinite(v) and v > 0
+        if not ok:
+            raise ValueError(f"{who}: {key} must be a positive length in metres, got {v!r}")
 
 
 def _data(*parts):
@@ -74,7 +84,14 @@ def series60(block_coefficient: float = 0.70, length: float = SERIES60_LENGTH, *
     -------
     Hull
     """
-    cb = float(block_coefficient)
+    try:
+        cb = float(block_coefficient)
+    except (TypeError, ValueError):
+        raise ValueError(f"series60: block_coefficient must be a number in [0.60, 0.80], got "
+                         f"{block_coefficient!r}") from None
+    _check_lengths("series60", length=length, beam=beam, draft=draft)
+    if n_stations is not None:
+        check_station_count(n_stations, "series60: n_stations")
     if not (0.60 - 1e-12 <= cb <= 0.80 + 1e-12):
         raise ValueError(f"series60: block_coefficient must be in [0.60, 0.80], got {block_coefficient!r}")
     parents = sorted(SERIES60_PARENTS)
@@ -123,7 +140,7 @@ def series60(block_coefficient: float = 0.70, length: float = SERIES60_LENGTH, *
         hull = Hull(x, grid.sections(x), length=length, draft=T, mass=mass, rho=rho, g=g, name=name,
                     source=source, notes=notes, offsets=grid, file=file, labels=labels)
     if n_stations is not None:
-        hull = hull.resample(int(n_stations))
+        hull = hull.resample(n_stations)
     return hull
 
 
@@ -178,6 +195,10 @@ def wigley(variant="I", *, length=None, beam=None, draft=None, coefficients=None
         Mass options; the table's :math:`k_{yy}` (0.25 L) is the default gyradius.
     """
     tab = _wigley_table()
+    _check_lengths("wigley", length=length, beam=beam, draft=draft)
+    n_stations = check_station_count(n_stations, "wigley: n_stations")
+    if isinstance(points, bool) or not (float(points).is_integer() and points >= 2):
+        raise ValueError(f"wigley: points must be a whole number >= 2, got {points!r}")
     if variant not in tab:
         raise ValueError(f"wigley: variant must be one of {sorted(tab)}, got {variant!r}")
     r = tab[variant]
@@ -230,6 +251,11 @@ def kcs(*, n_stations=None, scale=1.0, rho=1025.0, g=9.81, **mass) -> Hull:
     **mass
         Mass options (no official KG or k_yy is embedded: defaults KB, 0.25 L).
     """
+    if isinstance(scale, bool) or not (isinstance(scale, (int, float, np.number)) and np.isfinite(scale)
+                                       and scale > 0):
+        raise ValueError(f"kcs: scale must be a positive number (lengths are divided by it), got {scale!r}")
+    if n_stations is not None:
+        check_station_count(n_stations, "kcs: n_stations")
     with resources.as_file(_data("kcs", "kcs_offsets_body_plan.csv")) as p:
         hull = read_offsets_csv(p, length=KCS_LENGTH, draft=KCS_DRAFT, x_origin="AP", rho=rho, g=g,
                                 name="KCS", detached="bridge", **({} if scale != 1.0 else mass))
@@ -243,7 +269,7 @@ def kcs(*, n_stations=None, scale=1.0, rho=1025.0, g=9.81, **mass) -> Hull:
                     name=f"KCS 1:{s:g}", source=hull.source, notes=hull.notes + (f"scaled 1:{s:g}",),
                     offsets=grid, labels=hull.labels)
     if n_stations is not None:
-        hull = hull.resample(int(n_stations))
+        hull = hull.resample(n_stations)
     return hull
 
 

@@ -359,6 +359,7 @@ class Hull:
         (a user weight curve is re-interpolated only if it was given with
         its own positions ``mass_x``).
         """
+        n_stations = check_station_count(n_stations, "Hull.resample: n_stations")
         if self.offsets is None:
             pts = []
             for s in self.sections:
@@ -454,6 +455,18 @@ class Hull:
                 f"stations={self.n_stations}, volume={self.volume:.6g} m3)")
 
 
+def check_station_count(n, who="n_stations") -> int:
+    """``n`` as an int if it is a whole number >= 3 (a stern, a middle and a bow station), else ``ValueError``.
+
+    ``3.7`` or ``True`` is refused rather than truncated: a station count that is not an integer is a slip.
+    """
+    ok = (isinstance(n, (int, np.integer)) and not isinstance(n, bool)) or (
+        isinstance(n, (float, np.floating)) and np.isfinite(n) and float(n).is_integer())
+    if not ok or n < 3:
+        raise ValueError(f"{who} must be a whole number >= 3 (a stern, a middle and a bow station), got {n!r}")
+    return int(n)
+
+
 def _bound_station_points(sections, labels):
     """Sections with at most :data:`MAX_STATION_POINTS` points each, and the note naming those resampled.
 
@@ -522,4 +535,5 @@ def _check_stations(x, sections, labels, file):
                            file=file, station=labels[i], x=x[i])
 
 
-__all__ = ["Hull", "Hydrostatics", "DEFAULT_RHO", "DEFAULT_G", "MAX_STATION_POINTS", "PROGRESS_DELAY"]
+__all__ = ["Hull", "Hydrostatics", "DEFAULT_RHO", "DEFAULT_G", "MAX_STATION_POINTS", "PROGRESS_DELAY",
+           "check_station_count"]

@@ -45,7 +45,7 @@ import numpy as np
 from sections import InvalidSectionError, Section, ZeroAreaSectionError
 
 from ..errors import OffsetsError, wrap_section_error
-from .hull import Hull, _Progress
+from .hull import Hull, _Progress, check_station_count
 from .offsets import WaterlineOffsets
 from .series60 import read_series60_table
 
@@ -78,7 +78,10 @@ def _metadata(lines):
 
 def _num(meta, key, given, file, required=True):
     if given is not None:
-        return float(given)
+        try:
+            return float(given)
+        except (TypeError, ValueError):
+            raise OffsetsError(f"argument {key} = {given!r} is not a number", "header", file=file) from None
     if key in meta:
         try:
             return float(meta[key])
@@ -132,11 +135,15 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
     header_line, cols, idx = _columns(data_lines[0], file)
     if x_origin is None:
         x_origin = meta.get("x_origin", "AP" if cols[idx["x"]] == "x_from_ap_m" else "midship")
-    if x_origin.lower() not in ("ap", "midship"):
+    if not isinstance(x_origin, str) or x_origin.lower() not in ("ap", "midship"):
         raise OffsetsError(f"x_origin must be AP or midship, got {x_origin!r}", "header", file=file)
     from_ap = x_origin.lower() == "ap"
-    if detached not in DETACHED_CHOICES:
+    if not isinstance(detached, str) or detached not in DETACHED_CHOICES:
         raise ValueError(f"read_offsets_csv: detached must be 'error', 'drop' or 'bridge', got {detached!r}")
+    if neck is not None and not (isinstance(neck, (int, float, np.number)) and math.isfinite(neck) and neck > 0):
+        raise ValueError(f"read_offsets_csv: neck must be a positive half-breadth in metres, got {neck!r}")
+    if n_stations is not None:
+        check_station_count(n_stations, "read_offsets_csv: n_stations")
 
     stations = _station_rows(data_lines[1:], cols, idx, scale, file)
     if not stations:
@@ -165,7 +172,7 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
     hull = Hull(xs, secs, length=L, draft=T, mass=mass, rho=rho, g=g, name=name or os.path.splitext(file)[0],
                 source=str(path), notes=notes, offsets=grid, file=file, labels=[s["label"] for s in stations])
     if n_stations is not None:
-        hull = hull.resample(int(n_stations))
+        hull = hull.resample(n_stations)
     return hull
 
 
@@ -470,6 +477,9 @@ def _station_section(y, z, draft, *, file, label, x, lines=None, smooth=False):
         # the wrapped error names station, point and line of the file: drop the section's own (trimmed) ones
         detail = re.sub(r"^section offsets of station [^:]*:\s*", "", e.detail)
         detail = re.sub(r"\s*\(point \d+\)$", "", detail)
+        if e.rule == "open-at-waterline" and z.size and z.max() < draft:
+            detail = (f"the offsets end at z = {z.max():g} m above the baseline, below the waterline (draft "
+                      f"{draft:g} m): a station must reach the waterline (check the draft and the units)")
         if e.rule == "touches-centreline":
             detail += ("; a shaft boss or bulb detached from the hull: read it with detached='drop' or 'bridge' "
                        "(stripcore hull info --detached drop|bridge)")

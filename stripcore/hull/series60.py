@@ -25,7 +25,7 @@ import numpy as np
 from sections import InvalidSectionError
 
 from ..errors import OffsetsError, wrap_section_error
-from .hull import Hull
+from .hull import Hull, check_station_count
 from .offsets import WaterlineOffsets, _section_from_levels
 
 
@@ -47,11 +47,13 @@ def read_series60_table(path, *, length=None, beam=None, draft=None, n_stations=
     **mass
         Mass options.
     """
+    if n_stations is not None:
+        check_station_count(n_stations, "read_series60_table: n_stations")
     t = _parse_series60_table(path, length=length, beam=beam, draft=draft, name=name, smooth=smooth)
     hull = _series60_table_hull(t, length=length, draft=draft, rho=rho, g=g, name=name or "series60",
                                 smooth=smooth, mass=mass)
     if n_stations is not None:
-        hull = hull.resample(int(n_stations))
+        hull = hull.resample(n_stations)
     return hull
 
 
@@ -85,7 +87,7 @@ def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
         raise OffsetsError(f"a Series 60 fractional table holds fractions only: length, beam and draft [m] are "
                            f"needed to scale it; missing {', '.join(missing)}", "missing-parameter", file=file)
     for key, v in given:
-        if not (np.isfinite(v) and v > 0):
+        if not (isinstance(v, (int, float, np.number)) and not isinstance(v, bool) and np.isfinite(v) and v > 0):
             raise OffsetsError(f"{key} must be a positive number for a fractional table, got {v!r}",
                                "missing-parameter", file=file)
     rows = [(i + 1, r) for i, r in enumerate(csv.reader(io.StringIO(text)))
