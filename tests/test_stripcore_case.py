@@ -208,3 +208,11 @@ def test_cli_one_line_errors_and_flags(tmp_path, capsys, monkeypatch):
     assert main(["rao", "case.toml", "-q", "--accept-unusual-mass", "--frequencies", "table"]) == 0
     ds = stripcore.io.read(tmp_path / "rao.nc")
     assert ds.attrs["kg"] == 22.0 and ds.attrs["section_frequencies"] == "table"
+
+
+def test_counts_bounded(tmp_path):
+    """A station count or grid size far beyond any strip-theory run (a typo) is refused before allocating."""
+    e = one_line_error(tmp_path, S60 + "n_stations = 1000000000\n", CaseError)
+    assert "[hull] n_stations" in str(e) and str(case_module.MAX_STATIONS) in str(e)
+    e = one_line_error(tmp_path, S60 + "[run]\nomega = { start = 0.1, stop = 2.0, num = 1000000000 }\n", CaseError)
+    assert "[run] omega" in str(e) and "num" in str(e)

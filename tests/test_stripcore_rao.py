@@ -182,3 +182,14 @@ def test_frequencies_mode_reported(hull):
     t = stripcore.rao(hull, omega=om, frequencies="table", end_terms=np.bool_(False))
     assert e.attrs["section_frequencies"] == "exact" and t.attrs["section_frequencies"] == "table"
     assert e.attrs["end_terms"] == 0 and t.attrs["end_terms"] == 0
+
+
+def test_hull_without_pitch_stability_refused(hull):
+    """rao() refuses a hull whose GM_L <= 0 (its mass replaced after construction): the heave-pitch restoring
+    C33 C55 - C35^2 = (rho g)^2 Awp V GM_L would not be positive."""
+    import copy
+    import dataclasses
+    h = copy.copy(hull)
+    h.mass = dataclasses.replace(hull.mass, kg=2 * (hull.kb + hull.hydrostatics().bm_l))
+    with pytest.raises(CaseError, match="gm-l-not-positive"):
+        stripcore.rao(h, omega=[0.5])

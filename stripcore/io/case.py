@@ -70,6 +70,9 @@ from ..strip.rao import FREQUENCY_MODES
 #: Largest ``num`` of a ``{start, stop, num}`` grid (a larger one is a typo, not a run).
 MAX_GRID_POINTS = 100_000
 
+#: Largest ``[hull] n_stations`` (strip theory needs tens; more is a typo that would exhaust memory).
+MAX_STATIONS = 2001
+
 #: Suffixes of the plot files matplotlib writes (the plot's format follows its suffix).
 PLOT_SUFFIXES = (".png", ".pdf", ".svg", ".svgz", ".eps", ".ps", ".jpg", ".jpeg", ".tif", ".tiff", ".webp")
 
@@ -132,12 +135,14 @@ def _number(v, *, lo=None, hi=None, positive=False, nonneg=False, what="a number
     return float(v)
 
 
-def _integer(v, *, minimum):
+def _integer(v, *, minimum, maximum=None):
     """A TOML integer >= ``minimum`` (a float such as 21.0 or 21.5 is refused: counts are integers)."""
     if isinstance(v, bool) or not isinstance(v, int):
         raise _Bad(f"expected an integer >= {minimum}, got {_describe(v)}")
     if v < minimum:
         raise _Bad(f"must be an integer >= {minimum}, got {v}", "out-of-range")
+    if maximum is not None and v > maximum:
+        raise _Bad(f"{v} is more than {maximum} (a typo?)", "out-of-range")
     return v
 
 
@@ -243,7 +248,7 @@ _SCHEMA = {
         "variant": _choice(("I", "II", "III", "IV")),
         "x_origin": _choice(("AP", "midship"), ignore_case=True),
         "units": _choice(("m", "mm")),
-        "n_stations": lambda v: _integer(v, minimum=3),
+        "n_stations": lambda v: _integer(v, minimum=3, maximum=MAX_STATIONS),
         "rho": lambda v: _number(v, **_POSITIVE), "g": lambda v: _number(v, **_POSITIVE),
         "scale": lambda v: _number(v, **_POSITIVE),
         "detached": _choice(("error", "drop", "bridge")),
@@ -679,4 +684,4 @@ def _case_hull(path, **options):
 register_suffix(".toml", _case_hull)
 
 __all__ = ["Case", "read_case", "read_weight_file", "load_hull", "check_outputs", "HULL_KEYS", "PLOT_SUFFIXES",
-           "MAX_GRID_POINTS"]
+           "MAX_GRID_POINTS", "MAX_STATIONS"]

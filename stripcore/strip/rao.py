@@ -189,9 +189,14 @@ def _choice(name, value, allowed):
 
 def _check_options(hull, section_method, theory, excitation, section_options, end_terms, frequencies, progress):
     """The options of :func:`rao` (hull, enumerations, booleans, callables), or :class:`RaoInputError`."""
-    if not all(hasattr(hull, a) for a in ("x", "sections", "length", "rho", "g", "mass", "draft")):
+    if not all(hasattr(hull, a) for a in ("x", "sections", "length", "rho", "g", "mass", "draft", "hydrostatics")):
         raise RaoInputError(f"hull must be a stripcore.Hull (stripcore.Hull.from_offsets, stripcore.hulls...), got "
                             f"{type(hull).__name__}", "hull")
+    gm_l = hull.hydrostatics().gm_l
+    if not gm_l > 0:
+        # C33 C55 - C35^2 = (rho g)^2 Awp V GM_L: without it the heave-pitch restoring is not positive
+        raise RaoInputError(f"the hull's GM_L = {gm_l:.4g} m is not positive (KG = {hull.mass.kg:.6g} m): no "
+                            "heave-pitch restoring", "gm-l-not-positive")
     if not isinstance(end_terms, (bool, np.bool_)):
         raise RaoInputError(f"end_terms must be True or False, got {type(end_terms).__name__} {end_terms!r} "
                             "(a string such as 'false' or 'no' is not read as a boolean)", "not-a-boolean")
