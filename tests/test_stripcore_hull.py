@@ -181,3 +181,16 @@ def test_progress_only_on_a_terminal_and_after_the_delay(monkeypatch):
     term.text = ""
     stripcore.hulls.series60(0.7).resample(9)
     assert "resampling: 9/9" in term.text
+
+
+def test_station_counts_are_whole_numbers_within_the_bounds():
+    """check_station_count: whole numbers from 3 to MAX_STATIONS pass unchanged (21.0 -> 21); 2, 3.7, True, nan
+    and MAX_STATIONS + 1 are refused naming the caller; Hull.resample applies it."""
+    check = hull_module.check_station_count
+    assert check(3) == 3 and check(21.0) == 21 and check(np.int64(41)) == 41
+    assert check(hull_module.MAX_STATIONS) == hull_module.MAX_STATIONS
+    for bad in (2, 3.7, True, float("nan"), hull_module.MAX_STATIONS + 1, "21"):
+        with pytest.raises(ValueError, match="who"):
+            check(bad, "who")
+    with pytest.raises(ValueError, match="Hull.resample"):
+        stripcore.hulls.series60(0.7).resample(4.5)

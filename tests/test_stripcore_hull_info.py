@@ -124,6 +124,7 @@ def test_n_stations_is_applied(capsys, tmp_path):
     (["kcs:2"], ["kcs:2"]),
     (["series60", "--detached", "glue"], ["--detached", "invalid choice"]),
     (["series60", "--n-stations", "many"], ["--n-stations", "invalid int"]),
+    (["series60", "--n-stations", 10001], ["--n-stations", "10000", "MAX_STATIONS"]),
 ])
 def test_options_that_do_not_apply_are_refused(capsys, args, words):
     """Every unusable option/hull combination -> one line naming the option, exit 2."""

@@ -19,7 +19,7 @@ Series 60 fractional table  ``--length``, ``--beam`` and ``--draft`` (all three 
 TOML case file              none (the case file's ``[hull]`` table sets them)
 ==========================  =====================================================================
 
-``--n-stations`` is an integer >= 3; lengths are positive and finite. Option errors are
+``--n-stations`` is an integer from 3 to :data:`~stripcore.hull.hull.MAX_STATIONS`; lengths are positive and finite. Option errors are
 :class:`~stripcore.errors.CaseError` (rule ``option``), printed by :func:`stripcore.cli.main`.
 """
 from __future__ import annotations
@@ -31,6 +31,7 @@ import sys
 
 from ..errors import CaseError
 from ..hull import embedded
+from ..hull.hull import MAX_STATIONS
 from ..hull.readers import DETACHED_CHOICES, hull_file_format
 from ..io.case import load_hull
 
@@ -77,6 +78,9 @@ def _check_values(args):
     if n is not None and n < 3:
         raise CaseError(f"--n-stations must be an integer >= 3 (a hull needs a stern, a middle and a bow "
                         f"station), got {n}", "option")
+    if n is not None and n > MAX_STATIONS:
+        raise CaseError(f"--n-stations {n} is more than {MAX_STATIONS} (MAX_STATIONS; strip theory converges "
+                        "with a few dozen stations)", "option")
 
 
 def _check_applicable(kind, spec, args):
@@ -177,7 +181,7 @@ def add_hull_parser(sub):
                     help="a station contour that returns to the centreline below the waterline (shaft boss, "
                     "bulb) in a long-format offsets CSV: error (default), drop the part below, or bridge it "
                     "with a thin neck")
-    hi.add_argument("--n-stations", type=int, help="resample to this many stations (>= 3)")
+    hi.add_argument("--n-stations", type=int, help=f"resample to this many stations (3 ... {MAX_STATIONS})")
     hi.set_defaults(func=cmd_hull_info)
 
 

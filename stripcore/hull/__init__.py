@@ -19,7 +19,7 @@ Modules
 attached here, so that :mod:`stripcore.hull.hull` imports no reader.
 """
 from ..errors import wrap_section_error
-from .hull import DEFAULT_G, DEFAULT_RHO, Hull, Hydrostatics
+from .hull import DEFAULT_G, DEFAULT_RHO, MAX_STATION_POINTS, MAX_STATIONS, Hull, Hydrostatics
 from .mass import MassDistribution, mass_distribution
 from .offsets import WaterlineOffsets
 from .readers import read_hull
@@ -49,4 +49,4 @@ def _from_offsets(cls, path, **options) -> Hull:
 Hull.from_offsets = classmethod(_from_offsets)
 
 __all__ = ["Hull", "Hydrostatics", "WaterlineOffsets", "MassDistribution", "mass_distribution", "read_hull",
-           "wrap_section_error", "DEFAULT_RHO", "DEFAULT_G"]
+           "wrap_section_error", "DEFAULT_RHO", "DEFAULT_G", "MAX_STATION_POINTS", "MAX_STATIONS"]

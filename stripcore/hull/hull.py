@@ -43,6 +43,10 @@ DEFAULT_G = 9.81
 #: (arc length, linear between the given points, clustered toward the waterline; corners kept).
 MAX_STATION_POINTS = 1000
 
+#: Most stations a hull is resampled to: beyond, a station count is a slip (strip theory converges with a
+#: few dozen stations, and every station costs a section solve per frequency).
+MAX_STATIONS = 10_000
+
 #: Seconds of hull work (reading, resampling) after which progress is shown on a terminal (stderr).
 PROGRESS_DELAY = 1.0
 
@@ -51,7 +55,8 @@ class _Progress:
     """Progress of long hull work as one line on stderr, rewritten in place.
 
     Shown only when stderr is a terminal and the work has run longer than :data:`PROGRESS_DELAY`
-    seconds; :meth:`close` clears the line, so pipes, logs and short runs see nothing.
+    seconds, rewritten at most ten times a second (and at the last item); :meth:`close` clears the
+    line, so pipes, logs and short runs see nothing.
     """
 
     def __init__(self, what, total, stream=None):
@@ -59,6 +64,7 @@ class _Progress:
         self.total = int(total)
         self.stream = sys.stderr if stream is None else stream
         self.start = time.monotonic()
+        self.last = -float("inf")
         self.shown = False
         try:
             self.tty = bool(self.stream.isatty())
@@ -67,10 +73,14 @@ class _Progress:
 
     def update(self, done):
         """Report ``done`` of ``total`` items (written only past the delay, on a terminal)."""
-        if self.tty and time.monotonic() - self.start > PROGRESS_DELAY:
+        if not self.tty:
+            return
+        now = time.monotonic()
+        if now - self.start > PROGRESS_DELAY and (now - self.last >= 0.1 or done >= self.total):
             self.stream.write(f"\r{self.what}: {done}/{self.total}")
             self.stream.flush()
             self.shown = True
+            self.last = now
 
     def close(self):
         """Clear the progress line, if one was written."""
@@ -456,14 +466,18 @@ class Hull:
 
 
 def check_station_count(n, who="n_stations") -> int:
-    """``n`` as an int if it is a whole number >= 3 (a stern, a middle and a bow station), else ``ValueError``.
+    """``n`` as an int if it is a whole number in [3, :data:`MAX_STATIONS`], else ``ValueError`` naming ``who``.
 
-    ``3.7`` or ``True`` is refused rather than truncated: a station count that is not an integer is a slip.
+    At least a stern, a middle and a bow station; ``3.7`` or ``True`` is refused rather than
+    truncated: a station count that is not an integer is a slip.
     """
     ok = (isinstance(n, (int, np.integer)) and not isinstance(n, bool)) or (
         isinstance(n, (float, np.floating)) and np.isfinite(n) and float(n).is_integer())
     if not ok or n < 3:
         raise ValueError(f"{who} must be a whole number >= 3 (a stern, a middle and a bow station), got {n!r}")
+    if n > MAX_STATIONS:
+        raise ValueError(f"{who} = {int(n)} is more than MAX_STATIONS = {MAX_STATIONS} (strip theory converges "
+                         "with a few dozen stations; each one costs a section solve per frequency)")
     return int(n)
 
 
@@ -535,5 +549,5 @@ def _check_stations(x, sections, labels, file):
                            file=file, station=labels[i], x=x[i])
 
 
-__all__ = ["Hull", "Hydrostatics", "DEFAULT_RHO", "DEFAULT_G", "MAX_STATION_POINTS", "PROGRESS_DELAY",
-           "check_station_count"]
+__all__ = ["Hull", "Hydrostatics", "DEFAULT_RHO", "DEFAULT_G", "MAX_STATION_POINTS", "MAX_STATIONS",
+           "PROGRESS_DELAY", "check_station_count"]
