@@ -252,7 +252,7 @@ def test_bad_scatter_is_a_clear_error(cells, match):
 def test_bad_scatter_files(tmp_path):
     """Source of truth: docs/design.md "Bad input": messages name the file and the row."""
     (tmp_path / "a.csv").write_text("Hs\\Tz,6,8\n1,10,20\n3,30\n")
-    with pytest.raises(SpectralInputError, match="row 3"):
+    with pytest.raises(SpectralInputError, match="line 3"):
         lt.read_scatter(tmp_path / "a.csv")
     (tmp_path / "b.csv").write_text("Hs\\Tz,6,8\n1,10,20\n3,30,12285\n")
     with pytest.raises(SpectralInputError, match="sum to 12345"):
@@ -311,3 +311,110 @@ def test_cli_longterm(tmp_path, capsys):
     np.testing.assert_allclose(got.vertical_bending_moment_most_probable_largest.values,
                                ref.vertical_bending_moment_most_probable_largest.values, rtol=1e-6)
     assert cli_spectral.main(["longterm", str(rao), str(tmp_path / "missing.csv")]) == 2
+
+
+# ------------------------------------------------------------------ zero and round-off variance, warnings
+def test_free_end_stations_are_defined_zero_and_flagged():
+    """Source of truth: the rule of docs/conventions.md "Undefined statistics" (zero or round-off variance:
+    every long-term value 0, <v>_defined False, never NaN) and, at the other stations, the long-term result
+    of the same RAO restricted to those stations (the stations are independent)."""
+    ds = synthetic_rao(omega=np.linspace(0.2, 2.5, 80), mu=np.radians([150, 180]), U=[5.0],
+                       x=[-50.0, -25.0, 0.0, 25.0, 50.0])
+    sd = lt.ScatterDiagram([2.0, 5.0], [7.0, 9.0], [[0.3, 0.2], [0.1, 0.4]])
+    with np.errstate(divide="raise", invalid="raise", over="raise"):
+        res = lt.long_term(ds, sd, years=20)
+    for name, v in res.data_vars.items():
+        assert np.all(np.isfinite(v.values)), name
+    ref = lt.long_term(ds.sel(x=[25.0]), sd, years=20)
+    for n, undefined in (("vertical_shear_force", [-50.0, 0.0, 50.0]), ("vertical_bending_moment", [-50.0, 50.0])):
+        flag = res[f"{n}_defined"]
+        np.testing.assert_array_equal(flag.values, ~np.isin(res.x.values, undefined))
+        for suffix in ("level", "most_probable_largest", "weibull_shape", "weibull_scale", "gumbel_location",
+                       "gumbel_scale", "mean_upcrossing_rate", "n_cycles"):
+            v = res[f"{n}_{suffix}"]
+            assert np.all(v.sel(x=undefined).values == 0.0), (n, suffix)
+            np.testing.assert_allclose(v.sel(x=[25.0]).values, ref[f"{n}_{suffix}"].values, rtol=1e-12)
+            assert v.attrs["ancillary_variables"] == f"{n}_defined"
+    assert res.heave_defined.values.all()
+
+
+@pytest.mark.parametrize("kw,match", [
+    ({"years": np.nan}, "years"), ({"years": np.inf}, "years"), ({"years": -1}, "years"),
+    ({"n_cycles": 0.5}, "n_cycles"), ({"n_cycles": np.nan}, "n_cycles"),
+    ({"spreading": -1.0}, "spreading"), ({"spectrum": "foo"}, "unknown spectrum"),
+    ({"spectrum": "jonswap", "gamma": 0.5}, "gamma"), ({"variables": ["nope"]}, "nope"),
+])
+def test_bad_long_term_arguments(kw, match):
+    """Source of truth: docs/design.md "Bad input" (one SpectralInputError naming the argument; infinite
+    years used to give infinite cycle counts, unknown variables a KeyError)."""
+    ds = synthetic_rao(omega=np.linspace(0.2, 2.5, 40), mu=[np.pi, 2.6], U=[5.0], x=[0.0])
+    with pytest.raises(SpectralInputError, match=match):
+        lt.long_term(ds, lt.ScatterDiagram([3.0], [8.0], [[1.0]]), **kw)
+
+
+def test_rao_without_responses_or_with_nan_is_refused():
+    """Source of truth: docs/design.md "Bad input": an RAO Dataset with no response (it used to give an
+    empty result) or with NaN in a response (it used to give NaN statistics) is refused, naming the variable."""
+    ds = synthetic_rao(omega=np.linspace(0.2, 2.5, 40), mu=[np.pi], U=[5.0], x=[0.0])
+    sd = lt.ScatterDiagram([3.0], [8.0], [[1.0]])
+    with pytest.raises(SpectralInputError, match="no complex response"):
+        lt.long_term(ds[["load_closure"]], sd)
+    h = ds.pitch.values.copy()
+    h[0, 0, 7] = np.nan
+    ds["pitch"] = (ds.pitch.dims, h, {"units": "rad/m"})
+    with pytest.raises(SpectralInputError, match="'pitch' holds 1 non-finite"):
+        lt.long_term(ds, sd)
+
+
+def test_single_heading_with_spreading_warns_and_lumps():
+    """Source of truth: with one RAO heading every spreading direction is represented by it (weights [1]),
+    so the short-crested long-term result equals the long-crested one; a SpreadingLumpedWarning (one line)
+    reports the heading and the coverage of spreading_weights."""
+    from stripcore.spectral.response import SpreadingLumpedWarning
+    from stripcore.spectral.spectra import spreading_weights
+    ds = synthetic_rao(omega=np.linspace(0.2, 2.5, 40), mu=[np.radians(150)], U=[5.0], x=[0.0])
+    sd = lt.ScatterDiagram([3.0], [8.0], [[1.0]])
+    with pytest.warns(SpreadingLumpedWarning) as rec:
+        short = lt.long_term(ds, sd, spreading=1.0)
+    msg = str(rec[0].message)
+    cov = spreading_weights(ds.wave_direction.values, ds.wave_direction.values[0], 1.0, symmetric=True)[1]
+    assert "\n" not in msg and "single heading (150 deg)" in msg and f"{100 * cov:.0f} % for 150 deg" in msg
+    long_ = lt.long_term(ds, sd)
+    np.testing.assert_allclose(short.heave_most_probable_largest.values, long_.heave_most_probable_largest.values,
+                               rtol=1e-12)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        lt.long_term(synthetic_rao(omega=np.linspace(0.2, 2.5, 40), mu=[np.pi, 2.6], U=[5.0], x=[0.0]), sd,
+                     spreading=1.0)
+
+
+def test_scatter_csv_encodings_separators_and_line_numbers(tmp_path):
+    """Source of truth: the documented CSV format (UTF-8, comma separated, '#' comments) and docs/design.md
+    "Bad input": a byte-order mark is accepted; non-UTF-8, NUL bytes and semicolon files are refused naming
+    the file; errors name the line of the file (comments counted)."""
+    good = "Hs\\Tz,6,8\n1,0.25,0.25\n3,0.25,0.25\n"
+    (tmp_path / "bom.csv").write_bytes(b"\xef\xbb\xbf" + good.encode())
+    sd = lt.read_scatter(tmp_path / "bom.csv")
+    np.testing.assert_array_equal(sd.tz, [6.0, 8.0])
+    (tmp_path / "latin.csv").write_bytes("Hs\\Tz,6,8\n1,0.25,0.25\n3,0.25,0.25 \xb0\n".encode("latin-1"))
+    with pytest.raises(SpectralInputError, match="latin.csv: not a UTF-8 text file"):
+        lt.read_scatter(tmp_path / "latin.csv")
+    (tmp_path / "nul.csv").write_bytes(b"Hs,6\x00\n")
+    with pytest.raises(SpectralInputError, match="binary"):
+        lt.read_scatter(tmp_path / "nul.csv")
+    (tmp_path / "semi.csv").write_text("Hs\\Tz;6;8\n1;0,25;0,25\n3;0,25;0,25\n")
+    with pytest.raises(SpectralInputError, match="semicolons"):
+        lt.read_scatter(tmp_path / "semi.csv")
+    (tmp_path / "c.csv").write_text("# comment\nHs\\Tz,6,8\n# another\n1,0.25,0.25\n3,0.25,-0.25\n")
+    with pytest.raises(SpectralInputError, match=r"c.csv, line 5: cell \(Hs 3 m, Tz 8 s\) = -0.25 is negative"):
+        lt.read_scatter(tmp_path / "c.csv")
+    (tmp_path / "d.csv").write_text("Hs\\Tz,6,6\n1,0.5,0.5\n")
+    with pytest.raises(SpectralInputError, match="line 1: Tz values must increase"):
+        lt.read_scatter(tmp_path / "d.csv")
+    (tmp_path / "e.csv").write_text("Hs\\Tz,6,8\n1,0.5,nan\n2,0.25,0.25\n")
+    with pytest.raises(SpectralInputError, match="line 2: cell at Tz 8 s = 'nan' is not finite"):
+        lt.read_scatter(tmp_path / "e.csv")
+    for total in (0, -5, np.nan, "abc"):
+        with pytest.raises(SpectralInputError, match="total"):
+            lt.read_scatter(tmp_path / "bom.csv", total=total)

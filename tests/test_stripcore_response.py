@@ -275,3 +275,44 @@ def test_unknown_variable(ds, sea):
     """Source of truth: docs/design.md "Bad input"."""
     with pytest.raises(SpectralInputError, match="no variable 'roll'"):
         response.response_spectra(ds, sea, ["roll"])
+
+
+def test_nan_in_a_response_is_refused_naming_it():
+    """Source of truth: docs/design.md "Bad input" (nothing returns NaN silently): a NaN in an RAO response is
+    refused with the variable and the coordinates of the first bad point, not turned into NaN spectra."""
+    ds = synthetic_rao(mu=[np.pi], U=[5.0], x=[0.0, 40.0])
+    v = ds.vertical_bending_moment.values.copy()
+    v[0, 0, 3, 1] = np.inf
+    ds["vertical_bending_moment"] = (ds.vertical_bending_moment.dims, v, {"units": "N m/m"})
+    sea = spectra.wave_spectrum(ds.omega.values, "pm", 4.0, tz=8.0)
+    with pytest.raises(SpectralInputError, match=r"'vertical_bending_moment' holds 1 non-finite .* x 40"):
+        response.response_spectra(ds, sea)
+    assert "heave_moments" in response.response_spectra(ds, sea, ["heave"])      # the others stay usable
+
+
+def test_single_heading_spreading_warns_once_per_call(sea):
+    """Source of truth: with one RAO heading the spreading weights are [1] (everything lumped into it), so
+    the short-crested moments equal the long-crested ones; SpreadingLumpedWarning says so in one line with the
+    coverage of spreading_weights. Several headings do not warn."""
+    import warnings
+    ds = synthetic_rao(mu=[np.pi], U=[5.0], x=[0.0])
+    sp = response.response_spectra(ds, sea)
+    with pytest.warns(response.SpreadingLumpedWarning, match=r"single heading \(180 deg\).*100 % for 180 deg") as rec:
+        sc = response.short_crested(sp, s=2.0)
+    assert len(rec) == 1 and "\n" not in str(rec[0].message)
+    np.testing.assert_allclose(sc.heave_moments.values, sp.heave_moments.values, rtol=1e-14)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        response.short_crested(response.response_spectra(synthetic_rao(mu=[np.pi, 2.5], U=[5.0], x=[0.0]), sea))
+
+
+def test_callable_spectrum_leaves_no_nan_attribute():
+    """Source of truth: docs/conventions.md "Undefined statistics": an attribute that cannot be computed (the
+    captured share of Hs^2/16 without an Hs) is absent, not NaN; with an Hs it is the trapezoid over Hs^2/16."""
+    ds = synthetic_rao(mu=[np.pi], U=[5.0], x=[0.0])
+    sp = response.response_spectra(ds, lambda w: spectra.pierson_moskowitz(w, 4.0, tz=8.0))
+    assert "wave_variance_captured" not in sp.attrs
+    assert all(not (isinstance(v, float) and np.isnan(v)) for v in sp.attrs.values())
+    sp = response.response_spectra(ds, spectra.wave_spectrum(ds.omega.values, "pm", 4.0, tz=8.0))
+    S = spectra.pierson_moskowitz(ds.omega.values, 4.0, tz=8.0)
+    assert sp.attrs["wave_variance_captured"] == pytest.approx(np.trapezoid(S, ds.omega.values) / (4.0 ** 2 / 16), rel=1e-12)

@@ -97,3 +97,29 @@ def test_slamming_bad_input(spec):
         slamming.slamming_statistics(spec.drop_vars("relative_motion_moments"), 40.0, 2.0, 3.0, length=100.0)
     with pytest.raises(SpectralInputError, match="length"):
         slamming.ochi_threshold_velocity(-5.0)
+
+
+def test_zero_relative_motion_gives_zero_rates_without_warnings():
+    """Source of truth: a motion with zero variance never reaches a positive draft, freeboard or threshold
+    velocity and has no cycles: probabilities and rates are 0 (the limits of Ochi's expressions as m0 -> 0),
+    with no floating-point warning."""
+    import warnings
+    with np.errstate(divide="raise", invalid="raise", over="raise"), warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert slamming.emergence_probability(0.0, 5.0) == 0.0
+        assert slamming.deck_wetness_probability(0.0, 3.0) == 0.0
+        assert slamming.slamming_probability(0.0, 0.0, 5.0, 2.0) == 0.0
+        assert slamming.slamming_probability(1.0, 0.0, 1.0, 2.0) == 0.0       # velocity never above v*
+        assert slamming.events_per_hour(1.0, 0.0, 0.0) == 0.0
+        m0 = np.array([0.0, 2.0])
+        np.testing.assert_allclose(slamming.emergence_probability(m0, 2.0), [0.0, np.exp(-1.0)], rtol=1e-15)
+
+
+def test_slamming_station_must_be_finite(spec):
+    """Source of truth: docs/design.md "Bad input": a NaN station, draft or freeboard is refused naming it
+    (a NaN station used to select the first position silently)."""
+    for kw, name in (({"x": np.nan}, "x"), ({"draft": np.nan}, "draft"), ({"freeboard": np.inf}, "freeboard")):
+        args = dict(x=40.0, draft=5.0, freeboard=5.0)
+        args.update(kw)
+        with pytest.raises(SpectralInputError, match=name):
+            slamming.slamming_statistics(spec, args["x"], args["draft"], args["freeboard"], length=100.0)

@@ -231,3 +231,17 @@ def test_wavespectra_jonswap_equals_ours():
     theirs = wi.from_wavespectra(jonswap(freq=f, fp=0.1, gamma=3.3, hs=5.0))
     ours = spectra.jonswap(w, 5.0, 10.0, 3.3)
     assert np.max(np.abs(theirs.values - ours)) / ours.max() < 1e-4
+
+
+@pytest.mark.parametrize("gamma,ok", [(0.5, False), (0.99, False), (1.0, True), (7.0, True), (10.0, True),
+                                      (10.5, False), (100.0, False), (np.nan, False)])
+def test_jonswap_gamma_range(gamma, ok):
+    """Source of truth: JONSWAP_GAMMA_RANGE = [1, 10] (DNV-RP-C205 §3.5.5: 1 <= gamma <= 7 for wind seas,
+    up to 10 for narrow swell; below 1 the peak would be suppressed): values outside are refused naming gamma."""
+    assert spectra.JONSWAP_GAMMA_RANGE == (1.0, 10.0)
+    if ok:
+        S = spectra.jonswap(W, 5.0, 10.0, gamma=gamma)
+        assert np.trapezoid(S, W) == pytest.approx(5.0 ** 2 / 16, rel=2e-3)
+    else:
+        with pytest.raises(SpectralInputError, match="gamma"):
+            spectra.jonswap(W, 5.0, 10.0, gamma=gamma)

@@ -5,6 +5,8 @@ the response in the ship's frame (wave components at their own encounter
 frequencies, so following seas fold by themselves), Rice's formulas, the
 Cartwright–Longuet-Higgins distribution of maxima, closed-form moments.
 """
+import warnings
+
 import numpy as np
 import pytest
 from scipy.special import ndtr
@@ -202,3 +204,115 @@ def test_cli_stats_bad_input_is_one_line(rao_file, capsys):
     rc = cli_spectral.main(["stats", str(rao_file), "--hs", "-5", "--tp", "10", "-o", ""])
     err = capsys.readouterr().err
     assert rc == 2 and "negative" in err and "Traceback" not in err and err.count("\n") == 1
+
+
+# ------------------------------------------------------------------ zero and round-off variance
+def test_zero_variance_has_defined_limits_without_warnings():
+    """Source of truth: the limits of an identically zero process (a load at a free end of the hull):
+    it crosses no level (rates and cycle counts 0), every amplitude and maximum is 0 (exceedance of a
+    level a >= 0 is 0, of a < 0 is 1), largest values are 0; the periods and the bandwidth, 0/0 there,
+    take the documented fill UNDEFINED_VALUE. No numpy floating-point warning may be raised."""
+    with np.errstate(divide="raise", invalid="raise", over="raise"), warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert st.UNDEFINED_VALUE == 0.0
+        for f, args in ((st.zero_upcrossing_period, (0.0, 0.0)), (st.mean_period, (0.0, 0.0)),
+                        (st.crest_period, (0.0, 0.0)), (st.bandwidth, (0.0, 0.0, 0.0))):
+            assert f(*args) == st.UNDEFINED_VALUE
+            assert f(*args, undefined=-1.0) == -1.0
+        assert st.peak_period(np.linspace(0.1, 2, 20), np.zeros(20)) == st.UNDEFINED_VALUE
+        assert st.upcrossing_rate(0.5, 0.0, 0.0) == 0.0
+        assert st.number_of_cycles(3600.0, 0.0, 0.0) == 0.0
+        assert st.rayleigh_exceedance(0.5, 0.0) == 0.0 and st.rayleigh_exceedance(0.0, 0.0) == 0.0
+        assert st.rayleigh_exceedance(-0.5, 0.0) == 1.0
+        assert st.maxima_exceedance(0.5, 0.0, 0.4) == 0.0 and st.maxima_exceedance(-0.5, 0.0, 0.4) == 1.0
+        assert st.most_probable_largest(0.0, duration=3600.0, m2=0.0) == 0.0
+        assert st.expected_largest(0.0, duration=3600.0, m2=0.0) == 0.0
+        assert st.expected_largest(0.0, 100.0, exact=True) == 0.0
+        assert st.probability_of_exceeding_in(0.5, 0.0, 100.0) == 0.0
+        # arrays mixing zero and positive variance: the positive entries are the plain formulas
+        m0, m2 = np.array([0.0, 4.0]), np.array([0.0, 1.0])
+        np.testing.assert_array_equal(st.zero_upcrossing_period(m0, m2), [0.0, 2 * np.pi * 2.0])
+        np.testing.assert_allclose(st.upcrossing_rate(0.0, m0, m2), [0.0, 0.5 / (2 * np.pi)], rtol=1e-15)
+
+
+@pytest.mark.parametrize("call,match", [
+    (lambda: st.zero_upcrossing_period(-1.0, 1.0), "m0 must be >= 0, got -1"),
+    (lambda: st.mean_period(1.0, np.nan), "m1 must be finite"),
+    (lambda: st.bandwidth(1.0, 1.0, -2.0), "m4 must be >= 0"),
+    (lambda: st.crest_period(np.inf, 1.0), "m2 must be finite"),
+    (lambda: st.most_probable_largest(1.0, 100.0, epsilon=np.nan), "epsilon must be finite"),
+    (lambda: st.statistics_defined([1.0, -1.0]), "m0 must be >= 0"),
+    (lambda: st.peak_period([0.1, 0.2], [1.0, 2.0]), "at least 3 frequencies"),
+])
+def test_bad_moments_are_refused(call, match):
+    """Source of truth: docs/design.md "Bad input": a moment that is NaN or negative is refused with the
+    argument named, never turned into a NaN period."""
+    with pytest.raises(SpectralInputError, match=match):
+        call()
+
+
+def free_end_rao():
+    """Synthetic RAO whose shear force is identically zero at x = 0 and at round-off level at x = +-L/2
+    (sin(+-pi) ~ 1e-16), and whose bending moment cos^2(pi x / L) is at round-off at x = +-L/2."""
+    return synthetic_rao(omega=np.linspace(0.2, 2.5, 116), mu=np.radians([120, 150, 180]), U=[5.0],
+                         x=[-50.0, -25.0, 0.0, 25.0, 50.0])
+
+
+@pytest.mark.parametrize("crest", ["long", "short"])
+def test_free_end_statistics_are_defined_and_flagged(crest):
+    """Source of truth: the rule of docs/conventions.md "Undefined statistics": where m0 is zero or at most
+    ROUNDOFF_RTOL of the largest m0 of the response, the periods, bandwidth, cycle count and largest values are
+    0 and <v>_defined is False; elsewhere the periods are Rice's 2 pi sqrt(m0/m2) etc. from the moments,
+    and nothing is NaN. The flags are checked against m0 itself."""
+    ds = free_end_rao()
+    sp = response.response_spectra(ds, spectra.wave_spectrum(ds.omega.values, "jonswap", 5.0, tp=10.0))
+    if crest == "short":
+        sp = response.short_crested(sp, s=1.0)
+    with np.errstate(divide="raise", invalid="raise", over="raise"):
+        out = st.short_term_statistics(sp)
+    for name, v in out.data_vars.items():
+        assert np.all(np.isfinite(v.values)), name
+    for n in ("vertical_shear_force", "vertical_bending_moment", "heave"):
+        m0, m1, m2 = (out[f"{n}_m{k}"].values for k in (0, 1, 2))
+        expect = (m0 > st.ROUNDOFF_RTOL * m0.max())
+        np.testing.assert_array_equal(out[f"{n}_defined"].values, expect)
+        for k in ("tz", "t1", "tc", "tp", "bandwidth", "n_cycles", "most_probable_largest", "expected_largest"):
+            assert np.all(out[f"{n}_{k}"].values[~expect] == 0.0), (n, k)
+            assert out[f"{n}_{k}"].attrs["ancillary_variables"] == f"{n}_defined"
+        m0, m1, m2 = m0[expect], m1[expect], m2[expect]
+        np.testing.assert_allclose(out[f"{n}_tz"].values[expect], 2 * np.pi * np.sqrt(m0 / m2), rtol=1e-13)
+        np.testing.assert_allclose(out[f"{n}_t1"].values[expect], 2 * np.pi * m0 / m1, rtol=1e-13)
+    shear = out.vertical_shear_force_defined
+    assert not shear.sel(x=0.0).any() and not shear.sel(x=50.0).any() and not shear.sel(x=-50.0).any()
+    assert shear.sel(x=25.0).all()
+    assert np.all(out.vertical_shear_force_significant_amplitude.sel(x=0.0).values == 0.0)
+    assert not out.vertical_bending_moment_defined.sel(x=50.0).any()
+    assert out.heave_defined.all()
+
+
+def test_round_off_level_is_relative_to_the_response():
+    """Source of truth: periods are ratios of moments, so scaling a response by c leaves them unchanged;
+    a station scaled by 1e-5 (m0 ratio 1e-10 > ROUNDOFF_RTOL) keeps the periods of the unscaled one, a
+    station scaled by 1e-7 (ratio 1e-14) is flagged undefined."""
+    ds = synthetic_rao(mu=[np.pi], U=[5.0], x=[0.0, 10.0, 20.0])
+    h = ds.heave.values[..., None]
+    ds["vertical_displacement"] = (ds.vertical_displacement.dims, h * np.array([1.0, 1e-5, 1e-7]),
+                                   {"units": "m/m"})
+    sp = response.response_spectra(ds, spectra.wave_spectrum(ds.omega.values, "pm", 4.0, tz=8.0),
+                                   ["vertical_displacement"])
+    out = st.short_term_statistics(sp).isel(forward_speed=0, wave_direction=0)
+    np.testing.assert_array_equal(out.vertical_displacement_defined.values, [True, True, False])
+    tz = out.vertical_displacement_tz.values
+    assert tz[1] == pytest.approx(tz[0], rel=1e-12) and tz[2] == 0.0
+    assert out.vertical_displacement_significant_amplitude.values[2] == pytest.approx(
+        1e-7 * out.vertical_displacement_significant_amplitude.values[0], rel=1e-12)
+
+
+@pytest.mark.parametrize("duration", [0.0, -3600.0, np.nan, np.inf])
+def test_duration_must_be_finite_and_positive(duration):
+    """Source of truth: docs/design.md "Bad input" (a storm duration that is not finite and > 0 is refused;
+    it used to give NaN or zero cycle counts silently)."""
+    ds = synthetic_rao(mu=[np.pi], U=[5.0], x=[0.0])
+    sp = response.response_spectra(ds, spectra.wave_spectrum(ds.omega.values, "pm", 4.0, tz=8.0), ["heave"])
+    with pytest.raises(SpectralInputError, match="duration"):
+        st.short_term_statistics(sp, duration=duration)

@@ -53,10 +53,12 @@ import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
 
-from .response import check_rao_dataset, response_variables, sorted_by_omega, with_relative_velocity
+from .response import (check_rao_dataset, check_response_values, response_variables, sorted_by_omega,
+                       warn_if_lumped, with_relative_velocity)
 from ..errors import SpectralInputError
 from .spectra import spectrum_values, spreading_weights
 from .statistics import EULER_GAMMA  # noqa: F401  (stripcore.longterm.EULER_GAMMA is public)
+from .statistics import ROUNDOFF_RTOL, UNDEFINED_VALUE
 
 SECONDS_PER_YEAR = 365.25 * 86400.0
 #: Default tolerance on the sum of a scatter diagram (published tables are rounded).
@@ -101,27 +103,29 @@ class ScatterDiagram:
     raw_sum: float = field(default=1.0, init=False)
 
     def __post_init__(self):
+        at = f"{self.source or self.name}: " if (self.source or self.name) else ""
         self.hs = np.asarray(self.hs, float).ravel()
         self.tz = np.asarray(self.tz, float).ravel()
         P = np.asarray(self.probability, float)
         if P.shape != (self.hs.size, self.tz.size):
-            raise SpectralInputError(f"scatter probabilities have shape {P.shape}, expected (len(hs), len(tz)) = "
-                                     f"{(self.hs.size, self.tz.size)}", "scatter-shape")
+            raise SpectralInputError(f"{at}scatter probabilities have shape {P.shape}, expected (len(hs), len(tz)) "
+                                     f"= {(self.hs.size, self.tz.size)}", "scatter-shape")
         for nm, v in (("hs", self.hs), ("tz", self.tz)):
             if v.size == 0 or np.any(~np.isfinite(v)) or np.any(v <= 0) or np.any(np.diff(v) <= 0):
-                raise SpectralInputError(f"scatter {nm} bins must be finite, > 0 and strictly increasing",
+                raise SpectralInputError(f"{at}scatter {nm} bins must be finite, > 0 and strictly increasing, got "
+                                         f"{', '.join(f'{x:g}' for x in v[:8])}{' ...' if v.size > 8 else ''}",
                                          f"scatter-{nm}")
         if np.any(~np.isfinite(P)):
             i, j = np.argwhere(~np.isfinite(P))[0]
-            raise SpectralInputError(f"scatter cell (Hs {self.hs[i]:g} m, Tz {self.tz[j]:g} s) is not finite",
-                                     "scatter-not-finite")
+            raise SpectralInputError(f"{at}scatter cell (Hs {self.hs[i]:g} m, Tz {self.tz[j]:g} s) = {P[i, j]:g} is "
+                                     "not finite", "scatter-not-finite")
         if np.any(P < 0):
             i, j = np.argwhere(P < 0)[0]
-            raise SpectralInputError(f"scatter cell (Hs {self.hs[i]:g} m, Tz {self.tz[j]:g} s) = {P[i, j]!r} "
+            raise SpectralInputError(f"{at}scatter cell (Hs {self.hs[i]:g} m, Tz {self.tz[j]:g} s) = {P[i, j]:g} "
                                      "is negative", "scatter-negative")
         s = float(P.sum())
         if not abs(s - 1.0) <= self.tolerance:
-            raise SpectralInputError(f"scatter probabilities sum to {s:.6g}, not 1 (tolerance {self.tolerance:g}); "
+            raise SpectralInputError(f"{at}scatter probabilities sum to {s:.6g}, not 1 (tolerance {self.tolerance:g}); "
                                      "for counts use ScatterDiagram.from_counts or read_scatter(total=...)",
                                      "scatter-sum")
         self.raw_sum = s
@@ -173,28 +177,72 @@ class ScatterDiagram:
         return self.hs[i], self.tz[j], self.probability[i, j], i
 
 
+def _scatter_number(cell, name, ln, what):
+    """A cell of a scatter CSV as a float, or a one-line :class:`SpectralInputError` naming file, line and cell."""
+    try:
+        v = float(cell)
+    except ValueError:
+        hint = " (a decimal comma? use a point, and commas between cells)" if "," in cell or ";" in cell else ""
+        raise SpectralInputError(f"{name}, line {ln}: {what} = {cell!r} is not a number{hint}",
+                                 "scatter-format") from None
+    if not np.isfinite(v):
+        raise SpectralInputError(f"{name}, line {ln}: {what} = {cell!r} is not finite", "scatter-not-finite")
+    return v
+
+
 def _parse_scatter(text, name):
-    rows = [r for r in csv.reader(_io.StringIO(text)) if r and not r[0].lstrip().startswith("#")]
-    rows = [[c.strip() for c in r] for r in rows if any(c.strip() for c in r)]
+    """Hs, Tz and the cells of a scatter CSV, every value checked with its line (module docstring format)."""
+    text = text.lstrip("\ufeff")
+    reader = csv.reader(_io.StringIO(text))
+    rows = []
+    for r in reader:
+        r = [c.strip() for c in r]
+        if not any(r) or r[0].startswith("#"):
+            continue
+        rows.append((reader.line_num, r))
+    if not rows:
+        raise SpectralInputError(f"{name}: no data (a scatter CSV needs a header row of Tz and at least one Hs "
+                                 "row)", "scatter-format")
+    ln0, head = rows[0]
+    if len(head) == 1 and (";" in head[0] or "\t" in head[0]):
+        sep = "semicolons" if ";" in head[0] else "tabs"
+        raise SpectralInputError(f"{name}, line {ln0}: the cells are separated by {sep}; a scatter CSV is comma "
+                                 "separated with a decimal point", "scatter-format")
+    if len(head) < 2:
+        raise SpectralInputError(f"{name}, line {ln0}: the header needs a label and at least one Tz value [s]",
+                                 "scatter-format")
     if len(rows) < 2:
         raise SpectralInputError(f"{name}: a scatter CSV needs a header row of Tz and at least one Hs row",
                                  "scatter-format")
-    try:
-        tz = np.array([float(c) for c in rows[0][1:]])
-    except ValueError as e:
-        raise SpectralInputError(f"{name}, line 1: header cells after the first must be Tz values [s] ({e})",
-                                 "scatter-format") from None
+    tz = np.array([_scatter_number(c, name, ln0, f"Tz (column {k + 2})") for k, c in enumerate(head[1:])])
+    for k in range(1, tz.size):
+        if not tz[k] > tz[k - 1]:
+            raise SpectralInputError(f"{name}, line {ln0}: Tz values must increase strictly, got {tz[k - 1]:g} "
+                                     f"then {tz[k]:g} s", "scatter-tz")
+    if tz[0] <= 0:
+        raise SpectralInputError(f"{name}, line {ln0}: Tz = {tz[0]:g} s must be > 0", "scatter-tz")
     hs, cells = [], []
-    for ln, r in enumerate(rows[1:], start=2):
+    for ln, r in rows[1:]:
         if len(r) != tz.size + 1:
-            raise SpectralInputError(f"{name}, row {ln}: {len(r)} cells, expected {tz.size + 1} (Hs + one per Tz)",
+            raise SpectralInputError(f"{name}, line {ln}: {len(r)} cells, expected {tz.size + 1} (Hs + one per Tz)",
                                      "scatter-format")
-        try:
-            hs.append(float(r[0]))
-            cells.append([float(c) if c else 0.0 for c in r[1:]])
-        except ValueError as e:
-            raise SpectralInputError(f"{name}, row {ln}: not a number ({e})", "scatter-format") from None
-    return np.array(hs), tz, np.array(cells)
+        h = _scatter_number(r[0], name, ln, "Hs")
+        if not h > 0:
+            raise SpectralInputError(f"{name}, line {ln}: Hs = {h:g} m must be > 0", "scatter-hs")
+        if hs and not h > hs[-1]:
+            raise SpectralInputError(f"{name}, line {ln}: Hs values must increase strictly, got {hs[-1]:g} then "
+                                     f"{h:g} m", "scatter-hs")
+        row = [_scatter_number(c, name, ln, f"cell at Tz {tz[k]:g} s") if c else 0.0 for k, c in enumerate(r[1:])]
+        for k, c in enumerate(row):
+            if c < 0:
+                raise SpectralInputError(f"{name}, line {ln}: cell (Hs {h:g} m, Tz {tz[k]:g} s) = {c:g} is negative",
+                                         "scatter-negative")
+        hs.append(h)
+        cells.append(row)
+    C = np.array(cells)
+    if not C.sum() > 0:
+        raise SpectralInputError(f"{name}: every cell is zero (no sea state)", "scatter-empty")
+    return np.array(hs), tz, C
 
 
 def read_scatter(path, total="auto", *, name=None, tolerance=SCATTER_SUM_TOLERANCE) -> ScatterDiagram:
@@ -203,6 +251,7 @@ def read_scatter(path, total="auto", *, name=None, tolerance=SCATTER_SUM_TOLERAN
     Parameters
     ----------
     path : str or path-like
+        UTF-8 text (a byte-order mark is accepted), comma separated, decimal points.
     total : "auto", float or None
         Number of sea states the cells count. ``"auto"``: cells summing to one
         (within ``tolerance``) are probabilities; cells summing to a power of
@@ -226,8 +275,15 @@ def read_scatter(path, total="auto", *, name=None, tolerance=SCATTER_SUM_TOLERAN
     IACS Rec. No. 34 (2001). Hs [m], Tz [s], cells [-].
     """
     path = os.fspath(path)
-    with open(path, newline="", encoding="utf-8") as fh:
-        text = fh.read()
+    with open(path, "rb") as fh:
+        raw = fh.read()
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        raise SpectralInputError(f"{path}: not a UTF-8 text file (byte 0x{raw[e.start]:02x} at offset {e.start}); "
+                                 "a scatter diagram is a comma-separated text file", "scatter-encoding") from None
+    if "\x00" in text:
+        raise SpectralInputError(f"{path}: a binary file (NUL bytes), not a scatter-diagram CSV", "scatter-encoding")
     hs, tz, C = _parse_scatter(text, path)
     return _scatter_from_cells(hs, tz, C, total, name or os.path.basename(path), path, tolerance)
 
@@ -243,12 +299,18 @@ def _scatter_from_cells(hs, tz, C, total, name, source, tolerance):
                 t = 10.0 ** k
             else:
                 raise SpectralInputError(f"{name}: cells sum to {s:.6g}, neither probabilities (1) nor counts per a "
-                                         "power of ten; pass total=<number of sea states> or total=None to "
-                                         "normalise", "scatter-sum")
+                                         "power of ten; pass total=<number of sea states> (stripcore longterm "
+                                         "--total N) or total=None to normalise", "scatter-sum")
     elif total is None:
         t = s
     else:
-        t = float(total)
+        try:
+            t = float(total)
+        except (TypeError, ValueError):
+            t = np.nan
+        if not (np.isfinite(t) and t > 0):
+            raise SpectralInputError(f"{name}: total = {total!r} must be 'auto', None or a number of sea states "
+                                     "> 0", "scatter-total")
     return ScatterDiagram(hs, tz, C / t, name=name, source=source, tolerance=tolerance)
 
 
@@ -722,6 +784,13 @@ def short_term_moments(ds, scatter: ScatterDiagram, variables=None, *, spectrum=
     g = check_rao_dataset(ds)
     ds = with_relative_velocity(sorted_by_omega(ds))
     names = response_variables(ds) if variables is None else list(variables)
+    for n in names:
+        if n not in ds:
+            raise SpectralInputError(f"RAO Dataset has no variable {n!r} (has {response_variables(ds)})",
+                                     "unknown-variable")
+    if not names:
+        raise SpectralInputError("RAO Dataset has no complex response variable on 'omega'", "no-responses")
+    check_response_values(ds, names)
     w = np.asarray(ds.omega, float)
     hs, tz, p, hi = scatter.cells()
     S = np.stack([spectrum_values(w, spectrum, h, tz=t, gamma=gamma) for h, t in zip(hs, tz)])   # (K, n_omega)
@@ -738,6 +807,7 @@ def short_term_moments(ds, scatter: ScatterDiagram, variables=None, *, spectrum=
         sw = [spreading_weights(mu, m, spreading, spreading_kind, symmetric=sym) for m in mu]
         Wsp = np.stack([w_ for w_, _ in sw])
         coverage = min(c for _, c in sw)
+        warn_if_lumped(mu, mu, [c for _, c in sw], spreading, spreading_kind)
     out = xr.Dataset()
     for n in names:
         v = ds[n].transpose("forward_speed", "wave_direction", "omega", ...)
@@ -771,7 +841,7 @@ PROBABILITY_LEVELS = 10.0 ** -np.arange(1, 11)
 
 def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = None, *, years=25.0,
               n_cycles=None, variables=None, spectrum="pm", gamma=3.3, spreading=None,
-              probability_levels=PROBABILITY_LEVELS, moments=None):
+              probability_levels=PROBABILITY_LEVELS, moments=None, rtol=ROUNDOFF_RTOL):
     """Long-term extremes of every response over a scatter diagram and an operational profile.
 
     Parameters
@@ -792,6 +862,8 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
         Exceedance probabilities per cycle for the level table.
     moments : xarray.Dataset, optional
         Precomputed :func:`short_term_moments`.
+    rtol : float, default :data:`~stripcore.spectral.statistics.ROUNDOFF_RTOL`
+        Round-off level of the variance relative to the largest m0 of each response.
 
     Returns
     -------
@@ -800,12 +872,30 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
         amplitude exceeded with that probability per cycle; ``v_most_probable_largest``
         (return level for ``years``: :math:`Q=1/N`); ``v_weibull_shape``, ``v_weibull_scale``
         (fit of Q on 1e-9 .. 1e-2); ``v_gumbel_location``, ``v_gumbel_scale``
-        (lifetime maximum from the Weibull tail), ``v_mean_upcrossing_rate``, ``v_n_cycles``.
+        (lifetime maximum from the Weibull tail), ``v_mean_upcrossing_rate``, ``v_n_cycles``,
+        and the boolean ``v_defined``. Where a response has zero variance in every sea state (a
+        load at a free end of the hull), or only round-off variance (its largest m0 at most
+        ``rtol`` times the largest of that response), the levels, fits and rates are
+        :data:`~stripcore.spectral.statistics.UNDEFINED_VALUE` (0) and ``v_defined`` is False;
+        nothing is NaN.
+
+    Raises
+    ------
+    SpectralInputError
+        Years not finite and > 0, n_cycles not > 1, profile off the RAO grid, bad RAO Dataset or spectrum.
 
     References
     ----------
     Fukuda (1967); Ochi (1978); Gumbel (1958); IACS Rec. No. 34 (2001).
     """
+    if n_cycles is None:
+        y = float(years) if np.ndim(years) == 0 else np.nan
+        if not (np.isfinite(y) and y > 0):
+            raise SpectralInputError(f"years = {years!r} must be finite and > 0", "years")
+    else:
+        nc = float(n_cycles) if np.ndim(n_cycles) == 0 else np.nan
+        if not (np.isfinite(nc) and nc > 1):
+            raise SpectralInputError(f"n_cycles must be finite and > 1, got {n_cycles!r}", "cycles")
     if profile is None:
         profile = OperationalProfile.uniform(ds.forward_speed.values, ds.wave_direction.values)
     iu = [int(np.argmin(np.abs(ds.forward_speed.values - u))) for u in profile.forward_speed]
@@ -831,15 +921,24 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
         m0v = m0.transpose("sea_state", "forward_speed", "wave_direction", *other).values
         m2v = m2.transpose("sea_state", "forward_speed", "wave_direction", *other).values
         shp = m0v.shape[3:]
-        res = {k: np.full(shp, np.nan) for k in ("mplv", "h", "q", "u", "b", "nu", "N")}
-        lev = np.full(shp + (levels.size,), np.nan)
+        res = {k: np.full(shp, UNDEFINED_VALUE) for k in ("mplv", "h", "q", "u", "b", "nu", "N")}
+        if n_cycles is not None:
+            res["N"][...] = float(n_cycles)
+        lev = np.full(shp + (levels.size,), UNDEFINED_VALUE)
+        defined = np.zeros(shp, bool)
+        used = (pk > 0).reshape(pk.shape + (1,) * len(shp))
+        ref = float(np.max(np.where(used, m0v, 0.0), initial=0.0))
         for idx in np.ndindex(*shp) if shp else [()]:
             a0 = m0v[(Ellipsis,) + idx]
             a2 = m2v[(Ellipsis,) + idx]
-            with np.errstate(invalid="ignore", divide="ignore"):
-                nu = np.where(a0 > 0, np.sqrt(a2 / a0) / (2 * np.pi), 0.0)
-            if not np.any((pk > 0) & (a0 > 0) & (nu > 0)):
-                continue
+            ok = (a0 > 0) & (a2 > 0)
+            nu = np.zeros(a0.shape)
+            np.divide(a2, a0, out=nu, where=ok)
+            nu = np.sqrt(nu) / (2 * np.pi)
+            live = (pk > 0) & ok
+            if not np.any(live) or not np.max(np.where(live, a0, 0.0)) > rtol * ref:
+                continue                     # zero or round-off variance: undefined, left at the fill
+            defined[idx] = True
             nub = mean_upcrossing_rate(nu, pk)
             N = cycles_in(years, nub) if n_cycles is None else float(n_cycles)
             lev[idx] = longterm_level(levels, a0, nu, pk)
@@ -855,14 +954,19 @@ def long_term(ds, scatter: ScatterDiagram, profile: OperationalProfile | None = 
         coords_other = {d: mom[d] for d in other if d in mom.coords}
         out[f"{n}_level"] = xr.DataArray(lev, dims=tuple(other) + ("probability",),
                                          coords=coords_other, attrs={"units": unit})
+        note = {"ancillary_variables": f"{n}_defined", "undefined_value": UNDEFINED_VALUE,
+                "comment": f"{UNDEFINED_VALUE:g} where {n}_defined is false (zero or round-off variance; "
+                           "docs/conventions.md \"Undefined statistics\")"}
+        out[f"{n}_level"].attrs.update(note)
         for key, suffix, u in (("mplv", "most_probable_largest", unit), ("h", "weibull_shape", "1"),
                                ("q", "weibull_scale", unit), ("u", "gumbel_location", unit),
                                ("b", "gumbel_scale", unit), ("nu", "mean_upcrossing_rate", "1/s"),
                                ("N", "n_cycles", "1")):
             out[f"{n}_{suffix}"] = xr.DataArray(res[key], dims=tuple(other), coords=coords_other,
-                                                attrs={"units": u})
-    if n_cycles is not None and not float(n_cycles) > 1:
-        raise SpectralInputError(f"n_cycles must be > 1, got {n_cycles!r}", "cycles")
+                                                attrs=dict(note, units=u))
+        out[f"{n}_defined"] = xr.DataArray(defined, dims=tuple(other), coords=coords_other,
+                                           attrs={"long_name": f"long-term statistics of {n} are defined (variance "
+                                                  f"above {rtol:g} of its largest)", "rtol": float(rtol)})
     out.attrs = dict(mom.attrs, years=float(years) if n_cycles is None else np.nan,
                      n_cycles=np.nan if n_cycles is None else float(n_cycles), scatter=scatter.name,
                      long_name="long-term response statistics (short terms weighted by up-crossing rates)")

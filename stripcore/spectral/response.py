@@ -40,6 +40,8 @@ References
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import xarray as xr
 
@@ -49,6 +51,72 @@ from .spectra import spreading_weights
 #: Complex RAO variables that are not responses (diagnostics of the engine).
 NON_RESPONSES = ("load_closure", "low_encounter_frequency")
 DEFAULT_G = 9.81
+
+
+class SpreadingLumpedWarning(UserWarning):
+    """Directional spreading applied to an RAO with a single heading.
+
+    Every direction of the spread sea is then represented by that one heading: the spread
+    energy is lumped into it and the short-crested result is the long-crested one. The
+    message (one line) gives the heading and the spreading coverage
+    (:func:`stripcore.spectral.spectra.spreading_weights`) as the many-heading case reports it.
+    """
+
+
+def warn_if_lumped(headings, principal_directions, coverage, s, kind, *, stacklevel=3):
+    """Warn (:class:`SpreadingLumpedWarning`) when a spreading is applied to a single RAO heading.
+
+    Parameters
+    ----------
+    headings : array_like
+        RAO headings [rad].
+    principal_directions : array_like
+        Principal wave directions [rad] of the short-crested sea.
+    coverage : array_like
+        Spreading coverage of each principal direction [-] (:func:`spreading_weights`).
+    s : float
+        Spreading exponent.
+    kind : str
+        Spreading kind.
+
+    Returns
+    -------
+    bool
+        True when the warning was issued.
+    """
+    mu = np.atleast_1d(np.asarray(headings, float))
+    if mu.size != 1:
+        return False
+    cov = np.atleast_1d(np.asarray(coverage, float))
+    pd_ = np.atleast_1d(np.asarray(principal_directions, float))
+    per = ", ".join(f"{100 * c:.0f} % for {np.degrees(p):.0f} deg" for p, c in zip(pd_, cov))
+    warnings.warn(f"the RAO has a single heading ({np.degrees(mu[0]):.0f} deg): the energy of the {kind} s = "
+                  f"{float(s):g} spreading is lumped into that heading (short-crested = long-crested result); "
+                  f"spreading coverage of the RAO headings: {per} [rule: single-heading-spreading]",
+                  SpreadingLumpedWarning, stacklevel=stacklevel)
+    return True
+
+
+def check_response_values(ds, names):
+    """Refuse response variables holding NaN or inf (:class:`SpectralInputError` naming the variable and
+    the first bad point), so that no NaN reaches a spectrum or a statistic.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        RAO Dataset.
+    names : list of str
+        Response variables to check.
+    """
+    for n in names:
+        v = ds[n]
+        bad = ~np.isfinite(np.asarray(v.values))
+        if bad.any():
+            idx = np.unravel_index(int(np.argmax(bad)), bad.shape)
+            where = ", ".join(f"{d} {float(ds[d].values[i]):g}" if d in ds.coords else f"{d} index {i}"
+                              for d, i in zip(v.dims, idx))
+            raise SpectralInputError(f"RAO variable {n!r} holds {int(bad.sum())} non-finite value(s) (NaN or inf), "
+                                     f"the first at {where}", "rao-not-finite")
 
 
 # --------------------------------------------------------------------------- pure numerics
@@ -452,7 +520,8 @@ def response_spectra(ds, spectrum, variables=None, *, edges=None, n_bins=None):
         ``wave_spectrum`` on omega;
         attributes of the sea state and ``wave_variance_captured`` =
         trapezoidal :math:`\\int S\\,d\\omega` over the RAO frequencies / :math:`(H_s^2/16)`
-        (less than 1 when the RAO grid does not cover the wave spectrum).
+        (less than 1 when the RAO grid does not cover the wave spectrum; absent when the
+        spectrum carries no ``hs`` > 0, e.g. a callable).
 
     Raises
     ------
@@ -468,6 +537,7 @@ def response_spectra(ds, spectrum, variables=None, *, edges=None, n_bins=None):
                                      "unknown-variable")
     if not names:
         raise SpectralInputError("RAO Dataset has no complex response variable on 'omega'", "no-responses")
+    check_response_values(ds, names)
     S, sattrs = _spectrum_on(ds.omega, spectrum)
     Sda = xr.DataArray(S, dims="omega", coords={"omega": ds.omega}, name="wave_spectrum",
                        attrs=dict(sattrs, units="m2 s/rad"))
@@ -497,10 +567,10 @@ def response_spectra(ds, spectrum, variables=None, *, edges=None, n_bins=None):
     hs = sattrs.get("hs")
     captured = float(np.trapezoid(S, ds.omega.values))
     out.attrs = {k: v for k, v in sattrs.items() if isinstance(v, (int, float, str)) and k not in ("units", "long_name")}
-    out.attrs.update({"g": g, "wave_variance": captured,
-                      "wave_variance_captured": captured / (hs ** 2 / 16) if hs else np.nan,
-                      "responses": ", ".join(names),
+    out.attrs.update({"g": g, "wave_variance": captured, "responses": ", ".join(names),
                       "long_name": "response spectra (long-crested)", "crest": "long"})
+    if hs is not None and float(hs) > 0:
+        out.attrs["wave_variance_captured"] = captured / (float(hs) ** 2 / 16)
     for k in ("length", "rho", "hull_name", "title"):
         if k in ds.attrs:
             out.attrs[k] = ds.attrs[k]
@@ -538,10 +608,18 @@ def short_crested(spectra, principal_directions=None, s=1.0, kind="cosine", symm
         instead of ``wave_direction``; ``spreading_weight`` (principal_direction,
         wave_direction) and ``spreading_coverage`` (principal_direction).
 
+    Warns
+    -----
+    SpreadingLumpedWarning
+        When the RAO has a single heading: the spread energy is lumped into it (:func:`warn_if_lumped`).
+
     References
     ----------
     ITTC (1978); Lewis (1989) PNA III §8.3 (short-crested seas).
     """
+    if "wave_direction" not in spectra.dims:
+        raise SpectralInputError("short_crested needs the long-crested spectra of response_spectra (a "
+                                 "'wave_direction' dimension)", "missing-wave-direction")
     mu = np.asarray(spectra.wave_direction, float)
     if symmetric is None:
         symmetric = bool(np.all((mu >= -1e-12) & (mu <= np.pi + 1e-12)))
@@ -550,6 +628,7 @@ def short_crested(spectra, principal_directions=None, s=1.0, kind="cosine", symm
     cov = np.empty(pd_.size)
     for i, p in enumerate(pd_):
         W[i], cov[i] = spreading_weights(mu, p, s, kind, symmetric=symmetric)
+    warn_if_lumped(mu, pd_, cov, s, kind)
     Wda = xr.DataArray(W, dims=("principal_direction", "wave_direction"),
                        coords={"principal_direction": ("principal_direction", pd_, {"units": "rad"}),
                                "wave_direction": spectra.wave_direction},
@@ -571,4 +650,5 @@ def short_crested(spectra, principal_directions=None, s=1.0, kind="cosine", symm
 
 __all__ = ["response_spectrum", "response_spectra", "encounter_spectrum", "encounter_moments",
            "encounter_remap_matrix", "encounter_edges", "encounter_frequency_deep", "short_crested",
-           "check_rao_dataset", "sorted_by_omega", "response_variables", "with_relative_velocity", "NON_RESPONSES"]
+           "check_rao_dataset", "sorted_by_omega", "response_variables", "with_relative_velocity", "NON_RESPONSES",
+           "SpreadingLumpedWarning", "warn_if_lumped", "check_response_values"]

@@ -54,6 +54,20 @@ def _pos(name, v):
     return a
 
 
+def _per_cycle(exponent_terms, m0s):
+    """:math:`\\exp(-\\sum_i c_i^2/(2m_i))` for pairs ``(c_i, m_i)``; 0 where an :math:`m_i` is 0 with
+    :math:`c_i>0` (a zero-variance motion never reaches a positive level), 1 where :math:`c_i=m_i=0`."""
+    total = 0.0
+    reached = True
+    for c, m in zip(exponent_terms, m0s):
+        c, m = np.broadcast_arrays(c, m)
+        zero = m == 0
+        total = total + np.where(zero, 0.0, c ** 2 / (2 * np.where(zero, 1.0, m)))
+        reached = reached & ~(zero & (c > 0))
+    p = np.where(reached, np.exp(-total), 0.0)
+    return p[()] if p.ndim == 0 else p
+
+
 def ochi_threshold_velocity(length, g=9.81, coefficient=OCHI_COEFFICIENT):
     """Ochi's threshold relative velocity for slamming :math:`v^*=0.093\\sqrt{gL}` [m/s].
 
@@ -75,11 +89,12 @@ def emergence_probability(m0_r, draft):
     Parameters
     ----------
     m0_r : float or array
-        Variance of the relative motion at the station [m²], > 0.
+        Variance of the relative motion at the station [m²], >= 0 (0: no motion, probability 0
+        for a positive draft).
     draft : float or array
         Draft of the station (keel below the still waterline) [m], >= 0.
     """
-    return np.exp(-_nonneg("draft", draft) ** 2 / (2 * _pos("m0_r", m0_r)))
+    return _per_cycle([_nonneg("draft", draft)], [_nonneg("m0_r", m0_r)])
 
 
 def slamming_probability(m0_r, m0_v, draft, threshold_velocity):
@@ -100,7 +115,7 @@ def slamming_probability(m0_r, m0_v, draft, threshold_velocity):
     """
     T = _nonneg("draft", draft)
     v = _nonneg("threshold_velocity", threshold_velocity)
-    return np.exp(-T ** 2 / (2 * _pos("m0_r", m0_r)) - v ** 2 / (2 * _pos("m0_v", m0_v)))
+    return _per_cycle([T, v], [_nonneg("m0_r", m0_r), _nonneg("m0_v", m0_v)])
 
 
 def deck_wetness_probability(m0_r, freeboard):
@@ -113,13 +128,20 @@ def deck_wetness_probability(m0_r, freeboard):
     freeboard : float or array
         Freeboard at the station (deck above the still waterline) [m], >= 0.
     """
-    return np.exp(-_nonneg("freeboard", freeboard) ** 2 / (2 * _pos("m0_r", m0_r)))
+    return _per_cycle([_nonneg("freeboard", freeboard)], [_nonneg("m0_r", m0_r)])
 
 
 def events_per_hour(probability_per_cycle, m0_r, m2_r):
-    """Expected number of events per hour :math:`3600\\,\\nu_0P`, :math:`\\nu_0=\\frac{1}{2\\pi}\\sqrt{m_{2r}/m_{0r}}` [1/h] (Rice 1944)."""
-    nu0 = np.sqrt(_nonneg("m2_r", m2_r) / _pos("m0_r", m0_r)) / (2 * np.pi)
-    return 3600.0 * nu0 * np.asarray(probability_per_cycle, float)
+    """Expected number of events per hour :math:`3600\\,\\nu_0P`, :math:`\\nu_0=\\frac{1}{2\\pi}\\sqrt{m_{2r}/m_{0r}}` [1/h] (Rice 1944).
+
+    0 where :math:`m_{0r}=0` (a motion with zero variance has no cycles).
+    """
+    m0, m2 = np.broadcast_arrays(_nonneg("m0_r", m0_r), _nonneg("m2_r", m2_r))
+    ok = (m0 > 0) & (m2 > 0)
+    r = np.zeros(m0.shape)
+    np.divide(m2, m0, out=r, where=ok)
+    out = 3600.0 * np.sqrt(r) / (2 * np.pi) * np.asarray(probability_per_cycle, float)
+    return out[()] if np.ndim(out) == 0 else out
 
 
 def slamming_statistics(spectra, x, draft, freeboard, *, length=None, threshold_velocity=None, g=None,
@@ -166,6 +188,9 @@ def slamming_statistics(spectra, x, draft, freeboard, *, length=None, threshold_
     if "x" not in rm.dims:
         raise SpectralInputError("relative_motion has no 'x' dimension", "no-x")
     xs = np.asarray(rm.x, float)
+    for name, v in (("x", x), ("draft", draft), ("freeboard", freeboard)):
+        if not np.isfinite(float(v)):
+            raise SpectralInputError(f"{name} = {float(v):g} m must be finite", "not-finite")
     i = int(np.argmin(np.abs(xs - float(x))))
     if abs(xs[i] - float(x)) > x_tolerance:
         raise SpectralInputError(f"x = {float(x):g} m is not an output position of the RAO Dataset (nearest {float(xs[i]):g} m); "

@@ -51,6 +51,10 @@ SIGMA_A = 0.07
 SIGMA_B = 0.09
 PERIODS = ("tp", "t1", "tz", "te")
 SPECTRUM_UNITS = "m2 s/rad"
+#: Accepted range of the JONSWAP peak enhancement gamma [-]: 1 (Pierson–Moskowitz) to 10 (narrow swell).
+#: DNV-RP-C205 §3.5.5 gives 1 <= gamma <= 7 for wind seas; below 1 the "peak enhancement" would
+#: suppress the peak, and values far above 10 are typing slips.
+JONSWAP_GAMMA_RANGE = (1.0, 10.0)
 
 
 # --------------------------------------------------------------------------- validation
@@ -210,9 +214,13 @@ def _jonswap_integrals(gamma, sigma_a, sigma_b):
 
 def _check_jonswap(gamma, sigma_a, sigma_b):
     g = float(gamma)
+    lo, hi = JONSWAP_GAMMA_RANGE
     if not np.isfinite(g) or g <= 0:
-        raise SpectralInputError(f"JONSWAP peak enhancement gamma = {gamma!r} must be finite and > 0 "
+        raise SpectralInputError(f"JONSWAP peak enhancement gamma = {g:g} must be finite and in [{lo:g}, {hi:g}] "
                                  "(usually 1 <= gamma <= 7)", "gamma")
+    if not lo <= g <= hi:
+        raise SpectralInputError(f"JONSWAP peak enhancement gamma = {g:g} is outside [{lo:g}, {hi:g}] (1 is "
+                                 "Pierson-Moskowitz, wind seas 1-7, narrow swell up to 10)", "gamma-range")
     sa = _check_positive("sigma_a", sigma_a, unit="")
     sb = _check_positive("sigma_b", sigma_b, unit="")
     return g, sa, sb
@@ -251,7 +259,7 @@ def jonswap(omega, hs, tp, gamma=3.3, sigma_a=SIGMA_A, sigma_b=SIGMA_B, *, norma
     tp : float
         Peak period [s], > 0.
     gamma : float, default 3.3
-        Peak enhancement factor [-], > 0.
+        Peak enhancement factor [-], in :data:`JONSWAP_GAMMA_RANGE` (1 to 10).
     sigma_a, sigma_b : float, default 0.07, 0.09
         Relative spectral widths below and above the peak [-].
     normalisation : {"exact", "goda", "none"}
@@ -675,4 +683,5 @@ def directional_spectrum(spectrum: xr.DataArray, directions, principal, s=1.0, k
 __all__ = ["SpectralInputError", "pierson_moskowitz", "bretschneider", "issc", "ittc", "jonswap",
            "jonswap_normalisation", "period_ratio", "convert_period", "spectrum_values", "wave_spectrum",
            "cosine_spreading", "cos2s_spreading", "spreading_density", "spreading_weights",
-           "directional_spreading", "directional_spectrum", "SIGMA_A", "SIGMA_B", "PERIODS", "SPECTRUM_UNITS"]
+           "directional_spreading", "directional_spectrum", "SIGMA_A", "SIGMA_B", "PERIODS", "SPECTRUM_UNITS",
+           "JONSWAP_GAMMA_RANGE"]
