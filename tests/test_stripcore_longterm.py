@@ -345,16 +345,16 @@ def test_free_end_stations_are_defined_zero_and_flagged():
     ({"spectrum": "jonswap", "gamma": 0.5}, "gamma"), ({"variables": ["nope"]}, "nope"),
 ])
 def test_bad_long_term_arguments(kw, match):
-    """Source of truth: docs/design.md "Bad input" (one SpectralInputError naming the argument; infinite
-    years used to give infinite cycle counts, unknown variables a KeyError)."""
+    """Source of truth: docs/design.md "Bad input" (one SpectralInputError naming the argument: years finite
+    and > 0, n_cycles > 1, spreading > 0, a known spectrum, gamma in range, variables of the Dataset)."""
     ds = synthetic_rao(omega=np.linspace(0.2, 2.5, 40), mu=[np.pi, 2.6], U=[5.0], x=[0.0])
     with pytest.raises(SpectralInputError, match=match):
         lt.long_term(ds, lt.ScatterDiagram([3.0], [8.0], [[1.0]]), **kw)
 
 
 def test_rao_without_responses_or_with_nan_is_refused():
-    """Source of truth: docs/design.md "Bad input": an RAO Dataset with no response (it used to give an
-    empty result) or with NaN in a response (it used to give NaN statistics) is refused, naming the variable."""
+    """Source of truth: docs/design.md "Bad input": an RAO Dataset with no response, or with NaN in a response,
+    is refused naming the variable (no empty result, no NaN statistics)."""
     ds = synthetic_rao(omega=np.linspace(0.2, 2.5, 40), mu=[np.pi], U=[5.0], x=[0.0])
     sd = lt.ScatterDiagram([3.0], [8.0], [[1.0]])
     with pytest.raises(SpectralInputError, match="no complex response"):

@@ -117,7 +117,7 @@ def test_zero_relative_motion_gives_zero_rates_without_warnings():
 
 def test_slamming_station_must_be_finite(spec):
     """Source of truth: docs/design.md "Bad input": a NaN station, draft or freeboard is refused naming it
-    (a NaN station used to select the first position silently)."""
+    (a NaN station must not select a position)."""
     for kw, name in (({"x": np.nan}, "x"), ({"draft": np.nan}, "draft"), ({"freeboard": np.inf}, "freeboard")):
         args = dict(x=40.0, draft=5.0, freeboard=5.0)
         args.update(kw)

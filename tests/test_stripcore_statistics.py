@@ -310,8 +310,8 @@ def test_round_off_level_is_relative_to_the_response():
 
 @pytest.mark.parametrize("duration", [0.0, -3600.0, np.nan, np.inf])
 def test_duration_must_be_finite_and_positive(duration):
-    """Source of truth: docs/design.md "Bad input" (a storm duration that is not finite and > 0 is refused;
-    it used to give NaN or zero cycle counts silently)."""
+    """Source of truth: docs/design.md "Bad input" (a storm duration that is not finite and > 0 is refused,
+    never turned into NaN or zero cycle counts)."""
     ds = synthetic_rao(mu=[np.pi], U=[5.0], x=[0.0])
     sp = response.response_spectra(ds, spectra.wave_spectrum(ds.omega.values, "pm", 4.0, tz=8.0), ["heave"])
     with pytest.raises(SpectralInputError, match="duration"):
