@@ -187,7 +187,9 @@ class Hull:
     sections : sequence of sections.Section or None
         The immersed half-section at each station (z relative to the still
         waterline). ``None`` marks a station without immersed area (a hull
-        end); such stations may only form runs at the two ends.
+        end); such stations may only form runs at the two ends. A section of
+        more than :data:`MAX_STATION_POINTS` points is resampled to that many
+        (noted in ``notes``).
     length : float
         Length between perpendiculars L [m] (for coefficients and
         non-dimensional output; the strip integrals run over the stations).

@@ -21,7 +21,9 @@ Columns (case-insensitive, any order, extra columns ignored): ``station``
 (label; consecutive integers if numeric), ``x`` (station position), ``y``
 (half-breadth >= 0), ``z`` (height above the baseline). The KCS file's names
 (``station_index, x_from_AP_m, y_half_breadth_m, z_above_baseline_m``) are
-accepted; ``x_from_AP_m`` implies ``x_origin = AP``.
+accepted; ``x_from_AP_m`` implies ``x_origin = AP``. Every row has the header's fields (empty
+cells after them, as spreadsheets pad rows, are allowed; more values are refused: a decimal comma
+would otherwise shift the numbers).
 
 The file is UTF-8 text (a leading byte-order mark, as Excel's "CSV UTF-8" writes it, is
 skipped), comma separated, with ``.`` as decimal point. Other encodings (Latin-1/Windows-1252
