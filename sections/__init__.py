@@ -24,6 +24,7 @@ Routes (``method=``, registered in :data:`sections.radiation.SOLVERS`):
 
 Conventions are in docs/conventions.md and the ``conventions`` attribute of every result.
 """
+from . import _numba_cache  # noqa: F401  (first: a writable numba cache before numba is imported)
 from ._version import __version__
 
 from .errors import (ConvergenceError, InvalidSectionError, LewisRangeError, MappingFitError,

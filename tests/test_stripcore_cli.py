@@ -121,3 +121,204 @@ def test_non_editable_install_runs(tmp_path):
     r = run(["rao", "-q"], work, env=env, exe=str(tgt / "bin" / "stripcore"))
     assert r.returncode == 0, r.stderr
     check_default_outputs(work)
+
+
+# --------------------------------------------------------------------------- file-system and process faults
+
+import errno  # noqa: E402
+import signal  # noqa: E402
+import stat  # noqa: E402
+import time  # noqa: E402
+
+import stripcore.cli as cli  # noqa: E402
+
+TINY_CASE = ('[hull]\nembedded = "wigley"\nn_stations = 9\n[run]\nfroude_number = [0.2]\n'
+             'wave_direction_deg = [180]\nwavelength_over_length = [0.8, 1.5]\nsection_method = "lewis"\n'
+             '[output]\nplot = ""\n')
+
+
+def tiny_case(d):
+    p = d / "tiny.toml"
+    p.write_text(TINY_CASE)
+    return p
+
+
+def one_line(r):
+    lines = r.stderr.strip().splitlines()
+    assert "Traceback" not in r.stderr and len(lines) == 1, r.stderr
+    return lines[0]
+
+
+def drop_dac_override():
+    """Command prefix that makes root subject to file permissions (setpriv without CAP_DAC_OVERRIDE), or []."""
+    if os.geteuid() != 0:
+        return []
+    exe = shutil.which("setpriv")
+    if exe is None:
+        pytest.skip("running as root without setpriv: permissions cannot be tested")
+    return [exe, "--bounding-set=-dac_override,-dac_read_search"]
+
+
+def leftovers(d):
+    return [n for n in os.listdir(d) if n.startswith(".")]
+
+
+def test_output_faults_one_line_exit_1(tmp_path):
+    """-o into a missing directory, -o naming a directory, -o /dev/full (a full device), and a read-only
+    directory: one line 'cannot write <target>: <cause>' naming the target (not the temporary file),
+    exit status 1, no temporary file left."""
+    tiny_case(tmp_path)
+    cases = [("nodir/x.nc", "cannot write nodir/x.nc: directory 'nodir' does not exist"),
+             (".", "cannot write .: it is a directory"),
+             (str(tmp_path), f"cannot write {tmp_path}: it is a directory")]
+    if os.path.exists("/dev/full"):
+        cases.append(("/dev/full", "cannot write /dev/full: no space left on the device"))
+    for target, words in cases:
+        r = run(["rao", "tiny.toml", "-q", "-o", target], tmp_path)
+        assert r.returncode == 1 and words in one_line(r), (target, r.stderr)
+        assert ".tmp" not in r.stderr and leftovers(tmp_path) == []
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o555)
+    try:
+        cmd = drop_dac_override() + [sys.executable, "-m", "stripcore", "rao", "tiny.toml", "-q", "-o", "ro/x.nc"]
+        r = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+        line = one_line(r)
+        assert r.returncode == 1 and "cannot write ro/x.nc: permission denied" in line and "'ro'" in line, r.stderr
+        assert os.listdir(ro) == []
+    finally:
+        ro.chmod(0o755)
+
+
+def test_plot_failure_after_the_netcdf_says_so(tmp_path, monkeypatch, capsys):
+    """The netCDF is written and the plot then fails (the disk fills while it is saved): one line saying that
+    the netCDF was written and the plot could not be, exit 1; the netCDF file is complete, no temporary file."""
+    import matplotlib.figure
+
+    def full(self, fname, *a, **k):
+        with open(fname, "wb") as fh:
+            fh.write(b"\x89PNG partial")
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    tiny_case(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", full)
+    assert cli.main(["rao", "tiny.toml", "-q", "-o", "ok.nc", "--plot", "p.png"]) == 1
+    assert capsys.readouterr().err == ("stripcore: error: wrote ok.nc; the file p.png could not be written: no space "
+                                       "left on the device\n")
+    assert io.read(tmp_path / "ok.nc").sizes["omega"] == 2
+    assert sorted(os.listdir(tmp_path)) == ["ok.nc", "tiny.toml"]
+
+
+def test_damaged_result_files_one_line_exit_2(tmp_path):
+    """`stripcore stats` and `longterm` on an empty, text, foreign, corrupted and missing file: one line naming
+    the file and what is wrong, exit 2 (bad input), no netCDF traceback."""
+    (tmp_path / "empty.nc").write_bytes(b"")
+    (tmp_path / "text.nc").write_text("hello\n")
+    import xarray as xr
+    xr.Dataset({"hs": (("t",), [1.0])}).to_netcdf(tmp_path / "foreign.nc", engine="netcdf4")
+    for name, words in (("empty.nc", "empty"), ("text.nc", "not a netCDF file"),
+                        ("foreign.nc", "not one written by stripcore"), ("missing.nc", "no such file")):
+        for cmd in (["stats", name, "--hs", "3", "--tp", "10"], ["longterm", name, "rec34"]):
+            r = run(cmd, tmp_path)
+            line = one_line(r)
+            assert r.returncode == 2 and name in line and words in line, (cmd, r.stderr)
+
+
+def _wait_for(proc, text, timeout=300):
+    """Read the child's stderr until ``text`` appears (a reader thread); return the thread's buffer."""
+    import threading
+    seen = []
+
+    def reader():
+        for chunk in iter(lambda: proc.stderr.read(1), ""):
+            seen.append(chunk)
+
+    t = threading.Thread(target=reader, daemon=True)
+    t.start()
+    t0 = time.time()
+    while text not in "".join(seen) and time.time() - t0 < timeout and proc.poll() is None:
+        time.sleep(0.05)
+    assert text in "".join(seen), "".join(seen)
+    return seen, t
+
+
+@pytest.mark.parametrize("signum, status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_signal_during_a_run_interrupted(tmp_path, signum, status):
+    """SIGINT / SIGTERM while the Frank section coefficients are computed: the last line is
+    'stripcore: interrupted', the exit status 128 + signal, no solver error, no traceback, no output file
+    and no temporary file."""
+    proc = subprocess.Popen([sys.executable, "-m", "stripcore", "rao", "--section-method", "frank", "--progress",
+                             "-o", "r.nc", "--no-plot"], cwd=tmp_path, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    seen, reader = _wait_for(proc, "stations")
+    proc.send_signal(signum)
+    proc.wait(timeout=300)
+    reader.join(timeout=60)
+    err = "".join(seen)
+    assert proc.returncode == status, err
+    assert err.rstrip().endswith("stripcore: interrupted") and err.count("stripcore:") == 1
+    assert "Traceback" not in err and "could not be solved" not in err
+    assert os.listdir(tmp_path) == []
+
+
+def test_closed_output_pipe_exits_quietly(tmp_path):
+    """The reader of standard output went away (`stripcore ... | head -1`): exit status 141 (128 + SIGPIPE),
+    nothing on standard error."""
+    r_fd, w_fd = os.pipe()
+    os.close(r_fd)                           # the reader is gone before anything is written
+    try:
+        proc = subprocess.run([sys.executable, "-m", "stripcore", "hull", "info"], cwd=tmp_path, stdout=w_fd,
+                              stderr=subprocess.PIPE, text=True, timeout=600)
+    finally:
+        os.close(w_fd)
+    assert proc.returncode == 141 and proc.stderr == "", proc.stderr
+
+
+def test_interrupt_wrapped_by_a_solver_is_reported_as_interrupt(monkeypatch, capsys):
+    """A KeyboardInterrupt that a library turned into its own error (here a FrankSolveError raised from it)
+    is reported as 'stripcore: interrupted', status 130, never as the solver's message; the signal handlers
+    of the caller are restored after main()."""
+    from sections.errors import FrankSolveError
+
+    def wrapped(args):
+        try:
+            raise KeyboardInterrupt
+        except KeyboardInterrupt as exc:
+            raise FrankSolveError("frank: panel system of Section could not be solved: interrupted") from exc
+
+    before = signal.getsignal(signal.SIGTERM), signal.getsignal(signal.SIGINT)
+    monkeypatch.setattr(cli.commands, "cmd_bench", wrapped)
+    assert cli.main(["bench"]) == 130
+    err = capsys.readouterr().err
+    assert err == "stripcore: interrupted\n"
+    assert (signal.getsignal(signal.SIGTERM), signal.getsignal(signal.SIGINT)) == before
+
+
+def test_os_errors_one_line_and_bugs_keep_their_traceback(monkeypatch, capsys):
+    """An OSError of a command is one line naming its file, exit 1; an unexpected exception (a bug) is not
+    hidden: a one-line 'internal error' header, then the exception propagates with its traceback."""
+    def denied(args):
+        raise PermissionError(13, "Permission denied", "/data/hull.csv")
+
+    monkeypatch.setattr(cli.commands, "cmd_bench", denied)
+    assert cli.main(["bench"]) == 1
+    assert capsys.readouterr().err == "stripcore: error: /data/hull.csv: permission denied\n"
+
+    def bug(args):
+        return 1 / 0
+
+    monkeypatch.setattr(cli.commands, "cmd_bench", bug)
+    with pytest.raises(ZeroDivisionError):
+        cli.main(["bench"])
+    assert capsys.readouterr().err.startswith("stripcore: internal error (a bug")
+
+
+def test_result_files_honour_the_umask(tmp_path):
+    """`stripcore rao` under umask 027: the netCDF file has mode 0o640 (0o666 & ~umask), not mkstemp's 0o600."""
+    tiny_case(tmp_path)
+    code = ("import os, sys; os.umask(0o027); from stripcore.cli import main; "
+            "sys.exit(main(['rao', 'tiny.toml', '-q', '-o', 'u.nc']))")
+    r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert stat.S_IMODE(os.stat(tmp_path / "u.nc").st_mode) == 0o640

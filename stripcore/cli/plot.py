@@ -3,8 +3,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..io.netcdf import atomic_output
 
-def plot_rao(ds, path=None, *, speed_index=0, cut=0.0):
+
+def plot_rao(ds, path=None, *, speed_index=0, cut=0.0, written=()):
     """Heave/ζ, pitch/(kζ) and the bending moment near ``cut`` [m] against λ/L, one line per heading.
 
     Parameters
@@ -12,18 +14,27 @@ def plot_rao(ds, path=None, *, speed_index=0, cut=0.0):
     ds : xarray.Dataset
         Result of :func:`stripcore.rao`.
     path : str, optional
-        Write a PNG there (atomically: temporary file then rename).
+        Write the plot there, in the format of its suffix (PNG without one), atomically (:func:`stripcore.io.netcdf.atomic_output`: a temporary file, then a
+        rename; nothing is left behind on a failure).
     speed_index : int
         Which forward speed to plot.
     cut : float
         Position of the moment plotted [m], midship axes (nearest output x).
+    written : sequence of str
+        Files the same command wrote before (the netCDF of ``stripcore rao``): a failed write of the plot
+        says that they were written.
 
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    stripcore.errors.OutputError
+        If ``path`` cannot be written (missing or read-only directory, a directory, a full disk); the
+        message begins ``wrote <written>;`` when ``written`` is given.
     """
     import os
-    import tempfile
 
     import matplotlib
     if not os.environ.get("DISPLAY"):
@@ -52,17 +63,12 @@ def plot_rao(ds, path=None, *, speed_index=0, cut=0.0):
     fig.suptitle(f"{ds.attrs.get('hull_name', '')}, Fn = {fn:.3g}, {ds.attrs.get('theory', '')} strip theory, "
                  f"{ds.attrs.get('section_method', '')} sections", fontsize=11)
     if path is not None:
-        directory = os.path.dirname(os.path.abspath(path))
-        fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=".png", dir=directory)
-        os.close(fd)
+        suffix = os.path.splitext(os.fspath(path))[1]     # the format follows the suffix (PNG without one)
         try:
-            fig.savefig(tmp, dpi=110)
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
-        plt.close(fig)
+            with atomic_output(path, suffix=suffix or ".png", written=written) as tmp:
+                fig.savefig(tmp, dpi=110, format=suffix[1:].lower() or "png")
+        finally:
+            plt.close(fig)
     return fig
 
 

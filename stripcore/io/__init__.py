@@ -3,12 +3,15 @@
 Modules
 -------
 * :mod:`~stripcore.io.netcdf` — :func:`write` and :func:`read` (complex-safe,
-  exact, atomic netCDF4) and :func:`to_capytaine` (Capytaine's time convention);
+  exact, checksummed, atomic netCDF4; one-line errors for damaged files and
+  file-system faults), :func:`to_capytaine` (Capytaine's time convention) and
+  the atomic writer :func:`~stripcore.io.netcdf.atomic_output`;
 * :mod:`~stripcore.io.case` — TOML case files (:func:`~stripcore.io.case.read_case`:
   hull, masses, speeds, headings, frequencies, cuts, options, outputs) and
   :func:`load_hull` (the hull of a case file or an offsets file).
 """
 from .case import Case, load_hull, read_case
-from .netcdf import COMPLEX_DIM, read, to_capytaine, write
+from .netcdf import COMPLEX_DIM, atomic_output, check_output_path, read, to_capytaine, write
 
-__all__ = ["write", "read", "to_capytaine", "COMPLEX_DIM", "load_hull", "read_case", "Case"]
+__all__ = ["write", "read", "to_capytaine", "COMPLEX_DIM", "load_hull", "read_case", "Case", "atomic_output",
+           "check_output_path"]
