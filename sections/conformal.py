@@ -159,6 +159,14 @@ def minimum_offsets(n_terms: int) -> int:
     return 2 * int(n_terms) + 4
 
 
+#: Most offsets a fit works on: a denser section (a CAD export, thousands of points per station) is first
+#: resampled along its polyline to this many points (``info["resampled"]``, ``info["note"]``). The fit
+#: needs about 100 K^2 bytes for K offsets (the nearest-point search of the Lewis start, K x (4K + 65)
+#: distances and their temporaries: 52 GiB at 42,000 points) and time linear in K per sweep; 400 offsets
+#: take 21 MB and well under a second, and resolve a station shape far below the fit's own tolerance.
+MAX_FIT_OFFSETS = 400
+
+
 def default_resample_points(n_terms: int) -> int:
     """Offsets a too-sparse section is resampled to: :math:`\\max(4N+8, 41)`.
 
@@ -520,6 +528,9 @@ def fit(section: Section, n_terms: int = 10, *, max_iterations: int = DEFAULT_MA
                                     max_tail_coefficient, max_tail_ratio)
     if resampled:
         info["n_offsets_input"] = section.n_points
+        if section.n_points > used.n_points:
+            info["note"] = (f"{section.n_points} offsets resampled to {used.n_points} along the polyline "
+                            f"for the fit (MAX_FIT_OFFSETS)")
         if mapping is not None:
             info["input_rms_residual"] = _input_rms(mapping, section, b)
             # the polygon area of sparse offsets is itself a coarse estimate
@@ -564,7 +575,9 @@ def _offsets_to_fit(section, n_terms, resample, label):
     """The offsets the fit works on, and whether they were resampled (pchip between the given ones).
 
     Sections with fewer than :math:`2N+4` offsets are resampled to
-    :func:`default_resample_points`; ``resample`` forces a count.
+    :func:`default_resample_points`, sections with more than :data:`MAX_FIT_OFFSETS`
+    to that many along their polyline; ``resample`` forces a count (at most
+    :data:`MAX_FIT_OFFSETS`).
     """
     needed = minimum_offsets(n_terms)
     used = section
@@ -572,10 +585,17 @@ def _offsets_to_fit(section, n_terms, resample, label):
     if resample is not None:
         if int(resample) != resample or resample < 2:
             raise ValueError(f"conformal.fit: resample must be an integer >= 2, got {resample!r}")
+        if resample > MAX_FIT_OFFSETS:
+            raise ValueError(f"conformal.fit: resample must be at most {MAX_FIT_OFFSETS} offsets "
+                             f"(sections.conformal.MAX_FIT_OFFSETS: memory), got {resample!r}")
         used = section.resample(max(int(resample), needed), interpolation="pchip")
         resampled = True
     elif section.n_points < needed:
         used = section.resample(default_resample_points(n_terms), interpolation="pchip")
+        resampled = True
+    elif section.n_points > MAX_FIT_OFFSETS:
+        # along the given polyline (linear: dense offsets are the shape), clustered like the default
+        used = section.resample(MAX_FIT_OFFSETS, interpolation="linear")
         resampled = True
     if used.n_points < needed:  # resample drops coincident points; never seen, but be explicit
         raise MappingFitError(
@@ -768,14 +788,25 @@ def _acceptance(problem, coef, sweep, info, n_terms, tolerance, max_relative_rms
     return mapping, failures
 
 
+#: Most offsets :func:`_input_rms` measures (a denser section: every k-th offset, an rms estimate).
+_INPUT_RMS_POINTS = 4000
+
+
 def _input_rms(mapping, section, b):
     """rms distance [m] of a section's own offsets from the contour of ``mapping``."""
     c = mapping.coefficients
     yk = np.asarray(section.y, dtype=float)
     dk = np.asarray(section.depth, dtype=float)
+    if yk.size > _INPUT_RMS_POINTS:   # a dense section: the rms over every k-th offset (and the last)
+        pick = np.unique(np.append(np.arange(0, yk.size, -(-yk.size // _INPUT_RMS_POINTS)), yk.size - 1))
+        yk, dk = yk[pick], dk[pick]
     grid = np.linspace(0.0, _HALF_PI, 513)
     gy, gd, _, _ = _contour(c, grid, b)
-    j = np.argmin((gy[None, :] - yk[:, None]) ** 2 + (gd[None, :] - dk[:, None]) ** 2, axis=1)
+    j = np.empty(yk.size, dtype=np.intp)
+    for lo in range(0, yk.size, 2048):   # in blocks: a dense section must not need K x 513 at once
+        hi = lo + 2048
+        j[lo:hi] = np.argmin((gy[None, :] - yk[lo:hi, None]) ** 2 + (gd[None, :] - dk[lo:hi, None]) ** 2,
+                             axis=1)
     th = _angle_step(c, grid[j], yk, dk, b)
     y, d, _, _ = _contour(c, th, b)
     return float(np.sqrt(np.mean((y - yk) ** 2 + (d - dk) ** 2)))

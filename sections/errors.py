@@ -45,3 +45,21 @@ class FrankSolveError(ValueError):
     Raised instead of a LAPACK/numba traceback or a silent NaN; it points to a
     degenerate panelling (try other ``panels`` or clustering) and names the section.
     """
+
+
+class NegativeDampingError(ValueError):
+    """A route returned a diagonal radiation damping below zero beyond its round-off.
+
+    Raised by :func:`sections.solve` with ``negative_damping="raise"`` (the
+    default; ``lenient=True`` sets the value to zero and flags it instead,
+    docs/conventions.md "Damping guard"). The message names the section, the
+    frequency, the dof, the value and the round-off bound.
+    """
+
+
+class ResourceLimitError(FrankInputError):
+    """A solve whose memory estimate exceeds :data:`sections.guards.MEMORY_LIMIT` (refused before allocating).
+
+    A subclass of :class:`FrankInputError` (a ``ValueError``); the message
+    names the panel count, the number of frequencies, the estimate and the limit.
+    """

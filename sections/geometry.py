@@ -146,22 +146,32 @@ def _segments_intersect(p, q):
     return ((d1 * d2) < 0) & ((d3 * d4) < 0)
 
 
+#: Offsets beyond which :meth:`Section.resample` bins the turning angles before smoothing them.
+_DENSE_TURNS = 4000
+
+
 def polyline_distance(py, pd, yk, dk):
     """Distance [m] of every point ``(py, pd)`` from the polyline through ``(yk, dk)``.
 
     Each point is projected onto every segment (clamped to its ends) and the
-    smallest distance is kept; O(points x segments).
+    smallest distance is kept; O(points x segments) time, in blocks of points
+    so that the work arrays stay below about 100 MB however dense the offsets.
     """
     py, pd = np.asarray(py, float), np.asarray(pd, float)
     yk, dk = np.asarray(yk, float), np.asarray(dk, float)
     ay, ad = yk[:-1], dk[:-1]
     ey, ed = np.diff(yk), np.diff(dk)
     len2 = np.maximum(ey * ey + ed * ed, 1e-300)
-    t = ((py[:, None] - ay) * ey + (pd[:, None] - ad) * ed) / len2
-    t = np.clip(t, 0.0, 1.0)
-    qy = ay + t * ey - py[:, None]
-    qd = ad + t * ed - pd[:, None]
-    return np.sqrt((qy * qy + qd * qd).min(axis=1))
+    out = np.empty(py.size)
+    block = max(1, 2_000_000 // max(ay.size, 1))
+    for lo in range(0, py.size, block):
+        by, bd = py[lo:lo + block, None], pd[lo:lo + block, None]
+        t = ((by - ay) * ey + (bd - ad) * ed) / len2
+        t = np.clip(t, 0.0, 1.0)
+        qy = ay + t * ey - by
+        qd = ad + t * ed - bd
+        out[lo:lo + block] = np.sqrt((qy * qy + qd * qd).min(axis=1))
+    return out
 
 
 class Section:
@@ -441,8 +451,17 @@ class Section:
         width = total / 12.0
         kappa = np.zeros_like(grid)
         if bilge_clustering != 0.0 and turn.size:
+            at = s[1:-1]
+            if turn.size > _DENSE_TURNS:
+                # densely digitised offsets: the turning angles summed into _DENSE_TURNS bins of width
+                # L / _DENSE_TURNS first (L/12 / bin = 333: the smoothing changes by ~1e-5 of itself),
+                # so that the work is bounded (a CAD export of 42,000 points would need 0.7 GB here)
+                edges = np.linspace(0.0, total, _DENSE_TURNS + 1)
+                turn = np.bincount(np.clip(np.searchsorted(edges, at, side="right") - 1, 0, _DENSE_TURNS - 1),
+                                   weights=turn, minlength=_DENSE_TURNS)
+                at = 0.5 * (edges[1:] + edges[:-1])
             # one Gaussian per offset, summed in offset order (the sum over axis 0 runs row by row)
-            kappa = (turn[:, None] * np.exp(-0.5 * ((grid[None, :] - s[1:-1, None]) / width) ** 2)
+            kappa = (turn[:, None] * np.exp(-0.5 * ((grid[None, :] - at[:, None]) / width) ** 2)
                      / (width * np.sqrt(2 * np.pi))).sum(axis=0)
         density = (1.0 + bilge_clustering * total / (np.pi / 2) * kappa
                    + waterline_clustering / 0.15 * np.exp(-(total - grid) / (0.15 * total)))

@@ -25,6 +25,7 @@ from .conformal import fit, fit_best
 from .dataset import DOFS, radiation_dataset
 from .errors import ConvergenceError, LewisRangeError, MappingFitError
 from .geometry import Section, polyline_distance
+from .guards import check_memory, guard_damping, multipole_memory_estimate
 from .lewis import section_lewis_map
 from .mapping import ConformalMap
 from .multipole import DEFAULT_TOLERANCE, infinite_frequency_added_mass
@@ -70,11 +71,43 @@ def register_solver(name, *, lenient=None, coefficients_only=None):
         what only the Dataset shows, where that saves time.
     """
     def deco(fn):
-        SOLVERS[name] = fn
-        PRESETS[name] = {"lenient": dict(lenient or {}), "coefficients_only": dict(coefficients_only or {})}
+        solver = _guarded(name, fn)
+        SOLVERS[name] = solver
+        PRESETS[name] = {"lenient": {"negative_damping": "zero", **(lenient or {})},
+                         "coefficients_only": dict(coefficients_only or {})}
         ROUTES.setdefault(name, _dataset_route(name))
-        return fn
+        return solver
     return deco
+
+
+#: Options every registered solver takes besides its own (handled by the wrapper of :func:`register_solver`).
+GENERIC_OPTIONS = ("negative_damping",)
+
+
+def _guarded(name, fn):
+    """``fn`` followed by :func:`sections.guards.guard_damping` (option ``negative_damping``).
+
+    ``negative_damping="raise"`` (default) refuses a negative diagonal damping beyond
+    round-off with a :class:`~sections.errors.NegativeDampingError`; ``"zero"`` (the
+    ``lenient`` preset of every route) sets it to zero and flags it. Round-off negatives
+    are set to zero and flagged either way. A solver that takes ``negative_damping`` itself
+    (``auto``, for the route it chooses) gets it passed on.
+    """
+    import functools
+    import inspect
+
+    takes_it = "negative_damping" in inspect.signature(fn).parameters
+
+    @functools.wraps(fn)
+    def solver(section, omega, *, rho=DEFAULT_RHO, g=DEFAULT_G, negative_damping="raise", **options):
+        if negative_damping not in ("raise", "zero"):
+            raise ValueError(f"{name}: negative_damping must be 'raise' or 'zero', got {negative_damping!r}")
+        if takes_it:
+            options["negative_damping"] = negative_damping
+        return guard_damping(fn(section, omega, rho=rho, g=g, **options), negative_damping, caller=name,
+                             geometry=section)
+
+    return solver
 
 
 def _dataset_route(name):
@@ -130,10 +163,11 @@ def _solver(method):
         return SOLVERS[method]
     route = ROUTES[method]
 
-    def solver(section, omega, *, rho, g, dofs=None, **options):
+    def solver(section, omega, *, rho, g, dofs=None, negative_damping="raise", **options):
         if dofs is not None:
             options["dofs"] = dofs
-        return _solution_from_dataset(route(section, omega, rho=rho, g=g, **options))
+        return guard_damping(_solution_from_dataset(route(section, omega, rho=rho, g=g, **options)),
+                             negative_damping, caller=str(method), geometry=section)
 
     return solver
 
@@ -157,7 +191,8 @@ def _refuse_unknown_options(solver, method, options, caller):
     params = inspect.signature(solver).parameters
     if any(p.kind is p.VAR_KEYWORD for p in params.values()):
         return
-    allowed = sorted(n for n, p in params.items() if p.kind is p.KEYWORD_ONLY and n not in ("rho", "g"))
+    allowed = sorted({n for n, p in params.items() if p.kind is p.KEYWORD_ONLY and n not in ("rho", "g")}
+                     | set(GENERIC_OPTIONS))
     unknown = sorted(set(options) - set(allowed))
     if unknown:
         raise ValueError(f"{caller}: unknown option(s) {unknown} for method {method!r}; allowed: {allowed}") from None
@@ -297,7 +332,9 @@ def radiation(section, omega, method: str = "auto", *, rho: float = DEFAULT_RHO,
     omega = _validated(section, omega, method, rho, g, "radiation")
     _refuse_solve_only(options)
     options = _with_presets(method, options, lenient, False, "radiation")
-    # every route's Dataset form is radiation_dataset of its solver (register_solver)
+    if method not in SOLVERS:   # a route registered with register() alone: its Dataset, damping guarded
+        return radiation_dataset(_solver(method)(section, omega, rho=float(rho), g=float(g), **options))
+    # every route's Dataset form is radiation_dataset of its (guarded) solver (register_solver)
     return ROUTES[method](section, omega, rho=float(rho), g=float(g), **options)
 
 
@@ -382,6 +419,8 @@ def mapped_solver(method):
         tolerance = DEFAULT_TOLERANCE if tolerance is None else float(tolerance)
         clip = _retry_option("clip", clip, "True, False")
         strict = _retry_option("strict", strict, "True, False")
+        check_memory(multipole_memory_estimate(omega.size), f"a multipole solve of {omega.size} frequencies",
+                     method)
         mapping, info = _mapping_for(section, method, clip, n_terms, dict(fit_options or {}))
         res = multipole_solve(mapping, omega, g=g, rho=rho, tolerance=tolerance, max_multipoles=max_multipoles,
                               strict=strict is True, dofs=dofs or DOFS)
@@ -456,7 +495,8 @@ def _loose_fit_reason(mapping, section):
     return None
 
 
-def auto_solver(section, omega, *, rho, g, tolerance=None, dofs=None, frank_options=None) -> SectionSolution:
+def auto_solver(section, omega, *, rho, g, tolerance=None, dofs=None, frank_options=None,
+                negative_damping="raise") -> SectionSolution:
     """Solver ``method="auto"``: conformal where the close fit is valid and converged, else Frank.
 
     The rule, in order (the choice and its reason are recorded in the
@@ -475,17 +515,20 @@ def auto_solver(section, omega, *, rho, g, tolerance=None, dofs=None, frank_opti
     4. otherwise the conformal result stands: it has no irregular frequencies.
 
     ``tolerance`` is the multipole misfit tolerance; ``frank_options`` (a
-    dict) go to the Frank solver when it is chosen.
+    dict) go to the Frank solver when it is chosen; ``negative_damping``
+    (see :func:`register_solver`) goes to the route chosen.
     """
     conformal = SOLVERS["conformal"]
     if isinstance(section, ConformalMap):  # a given map: nothing to choose
-        sol = conformal(section, omega, rho=rho, g=g, tolerance=tolerance, dofs=dofs)
+        sol = conformal(section, omega, rho=rho, g=g, tolerance=tolerance, dofs=dofs,
+                        negative_damping=negative_damping)
         return _as_auto(sol, None, auto_choice="conformal", auto_reason="a conformal map was given")
     try:
         mapping = fit_best(section)
         reason = _loose_fit_reason(mapping, section)
         if reason is None:
-            sol = conformal(mapping, omega, rho=rho, g=g, tolerance=tolerance, dofs=dofs)
+            sol = conformal(mapping, omega, rho=rho, g=g, tolerance=tolerance, dofs=dofs,
+                            negative_damping=negative_damping)
             rms = mapping.info.get("relative_rms_residual", 0.0)
             return _as_auto(sol, section, auto_choice="conformal", mapping="conformal",
                             auto_reason=f"close fit valid (rms {rms:.2%}) and multipoles converged")
@@ -496,14 +539,16 @@ def auto_solver(section, omega, *, rho, g, tolerance=None, dofs=None, frank_opti
     if "frank" not in SOLVERS and "frank" not in ROUTES:  # pragma: no cover - frank registers on import
         raise RuntimeError(f"method='auto' needs the Frank route for this section ({reason})")
     frank_options = dict(frank_options or {})
+    frank_options.setdefault("negative_damping", negative_damping)
     if dofs is not None:
         frank_options["dofs"] = dofs
     sol = _solver("frank")(section, omega, rho=rho, g=g, **frank_options)
     return _as_auto(sol, None, auto_choice="frank", auto_reason=reason)
 
 
-register_solver("auto", coefficients_only={"frank_options": {"infinite_frequency": False, "far_field": False}})(
-    auto_solver)
+auto_solver = register_solver("auto", lenient={"frank_options": {"high_frequency": "rule"}},
+                              coefficients_only={"frank_options": {"infinite_frequency": False,
+                                                                   "far_field": False}})(auto_solver)
 
 
 # --------------------------------------------------------------------------- Dataset adapter

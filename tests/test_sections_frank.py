@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 import sections
+from sections.errors import NegativeDampingError
 from sections import Section, frank
 from sections.frank import _kernel, _linalg
 from sections.errors import InvalidSectionError
@@ -404,20 +405,30 @@ def ship_sections(draw):
 @given(ship_sections(), st.booleans())
 def test_fuzz_random_sections(yz, lid):
     """Random sections with bulbs, skegs, chines, flat bottoms and tumblehome: results finite, damping >= 0
-    or the frequency flagged, and no exception other than the documented ValueErrors (docs/design.md 'Bad input')."""
+    always, and no exception other than the documented ValueErrors (docs/design.md 'Bad input'). By default
+    a negative damping beyond round-off is a NegativeDampingError and a frequency beyond the panel
+    resolution a FrankInputError naming its rule; with the lenient options (negative_damping="zero",
+    high_frequency="rule") every such case gives a result, the zeroed damping flagged (bit 1) and the
+    frequencies of the high-frequency rule flagged (bit 16)."""
     y, z = yz
     try:
         sec = Section(y, z)
     except InvalidSectionError:
         return
     omega = np.sqrt(G * np.array([0.1, 1.0, 3.0]) * 2 / sec.beam)
-    ds = sections.radiation(sec, omega, method="frank", panels=12, irregular_frequency_removal=lid)
+    try:
+        sections.radiation(sec, omega, method="frank", panels=12, irregular_frequency_removal=lid)
+    except NegativeDampingError as err:
+        assert "[rule: damping >= 0]" in str(err) and "\n" not in str(err)
+    except frank.FrankInputError as err:
+        assert "[rule: frank-panel-resolution" in str(err) and "\n" not in str(err)
+    ds = sections.radiation(sec, omega, method="frank", panels=12, irregular_frequency_removal=lid,
+                            negative_damping="zero", high_frequency="rule")
     for var in ("added_mass", "radiation_damping", "wave_amplitude_ratio", "added_mass_infinite_frequency"):
         assert np.isfinite(ds[var].values).all()
     b = np.stack([_sel(ds, "radiation_damping", d, d) for d in ("Sway", "Heave", "Roll")], axis=1)
-    scale = RHO * sec.area * omega[:, None] * np.array([1.0, 1.0, sec.half_breadth**2])
-    negative = (b < -1e-4 * scale).any(axis=1)
-    assert np.all(~negative | (ds.flag.values & 1 == 1))
+    assert (b >= 0).all()
+    assert ((ds.flag.values & 16 != 0) == (ds.wavenumber.values > ds.attrs["resolution_wavenumber"])).all()
 
 
 def test_radiation_potentials_integrate_to_the_coefficients():
@@ -771,7 +782,7 @@ def test_solve_frank_arrays_equal_the_radiation_dataset(dofs):
     dofs on the same panelling (truth: the full solve through the Dataset route; the symmetry classes are
     independent systems, docs/theory.md §4.5), to 1e-12 of each variable's largest value, with the same
     diagnostics and attributes; with infinite_frequency=False and far_field=False those outputs are absent
-    and the coefficients are unchanged bit for bit."""
+    and the coefficients are unchanged bit for bit (only the damping guard's flag diagnostic remains)."""
     sec = Section.lewis_form(12.0, 5.0, 0.85)
     omega = np.sqrt(G * np.array([0.1, 0.6, 1.3, 2.4]) * 2 / sec.beam)
     full = sections.radiation(sec, omega, method="frank", panels=18, singular_values=True)
@@ -798,7 +809,8 @@ def test_solve_frank_arrays_equal_the_radiation_dataset(dofs):
     lean = frank.solve_frank(sec, omega, rho=RHO, g=G, dofs=dofs, panels=18, infinite_frequency=False,
                              far_field=False)
     assert lean.wave_amplitude_ratio is None and lean.added_mass_infinite_frequency is None
-    assert lean.diagnostics == {}
+    # only the damping guard's record stays (sections.guards): the far-field diagnostics are left out
+    assert set(lean.diagnostics) == {"flag"} and not lean.diagnostics["flag"][1].any()
     np.testing.assert_array_equal(lean.added_mass, sol.added_mass)
     np.testing.assert_array_equal(lean.damping, sol.damping)
     a, b = frank.frank_coefficients(sec, omega, rho=RHO, g=G, dofs=dofs, panels=18)

@@ -129,9 +129,12 @@ def test_lenient_is_each_routes_own_best_result_options():
     """lenient=True stands for the options each route registered (PRESETS): on the Lewis route it equals the
     explicit clip="retry", strict="retry" solve bit for bit (a second path), also where the plain solve raises
     (HOLLOW is below the Lewis range, docs/theory.md §1.3); explicit options win over the presets; on Frank
-    and auto it changes nothing."""
+    and auto it changes nothing within the frequencies the routes resolve. Every route's lenient also sets
+    negative_damping="zero" (sections.guards), Frank's high_frequency="rule"."""
     from sections.radiation import PRESETS
-    assert PRESETS["lewis"]["lenient"] == {"clip": "retry", "strict": "retry"}
+    assert PRESETS["lewis"]["lenient"] == {"clip": "retry", "strict": "retry", "negative_damping": "zero"}
+    assert PRESETS["frank"]["lenient"] == {"high_frequency": "rule", "negative_damping": "zero"}
+    assert PRESETS["auto"]["lenient"] == {"frank_options": {"high_frequency": "rule"}, "negative_damping": "zero"}
     with pytest.raises(LewisRangeError):
         sections.solve(HOLLOW, OMEGA, "lewis")
     lenient = sections.solve(HOLLOW, OMEGA, "lewis", lenient=True)

@@ -147,7 +147,8 @@ def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, ric
 
 
 _ROUTE_OPTIONS = {"panels", "tolerance", "irregular_frequency_removal", "lid", "richardson",
-                  "singular_values", "waterline_clustering", "bilge_clustering", "interpolation", "dofs"}
+                  "singular_values", "waterline_clustering", "bilge_clustering", "interpolation", "dofs",
+                  "high_frequency", "negative_damping"}
 
 
 def _dof_selection(dofs):
@@ -177,14 +178,91 @@ def _check_options(options):
         raise FrankInputError(f"frank: unknown option(s) {sorted(unknown)}; allowed: {sorted(_ROUTE_OPTIONS)}")
 
 
+#: Smallest :math:`K\max(y_w,T)` the Frank route solves: below it the logarithmic wave term of the Green
+#: function cancels in double precision (measured on the semicircle: 2e-5 error at 1e-12, 3e-4 at 1e-14,
+#: 27 % at 1e-16 against the multipoles).
+LOW_FREQUENCY_LIMIT = 1e-10
+#: Panel resolution: the route solves wave numbers up to ``RESOLUTION / l_w``, with ``l_w`` the waterline
+#: body panel of the coarse panelling (theory: the wave term decays like :math:`e^{Kz}`, so the panels within
+#: :math:`1/K` of the waterline must resolve it; measured on Series 60 and semicircle sections, the damping
+#: stays within the round-off bound up to :math:`Kl_w` = 1.2-1.7 and fails from 1.8-3 on).
+RESOLUTION = 1.0
+
+
+def resolution_wavenumber(pm):
+    """The largest wave number [1/m] a panelling resolves: :data:`RESOLUTION` over its waterline body panel."""
+    return RESOLUTION / float(pm.lengths[pm.n_body - 1])
+
+
+def _check_low_frequency(section, omega, K):
+    size = max(section.half_breadth, section.draft)
+    low = K * size < LOW_FREQUENCY_LIMIT
+    if low.any():
+        i = int(np.argmax(low))
+        raise FrankInputError(
+            f"frank: omega = {omega[i]:.6g} rad/s is below the low-frequency limit of the panel method for "
+            f"{section!r}: K max(y_w, T) = {K[i] * size:.3g} < {LOW_FREQUENCY_LIMIT:.0e} (the logarithmic "
+            "wave term cancels in double precision) [rule: frank-low-frequency]; use method='lewis' or "
+            "'conformal' there")
+
+
+def _check_frank_memory(n, richardson, n_omega, singular_values):
+    from ..guards import check_memory, frank_memory_estimate, frank_panels_upper_bound
+
+    fine, coarse = frank_panels_upper_bound(n, richardson)
+    pair = f" (Richardson pair {n} and {2 * n})" if richardson else ""
+    check_memory(frank_memory_estimate(fine, coarse, n_omega, singular_values),
+                 f"{n} body panels per half-section{pair} over {n_omega} frequencies", "frank")
+
+
+def _refuse_beyond(section, omega, K, beyond, pm, high_frequency, potentials, singular_values, diffraction):
+    """FrankInputError for frequencies beyond the panel resolution, unless the high-frequency rule may be used."""
+    i = int(np.argmax(beyond))
+    lw = float(pm.lengths[pm.n_body - 1])
+    what = None
+    if high_frequency == "raise":
+        what = "high_frequency='rule' (lenient=True) applies the high-frequency rule there"
+    elif potentials or singular_values or diffraction:
+        what = ("the high-frequency rule gives coefficients only (no potentials, singular values or "
+                "excitation)")
+    if what is not None:
+        raise FrankInputError(
+            f"frank: omega = {omega[i]:.6g} rad/s (K = {K[i]:.4g} 1/m) is beyond the panel resolution of "
+            f"{section!r}: the waterline panel ({lw:.3g} m, {pm.n_body} body panels) is longer than "
+            f"{RESOLUTION:g}/K = {RESOLUTION / K[i]:.3g} m [rule: frank-panel-resolution, K l_w <= "
+            f"{RESOLUTION:g}]; {what}, or give more panels")
+
+
+def _high_frequency_rule(Z_solved, Z_inf, K, beyond, k_limit):
+    """Coefficients at every K: solved up to the resolution, the high-frequency rule beyond (docs/theory.md §7).
+
+    ``Z_solved`` holds the frequencies within the resolution followed by ``k_limit``. Beyond it
+    :math:`a(K)=a_\\infty+(a(K_l)-a_\\infty)K_l/K` (the :math:`O(1/K)` approach to the infinite-frequency
+    added mass; :math:`(a-a_\\infty)K` is constant within 2-5 % for :math:`20\\le KR\\le5000` on the
+    multipole results of Series 60 and circle sections) and :math:`b(K)=b(K_l)K_l/K`, a damping
+    that falls toward zero from its last resolved value (the true one falls faster for heave, slower
+    for sway; either way it is below :math:`10^{-4}\\rho A\\omega` there).
+    """
+    Z = np.empty((K.size, 3, 3), dtype=complex)
+    Z[~beyond] = Z_solved[:-1]
+    zl = Z_solved[-1]
+    ratio = (k_limit / K[beyond])[:, None, None]
+    # b = -rho omega Im Z, omega ~ sqrt(K): b ~ 1/K means Im Z ~ K^(-3/2)
+    Z[beyond] = (Z_inf.real + (zl.real - Z_inf.real) * ratio) + 1j * zl.imag * ratio**1.5
+    return Z
+
+
 class _Run:
     """Solve a section on one or two panellings and combine (Richardson)."""
 
     def __init__(self, section, omega, g, *, panels="auto", tolerance=DEFAULT_TOLERANCE,
                  irregular_frequency_removal=True, lid=None, richardson=True, singular_values=False,
                  potentials=False, waterline_clustering=1.0, bilge_clustering=1.0,
-                 interpolation="auto", dofs=None, diffraction=True, infinite_frequency=True):
+                 interpolation="auto", dofs=None, diffraction=True, infinite_frequency=True,
+                 high_frequency="raise", negative_damping=None):
         section = _as_section(section)
+        if high_frequency not in ("raise", "rule"):
+            raise FrankInputError(f"frank: high_frequency must be 'raise' or 'rule', got {high_frequency!r}")
         dofs = _dof_selection(dofs)
         classes = _classes(dofs, diffraction)
         if not (np.isfinite(g) and g > 0):
@@ -196,6 +274,7 @@ class _Run:
         if not (isinstance(tolerance, (int, float)) and np.isfinite(tolerance) and 1e-6 <= tolerance <= 0.5):
             raise FrankInputError(f"frank: tolerance must be a number in [1e-6, 0.5], got {tolerance!r}")
         K = omega**2 / g
+        _check_low_frequency(section, omega, K)
         if interpolation not in ("auto", "pchip", "linear"):
             raise FrankInputError(f"frank: interpolation must be 'auto', 'pchip' or 'linear', got {interpolation!r}")
         pkw = dict(waterline_clustering=waterline_clustering, bilge_clustering=bilge_clustering,
@@ -210,15 +289,31 @@ class _Run:
             if isinstance(panels, bool) or int(panels) != panels or panels < 4:
                 raise FrankInputError(f"frank: panels must be 'auto' or an integer >= 4, got {panels!r}")
             n = int(panels)
+        _check_frank_memory(n, richardson, K.size, singular_values)
         pm_coarse = panelling(section, n, lid=lid, **pkw)
+        k_limit = resolution_wavenumber(pm_coarse)
+        beyond = K > k_limit
+        if beyond.any():
+            _refuse_beyond(section, omega, K, beyond, pm_coarse, high_frequency, potentials, singular_values,
+                           diffraction)
+            if isinstance(panels, str):   # size the panels on the frequencies solved, not the ones beyond
+                n2, estimate = choose_panel_count(section, np.append(K[~beyond], k_limit), tolerance, lid=lid,
+                                                  richardson=richardson, dofs=dofs, **pkw)
+                if n2 != n:
+                    n = n2
+                    pm_coarse = panelling(section, n, lid=lid, **pkw)
+                    k_limit = resolution_wavenumber(pm_coarse)
+                    beyond = K > k_limit
+        K_solve = np.append(K[~beyond], k_limit) if beyond.any() else K
+        solve_inf = bool(infinite_frequency or beyond.any())
         if richardson:
             # the fine panelling doubles every corner-to-corner piece of the coarse one exactly
             doubled = [2 * c for c in pm_coarse.piece_counts]
             pm_fine = panelling(section, 2 * n, lid=lid, piece_counts=doubled, **pkw)
         else:
             pm_fine = pm_coarse
-        fine = solve_panelling(pm_fine, K, singular_values=singular_values, potentials=potentials,
-                               classes=classes, infinite_frequency=infinite_frequency)
+        fine = solve_panelling(pm_fine, K_solve, singular_values=singular_values, potentials=potentials,
+                               classes=classes, infinite_frequency=solve_inf)
         self.section = section
         self.omega = omega
         self.K = K
@@ -228,12 +323,14 @@ class _Run:
         self.error_estimate = float(estimate)
         self.fine = fine
         self.dofs = dofs
+        self.resolution_wavenumber = float(k_limit)
+        self.beyond = beyond
         if richardson:
-            coarse = solve_panelling(pm_coarse, K, potentials=potentials, classes=classes,
-                                     infinite_frequency=infinite_frequency)
+            coarse = solve_panelling(pm_coarse, K_solve, potentials=potentials, classes=classes,
+                                     infinite_frequency=solve_inf)
             self.coarse = coarse
             self.Z = 2 * fine.Z - coarse.Z
-            self.Z_inf = 2 * fine.Z_inf - coarse.Z_inf if infinite_frequency else None
+            self.Z_inf = 2 * fine.Z_inf - coarse.Z_inf if solve_inf else None
             self.panel_counts = (coarse.panelling.n_body, fine.panelling.n_body)
             self.lid_counts = (coarse.panelling.n_lid, fine.panelling.n_lid)
         else:
@@ -242,6 +339,11 @@ class _Run:
             self.Z_inf = fine.Z_inf
             self.panel_counts = (fine.panelling.n_body,)
             self.lid_counts = (fine.panelling.n_lid,)
+        self._A_solved = None
+        if beyond.any():
+            self.Z = _high_frequency_rule(self.Z, self.Z_inf, K, beyond, k_limit)
+        if not infinite_frequency:
+            self.Z_inf = None
         # (the far field and the forces are sums of the same finite solution: checked by the solve)
         bad = ~np.isfinite(self.Z).all(axis=(1, 2))
         if bad.any():
@@ -255,10 +357,22 @@ class _Run:
 
     @property
     def A(self):
-        """Far-field wave amplitude ratio (n, 3), Richardson-combined like Z (formed on first use)."""
+        """Far-field wave amplitude ratio (n, 3), Richardson-combined like Z (formed on first use).
+
+        Beyond the panel resolution (:data:`beyond`) it is the one of the high-frequency rule's
+        damping, :math:`\\bar A_j=K\\sqrt{-\\mathrm{Im}Z_{jj}}` (:math:`b=\\rho g^2\\bar A^2/\\omega^3`).
+        """
         if self.coarse is None:
-            return self.fine.wave_amplitude_ratio
-        return np.abs(2 * self.fine.wave_amplitude_ratio - self.coarse.wave_amplitude_ratio)
+            A = self.fine.wave_amplitude_ratio
+        else:
+            A = np.abs(2 * self.fine.wave_amplitude_ratio - self.coarse.wave_amplitude_ratio)
+        if not self.beyond.any():
+            return A
+        out = np.empty((self.K.size, 3))
+        out[~self.beyond] = A[:-1]
+        diag = np.diagonal(self.Z[self.beyond], axis1=1, axis2=2)
+        out[self.beyond] = self.K[self.beyond, None] * np.sqrt(np.maximum(-diag.imag, 0.0))
+        return out
 
     @property
     def fk(self):

@@ -13,7 +13,8 @@ from ..dataset import DOFS, radiation_dataset
 from ..errors import FrankInputError
 from ..radiation import register, register_solver, validate_omega
 from ..solution import SectionSolution
-from .accuracy import DEFAULT_TOLERANCE, _as_section, _check_options, _Run, choose_panel_count
+from ..guards import FLAG_HIGH_FREQUENCY_RULE
+from .accuracy import DEFAULT_TOLERANCE, PART_FLOOR, _as_section, _check_options, _Run, choose_panel_count
 from .solution import _MIRROR_PARITY, _contour_geometry, _mirror_potentials
 
 
@@ -43,10 +44,12 @@ def near_irregular_frequency(section, K, band=0.02):
 
 
 def _flags(run, b, b_far, rho):
-    """The ``flag`` diagnostic (bits 1, 2, 4 of ``_attrs``' ``flag_meaning``) per frequency.
+    """The ``flag`` diagnostic (bits 2, 4 and 16 of ``_attrs``' ``flag_meaning``) per frequency.
 
     Absolute floors in the natural scale rho A omega (times y_w^2 for roll), so that a mode that
-    does not radiate (roll of a circle) is not flagged for round-off.
+    does not radiate (roll of a circle) is not flagged for round-off. Bits 1 and 8 (negative
+    damping) are set by :func:`sections.guards.guard_damping`, which every registered route's
+    result passes through.
     """
     sec = run.section
     flag = np.zeros(run.omega.size, dtype=np.int64)
@@ -55,12 +58,20 @@ def _flags(run, b, b_far, rho):
     b_far = b_far[:, idx]
     floor = (rho * sec.area * run.omega[:, None]
              * np.array([1.0, 1.0, sec.half_breadth**2])[None, idx])
-    flag |= np.where((diag < -1e-4 * floor).any(axis=1), 1, 0)
     mismatch = np.abs(diag - b_far) > 0.05 * np.abs(b_far) + 1e-3 * floor
     flag |= np.where(mismatch.any(axis=1), 2, 0)
     if not run.lid:
         flag |= np.where(near_irregular_frequency(run.section, run.K), 4, 0)
-    return flag
+    return flag | high_frequency_flag(run)
+
+
+def high_frequency_flag(run):
+    """Bit 16 of ``flag`` where the high-frequency rule gave the coefficients (beyond the panel resolution)."""
+    return np.where(run.beyond, FLAG_HIGH_FREQUENCY_RULE, 0).astype(np.int64)
+
+
+#: Relative round-off bound of the Frank damping in the damping guard (see ``_attrs``).
+FRANK_DAMPING_RESOLUTION = 1e-5
 
 
 def _attrs(run):
@@ -72,8 +83,16 @@ def _attrs(run):
         "tolerance": run.tolerance,
         "richardson": bool(run.richardson),
         "error_estimate": run.error_estimate if np.isfinite(run.error_estimate) else None,
-        "flag_meaning": "bit 1: negative damping; bit 2: pressure vs far-field damping differ > 5 %; "
-                        "bit 4: within 2 % of an estimated irregular frequency and no lid",
+        "flag_meaning": "bit 1: negative damping beyond round-off, set to zero; bit 2: pressure vs far-field "
+                        "damping differ > 5 %; bit 4: within 2 % of an estimated irregular frequency and no lid; "
+                        "bit 8: negative damping within round-off, set to zero; bit 16: beyond the panel "
+                        "resolution, high-frequency rule",
+        # the round-off bound of the damping guard (sections.guards): the Frank damping is resolved to about
+        # 1e-5 of max(omega |a|, rho A omega) (measured: up to 3e-6 at fixed N = 16 with the lid, KR <= 6;
+        # 2e-7 at the automatic count), and the automatic count controls it to tolerance x PART_FLOOR
+        "damping_resolution": max(FRANK_DAMPING_RESOLUTION, run.tolerance * PART_FLOOR),
+        "resolution_wavenumber": run.resolution_wavenumber,
+        "high_frequency_rule": int(np.count_nonzero(run.beyond)),
     }
 
 
@@ -197,7 +216,8 @@ def frank_radiation(section, omega, *, rho, g, **options):
     return radiation_dataset(solve_frank(section, omega, rho=rho, g=g, **options))
 
 
-@register_solver("frank", coefficients_only={"infinite_frequency": False, "far_field": False})
+@register_solver("frank", lenient={"high_frequency": "rule"},
+                 coefficients_only={"infinite_frequency": False, "far_field": False})
 def solve_frank(section, omega, *, rho=1025.0, g=9.81, dofs=None, infinite_frequency=True, far_field=True,
                 potentials=False, **options) -> SectionSolution:
     """The ``"frank"`` route as arrays: a :class:`sections.solution.SectionSolution`.
@@ -228,6 +248,19 @@ def solve_frank(section, omega, *, rho=1025.0, g=9.81, dofs=None, infinite_frequ
         Keep the radiation potentials of the requested dofs on every
         panelling solved, as the tuple of :class:`ContourPotentials`
         (coarse :math:`N` first) in ``potentials``.
+    high_frequency : {"raise", "rule"}, default "raise"
+        Frequencies beyond the panel resolution, :math:`Kl_w>1` with
+        :math:`l_w` the waterline panel of the coarse panelling (attribute
+        ``resolution_wavenumber``): ``"raise"`` refuses them with a
+        :class:`FrankInputError` naming the frequency, the panel and the
+        rule; ``"rule"`` (what ``lenient=True`` sets) solves up to the
+        resolution and takes the high-frequency rule beyond it,
+        :math:`a=a_\\infty+(a_l-a_\\infty)K_l/K`, :math:`b=b_lK_l/K`
+        (``flag`` bit 16; ``attrs["high_frequency_rule"]`` counts them).
+        Frequencies with :math:`K\\max(y_w,T)<10^{-10}` are refused either way.
+    negative_damping : {"raise", "zero"}, default "raise"
+        A negative diagonal damping beyond round-off: refused, or set to
+        zero and flagged (:func:`sections.guards.guard_damping`).
     **options
         The options of :func:`frank_radiation`: ``panels``, ``tolerance``,
         ``irregular_frequency_removal`` / ``lid``, ``richardson``,
@@ -262,6 +295,8 @@ def solve_frank(section, omega, *, rho=1025.0, g=9.81, dofs=None, infinite_frequ
         diagnostics["radiation_damping_far_field"] = (("omega", "radiating_dof"), b_far[:, idx])
         diagnostics["flag"] = (("omega",), _flags(run, b, b_far, rho))
         ratio = run.A[:, idx]
+    elif run.beyond.any():
+        diagnostics["flag"] = (("omega",), high_frequency_flag(run))
     if sv:
         diagnostics["min_singular_value"] = (("omega", "symmetry_class"), run.fine.sv)
         coords["symmetry_class"] = np.array(["symmetric", "antisymmetric"])
