@@ -14,12 +14,13 @@ and never as a traceback (:func:`main`):
 
 * exit status 2: bad input, i.e. every ``ValueError`` subclass of ``sections``
   and ``stripcore`` (naming the file, line, station, point or key and the rule),
-  a result file that cannot be read back, an input file that does not exist,
+  a result file that cannot be read back, an input file that does not exist
+  (or is a directory),
   and the numerical errors of ``sections`` about a section (``MappingFitError``,
   ``ConvergenceError``);
 * exit status 1: a fault of the file system (an output file that cannot be
   written, :class:`~stripcore.errors.OutputError`; an input file that cannot
-  be opened) or too little memory;
+  be opened, e.g. no read permission) or too little memory;
 * exit status 130 / 143: interrupted by SIGINT (Ctrl-C) / SIGTERM, printed as
   ``stripcore: interrupted``; no temporary file is left behind;
 * exit status 141 (128 + SIGPIPE, what the shell reports for any program
@@ -185,7 +186,8 @@ def _run(argv, state):
         _raise_if_interrupted(e, state)
         if isinstance(e, OutputError):
             line, status = str(e), EXIT_FILE_SYSTEM
-        elif isinstance(e, FileNotFoundError):         # an input file named on the command line or in a case
+        elif isinstance(e, (FileNotFoundError, IsADirectoryError, NotADirectoryError)):
+            # an input named on the command line or in a case file that is not there or not a file
             line, status = _os_error_line(e), EXIT_INPUT_ERROR
         elif isinstance(e, OSError):
             line, status = _os_error_line(e), EXIT_FILE_SYSTEM
