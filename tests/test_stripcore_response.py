@@ -316,3 +316,11 @@ def test_callable_spectrum_leaves_no_nan_attribute():
     sp = response.response_spectra(ds, spectra.wave_spectrum(ds.omega.values, "pm", 4.0, tz=8.0))
     S = spectra.pierson_moskowitz(ds.omega.values, 4.0, tz=8.0)
     assert sp.attrs["wave_variance_captured"] == pytest.approx(np.trapezoid(S, ds.omega.values) / (4.0 ** 2 / 16), rel=1e-12)
+
+
+def test_short_crested_spectra_are_not_spread_twice(sea):
+    """Source of truth: the short-crested sum is defined on the long-crested spectra of the RAO headings
+    (theory §9.5); spreading short-crested spectra again has no meaning and is refused by name."""
+    sp = response.response_spectra(synthetic_rao(mu=[np.pi, 2.5], U=[5.0], x=[0.0]), sea)
+    with pytest.raises(SpectralInputError, match="short-crested already"):
+        response.short_crested(response.short_crested(sp))

@@ -142,7 +142,7 @@ class ScatterDiagram:
         C = np.asarray(counts, float)
         t = float(C.sum()) if total is None else float(total)
         if not t > 0:
-            raise SpectralInputError(f"total number of sea states must be > 0, got {total!r}", "scatter-total")
+            raise SpectralInputError(f"total number of sea states must be > 0, got {t:g}", "scatter-total")
         return cls(hs, tz, C / t, **kw)
 
     def to_xarray(self) -> xr.DataArray:

@@ -617,6 +617,9 @@ def short_crested(spectra, principal_directions=None, s=1.0, kind="cosine", symm
     ----------
     ITTC (1978); Lewis (1989) PNA III §8.3 (short-crested seas).
     """
+    if spectra.attrs.get("crest") == "short" or "principal_direction" in spectra.dims:
+        raise SpectralInputError("short_crested needs the long-crested spectra of response_spectra; these are "
+                                 "short-crested already", "already-short-crested")
     if "wave_direction" not in spectra.dims:
         raise SpectralInputError("short_crested needs the long-crested spectra of response_spectra (a "
                                  "'wave_direction' dimension)", "missing-wave-direction")

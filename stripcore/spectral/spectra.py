@@ -61,17 +61,17 @@ JONSWAP_GAMMA_RANGE = (1.0, 10.0)
 def _check_hs(hs):
     hs_f = float(hs)
     if not np.isfinite(hs_f):
-        raise SpectralInputError(f"significant wave height Hs = {hs!r} m is not finite", "hs-not-finite")
+        raise SpectralInputError(f"significant wave height Hs = {hs_f:g} m is not finite", "hs-not-finite")
     if hs_f < 0:
-        raise SpectralInputError(f"significant wave height Hs = {hs!r} m is negative", "negative-hs")
+        raise SpectralInputError(f"significant wave height Hs = {hs_f:g} m is negative", "negative-hs")
     return hs_f
 
 
 def _check_positive(name, v, unit="s"):
     f = float(v)
     if not np.isfinite(f) or f <= 0:
-        raise SpectralInputError(f"{name} = {v!r} {unit} must be finite and > 0", "period-not-positive"
-                                 if unit == "s" else "not-positive")
+        raise SpectralInputError(f"{name} = {f:g}{' ' + unit if unit else ''} must be finite and > 0",
+                                 "period-not-positive" if unit == "s" else "not-positive")
     return f
 
 
@@ -82,7 +82,7 @@ def _check_omega(omega):
     if not np.all(np.isfinite(w)):
         raise SpectralInputError("omega contains NaN or inf", "omega-not-finite")
     if np.any(w < 0):
-        raise SpectralInputError(f"omega = {w[w < 0].flat[0]!r} rad/s is negative (one-sided spectra, omega >= 0)",
+        raise SpectralInputError(f"omega = {w[w < 0].flat[0]:g} rad/s is negative (one-sided spectra, omega >= 0)",
                                  "omega-negative")
     return w
 
@@ -416,7 +416,7 @@ def _wrap(a):
 def _check_s(s):
     sf = float(s)
     if not np.isfinite(sf) or sf <= 0:
-        raise SpectralInputError(f"spreading exponent s = {s!r} must be finite and > 0", "spreading-exponent")
+        raise SpectralInputError(f"spreading exponent s = {sf:g} must be finite and > 0", "spreading-exponent")
     return sf
 
 
