@@ -61,6 +61,7 @@ from sections.radiation import ROUTES, SOLVERS
 
 from ..errors import CaseError, HullInputError, MassError
 from ..hull import embedded
+from ..hull.hull import MAX_STATIONS as _HULL_MAX_STATIONS
 from ..hull.mass import GYRADIUS_MAX_OVER_L, GYRADIUS_MIN_OVER_L
 from ..hull.readers import read_hull, register_suffix
 from ..strip.excitation import EXCITATIONS
@@ -70,8 +71,8 @@ from ..strip.rao import FREQUENCY_MODES
 #: Largest ``num`` of a ``{start, stop, num}`` grid (a larger one is a typo, not a run).
 MAX_GRID_POINTS = 100_000
 
-#: Largest ``[hull] n_stations`` (strip theory needs tens; more is a typo that would exhaust memory).
-MAX_STATIONS = 2001
+#: Largest ``[hull] n_stations``: the hull's own bound (:data:`stripcore.hull.hull.MAX_STATIONS`).
+MAX_STATIONS = _HULL_MAX_STATIONS
 
 #: Suffixes of the plot files matplotlib writes (the plot's format follows its suffix).
 PLOT_SUFFIXES = (".png", ".pdf", ".svg", ".svgz", ".eps", ".ps", ".jpg", ".jpeg", ".tif", ".tiff", ".webp")
@@ -182,7 +183,7 @@ def _grid(v, **bounds):
         extra = sorted(set(v) - {"start", "stop", "num"})
         missing = sorted({"start", "stop", "num"} - set(v))
         if extra or missing:
-            raise _Bad(f"a grid table needs exactly start, stop, num; " +
+            raise _Bad("a grid table needs exactly start, stop, num; " +
                        (f"unknown {extra}" if extra else f"missing {missing}"), "case-key")
         for k in ("start", "stop"):
             try:
@@ -399,8 +400,9 @@ def _check_hull_keys(h, base, chk):
     for key in h:
         if key not in HULL_KEYS[kind]:
             which = [k for k, keys in HULL_KEYS.items() if key in keys]
-            raise chk.error("hull", key, f"does not apply to {'embedded = ' + repr(kind) if kind != 'offsets' else 'an offsets file'}"
-                            f" (it applies to: {', '.join(which)})", "case-key")
+            target = f"embedded = {kind!r}" if kind != "offsets" else "an offsets file"
+            raise chk.error("hull", key, f"does not apply to {target} (it applies to: {', '.join(which)})",
+                            "case-key")
     if kind == "offsets":
         table = _is_series60_table(os.path.join(base, h["offsets"]))
         for key in h:
@@ -536,7 +538,11 @@ def _mass_options(m, base, chk):
                         "accept_unusual_mass = true to keep it", "gyradius-implausible", cls=MassError)
     if "weight_file" in m:
         wpath = os.path.join(base, m["weight_file"])
-        mass["mass_x"], mass["mass_per_length"] = read_weight_file(wpath)
+        try:
+            mass["mass_x"], mass["mass_per_length"] = read_weight_file(wpath)
+        except MassError as e:
+            raise MassError(f"{e.detail} (the weight file of {chk.file} [mass] weight_file)", e.rule, file=e.file,
+                            point=e.point, line=e.line) from None
         mass["file"] = os.path.basename(wpath)
     elif "mass_per_length" in m:
         mass["mass_per_length"] = m["mass_per_length"]
@@ -563,7 +569,8 @@ def _mass_error(e, m, chk):
         key = "weight_file"
     if key is not None and key not in m:
         key = None
-    detail = e.detail.replace("set accept_unusual_mass = true", "set [mass] accept_unusual_mass = true (or stripcore rao --accept-unusual-mass)")
+    detail = e.detail.replace("set accept_unusual_mass = true",
+                              "set [mass] accept_unusual_mass = true (or stripcore rao --accept-unusual-mass)")
     if "weight_file" in m and e.file and e.file == os.path.basename(m["weight_file"]):
         detail += f" (weight file {e.file})"
     where = "[mass]" + (f" {key}" if key else "")
