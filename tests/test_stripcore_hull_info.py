@@ -154,6 +154,11 @@ def test_detached_reads_the_repository_kcs_offsets(capsys):
     rc, out, err = run(capsys, KCS_VALIDATION, *dims, "--detached", "drop")
     assert rc == 0 and "dropped" in out, err
     assert value(out, "displaced volume") < vb
+    # a bare --detached is bridge (as the embedded KCS is read)
+    rc, out, err = run(capsys, KCS_VALIDATION, *dims, "--detached")
+    assert rc == 0 and value(out, "displaced volume") == vb, err
+    # without the particulars (not in the file) the refusal names the option and the KCS values
+    refused(capsys, KCS_VALIDATION, "--detached", words=["length is not given", "--length", "230 m", "10.8 m"])
 
 
 def test_damaged_files_through_the_command_line(capsys, tmp_path):

@@ -12,8 +12,8 @@ hull                        options
                             ``--n-stations`` (default 41)
 ``kcs``                     ``--n-stations`` (the particulars are fixed: L 230 m, B 32.2 m, T 10.8 m)
 long-format offsets CSV     ``--length``, ``--draft`` (override the header), ``--x-origin``,
-                            ``--detached``, ``--n-stations``; not ``--beam`` (the file holds its
-                            half-breadths)
+                            ``--detached [error|drop|bridge]`` (bare: ``bridge``), ``--n-stations``;
+                            not ``--beam`` (the file holds its half-breadths)
 Series 60 fractional table  ``--length``, ``--beam`` and ``--draft`` (all three required: the table
                             holds fractions), ``--n-stations``
 TOML case file              none (the case file's ``[hull]`` table sets them)
@@ -177,10 +177,11 @@ def add_hull_parser(sub):
     hi.add_argument("--beam", type=float, help="B [m] (embedded Series 60 and Wigley hulls, Series 60 tables)")
     hi.add_argument("--draft", type=float, help="T [m] (embedded Series 60 and Wigley hulls, offsets files)")
     hi.add_argument("--x-origin", choices=["AP", "midship"], help="origin of x in a long-format offsets CSV")
-    hi.add_argument("--detached", choices=list(DETACHED_CHOICES),
+    hi.add_argument("--detached", choices=list(DETACHED_CHOICES), nargs="?", const="bridge",
                     help="a station contour that returns to the centreline below the waterline (shaft boss, "
-                    "bulb) in a long-format offsets CSV: error (default), drop the part below, or bridge it "
-                    "with a thin neck")
+                    "bulb) in a long-format offsets CSV: error (the default without the option), drop the part "
+                    "below, or bridge it with a thin neck (the default of a bare --detached, as the embedded KCS "
+                    "is read)")
     hi.add_argument("--n-stations", type=int, help=f"resample to this many stations (3 ... {MAX_STATIONS})")
     hi.set_defaults(func=cmd_hull_info)
 

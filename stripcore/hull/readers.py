@@ -90,8 +90,8 @@ def _num(meta, key, given, file, required=True):
         except ValueError:
             raise OffsetsError(f"header value {key} = {meta[key]!r} is not a number", "header", file=file)
     if required:
-        raise OffsetsError(f"{key} is not given (header line '# {key} = ...' or argument {key}=)",
-                           "missing-parameter", file=file)
+        raise OffsetsError(f"{key} is not given (a header line '# {key} = ...', the argument {key}= or "
+                           f"stripcore hull info --{key})", "missing-parameter", file=file)
     return None
 
 
@@ -132,8 +132,17 @@ def read_offsets_csv(path, *, length=None, draft=None, x_origin=None, units=None
     file = os.path.basename(str(path))
     lines = _read_lines(path, file)
     meta = _metadata(lines)
-    L, T, units, scale = _header(meta, length, draft, units, file)
     data_lines = [(i + 1, ln) for i, ln in enumerate(lines) if ln.strip() and not ln.strip().startswith("#")]
+    try:
+        L, T, units, scale = _header(meta, length, draft, units, file)
+    except OffsetsError as e:
+        if e.rule == "missing-parameter" and data_lines[0][1].replace(" ", "").lower().startswith(
+                "station_index,x_from_ap_m"):
+            # the column names of the NMRI KCS offsets; their particulars are not in the file
+            raise OffsetsError(e.detail + "; the KCS offsets (validation/kcs_nmri_offsets) are read with length "
+                               "230 m, draft 10.8 m and detached='bridge' (the embedded hull 'kcs')", e.rule,
+                               file=file) from None
+        raise
     header_line, cols, idx = _columns(data_lines[0], file)
     if x_origin is None:
         x_origin = meta.get("x_origin", "AP" if cols[idx["x"]] == "x_from_ap_m" else "midship")
