@@ -90,7 +90,7 @@ import time
 import numpy as np
 
 from .errors import MappingFitError
-from .geometry import Section, _segments_intersect, polyline_distance
+from .geometry import Section, _segments_intersect, count, polyline_distance, real_scalar
 from .lewis import lewis_map
 from .mapping import ConformalMap
 
@@ -554,19 +554,17 @@ def _checked_fit_options(section, n_terms, start, max_iterations, tolerance, max
     """Validate the arguments of :func:`fit`; return ``n_terms`` as an int."""
     if not isinstance(section, Section):
         raise TypeError(f"conformal.fit: section must be a sections.Section, got {type(section).__name__}")
-    if int(n_terms) != n_terms or n_terms < 1:
-        raise ValueError(f"conformal.fit: n_terms must be an integer >= 1, got {n_terms!r}")
+    n_terms = count(n_terms, "n_terms", 1, "conformal.fit")
     if start not in STARTS:
         raise ValueError(f"conformal.fit: start must be one of {STARTS}, got {start!r}")
-    if int(max_iterations) != max_iterations or max_iterations < 1:
-        raise ValueError(f"conformal.fit: max_iterations must be an integer >= 1, got {max_iterations!r}")
+    count(max_iterations, "max_iterations", 1, "conformal.fit")
     for name, v in (("tolerance", tolerance), ("max_relative_rms", max_relative_rms),
                     ("max_relative_deviation", max_relative_deviation), ("max_area_error", max_area_error),
                     ("max_tail_coefficient", max_tail_coefficient), ("max_tail_ratio", max_tail_ratio)):
-        if not (np.isfinite(v) and v > 0):
+        if not (np.isfinite(real_scalar(v, name, "conformal.fit")) and v > 0):
             raise ValueError(f"conformal.fit: {name} must be positive and finite, got {v!r}")
     for name, v in (("area_weight", area_weight), ("univalence_tolerance", univalence_tolerance)):
-        if not (np.isfinite(v) and v >= 0):
+        if not (np.isfinite(real_scalar(v, name, "conformal.fit")) and v >= 0):
             raise ValueError(f"conformal.fit: {name} must be >= 0 and finite, got {v!r}")
     return int(n_terms)
 
@@ -583,8 +581,7 @@ def _offsets_to_fit(section, n_terms, resample, label):
     used = section
     resampled = False
     if resample is not None:
-        if int(resample) != resample or resample < 2:
-            raise ValueError(f"conformal.fit: resample must be an integer >= 2, got {resample!r}")
+        resample = count(resample, "resample", 2, "conformal.fit")
         if resample > MAX_FIT_OFFSETS:
             raise ValueError(f"conformal.fit: resample must be at most {MAX_FIT_OFFSETS} offsets "
                              f"(sections.conformal.MAX_FIT_OFFSETS: memory), got {resample!r}")

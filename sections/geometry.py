@@ -208,8 +208,8 @@ class Section:
 
     def __init__(self, y, z, *, name: str | None = None):
         self.name = name
-        y = np.array(y, dtype=float)
-        z = np.array(z, dtype=float)
+        y, z = _offset_arrays(y, z, f"section offsets{self._label()}")
+        y, z = np.array(y, dtype=float), np.array(z, dtype=float)
         self._validate(y, z)
         y[0] = 0.0
         z[-1] = 0.0
@@ -431,8 +431,7 @@ class Section:
         -------
         Section
         """
-        if int(n_points) != n_points or n_points < 2:
-            raise ValueError(f"resample: n_points must be an integer >= 2, got {n_points!r}")
+        n_points = count(n_points, "n_points", 2, "resample")
         if interpolation not in ("linear", "pchip"):
             raise ValueError(f"resample: interpolation must be 'linear' or 'pchip', got {interpolation!r}")
         if waterline_clustering < 0 or bilge_clustering < 0:
@@ -518,8 +517,12 @@ class Section:
         InvalidSectionError, ZeroAreaSectionError
             As :class:`Section` (indices refer to the trimmed offsets).
         """
-        y = np.asarray(y, dtype=float)
-        z = np.asarray(z, dtype=float) - waterline
+        where = f"section offsets{' of ' + name if name else ''}"
+        y, z = _offset_arrays(y, z, where)
+        try:
+            z = z - real_scalar(waterline, "waterline", where)
+        except ValueError as err:
+            raise InvalidSectionError(f"{err} [rule: not-a-number]", "not-a-number") from None
         if y.shape != z.shape or y.ndim != 1:
             raise InvalidSectionError("section offsets: y and z must be 1-D arrays of equal length "
                                       "[rule: shape]", "shape")
@@ -615,14 +618,68 @@ class Section:
         return mapping.to_section(n)
 
 
+def _short(value, width=80):
+    text = repr(value)
+    return text if len(text) <= width else text[:width - 3] + "..."
+
+
+def real_array(value, name, caller):
+    """``value`` as a float ndarray, or a one-line ``ValueError`` ``"<caller>: <name> must be ..."``.
+
+    Strings, None, complex numbers, ragged lists and other objects numpy cannot read as real
+    numbers are refused here, before any numerics (no numpy message in the user's face).
+    """
+    if value is None or isinstance(value, (str, bytes)):
+        raise ValueError(f"{caller}: {name} must be a number or an array of real numbers, got {_short(value)}")
+    try:
+        arr = np.asarray(value)
+        if arr.dtype.kind == "b":
+            raise TypeError
+        if arr.dtype.kind == "c" or arr.dtype.kind not in "iuf":
+            if arr.dtype.kind == "c":
+                raise TypeError
+            arr = arr.astype(float)
+        return np.asarray(arr, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError(f"{caller}: {name} must be a number or an array of real numbers, got "
+                         f"{_short(value)}") from None
+
+
+def _offset_arrays(y, z, where):
+    """``y``, ``z`` as float arrays, or an InvalidSectionError (rule ``not-a-number``) naming ``where``."""
+    try:
+        return real_array(y, "y", where), real_array(z, "z", where)
+    except ValueError as err:
+        raise InvalidSectionError(f"{err} [rule: not-a-number]", "not-a-number") from None
+
+
+def real_scalar(value, name, caller):
+    """``value`` as a float (a real number, not a bool, array or string), or a one-line ``ValueError``."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise ValueError(f"{caller}: {name} must be a real number, got {_short(value)}")
+    return float(value)
+
+
+def count(value, name, minimum, caller=None):
+    """``value`` as an int >= ``minimum`` (an integer or an integral float), or a one-line ``ValueError``."""
+    prefix = f"{caller}: " if caller else ""
+    ok = not isinstance(value, (bool, np.bool_)) and isinstance(value, (int, float, np.integer, np.floating))
+    if ok:
+        ok = bool(np.isfinite(value)) and float(value) == int(value) and value >= minimum
+    if not ok:
+        raise ValueError(f"{prefix}{name} must be an integer >= {minimum}, got {_short(value)}")
+    return int(value)
+
+
 def _positive(name, value):
-    if not (np.isfinite(value) and value > 0):
-        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+    ok = not isinstance(value, (bool, np.bool_)) and isinstance(value, (int, float, np.integer, np.floating))
+    if not (ok and np.isfinite(value) and value > 0):
+        raise ValueError(f"{name} must be a positive finite number, got {_short(value)}")
 
 
 def _count(name, value, minimum):
-    if int(value) != value or value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    count(value, name, minimum)
 
 
-__all__ = ["Section", "GEOMETRY_RTOL", "polyline_distance", "InvalidSectionError", "ZeroAreaSectionError"]
+__all__ = ["Section", "GEOMETRY_RTOL", "polyline_distance", "InvalidSectionError", "ZeroAreaSectionError",
+           "real_array", "real_scalar", "count"]

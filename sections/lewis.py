@@ -24,7 +24,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .errors import LewisRangeError
-from .geometry import Section, _count, _positive
+from .geometry import Section, _count, _positive, real_scalar
 from .mapping import ConformalMap
 
 #: Relative margin kept from the range limits when clipping (cusps sit on the limits).
@@ -101,8 +101,8 @@ def coefficients(half_breadth_draft_ratio: float, area_coefficient: float, *, cl
     -------
     LewisCoefficients
     """
-    h0 = float(half_breadth_draft_ratio)
-    sigma_requested = float(area_coefficient)
+    h0 = real_scalar(half_breadth_draft_ratio, "half_breadth_draft_ratio", "Lewis")
+    sigma_requested = real_scalar(area_coefficient, "area coefficient", "Lewis")
     if not np.isfinite(sigma_requested) or sigma_requested <= 0:
         raise LewisRangeError(f"Lewis: area coefficient must be positive and finite, got {area_coefficient!r}")
     smin, smax = admissible_range(h0)
@@ -144,7 +144,7 @@ def lewis_map(half_breadth: float, draft: float, area_coefficient: float, *, cli
         ``sigma_requested``.
     """
     for name, v in (("half_breadth", half_breadth), ("draft", draft)):
-        if not (np.isfinite(v) and v > 0):
+        if not (np.isfinite(real_scalar(v, name, "lewis_map")) and v > 0):
             raise ValueError(f"lewis_map: {name} must be positive and finite, got {v!r}")
     lc = coefficients(half_breadth / draft, area_coefficient, clip=clip)
     m = lc.scale_over_draft * draft

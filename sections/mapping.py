@@ -22,7 +22,7 @@ from functools import cached_property
 
 import numpy as np
 
-from .geometry import Section
+from .geometry import Section, real_array
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,7 +42,7 @@ class ConformalMap:
     info: dict = field(default_factory=dict)
 
     def __post_init__(self):
-        c = np.array(self.coefficients, dtype=float).ravel()
+        c = np.array(real_array(self.coefficients, "coefficients", "ConformalMap"), dtype=float).ravel()
         if c.size < 1 or not np.all(np.isfinite(c)) or c[0] <= 0:
             raise ValueError(f"ConformalMap: coefficients must be finite with c_0 = M > 0, got {c}")
         c.setflags(write=False)

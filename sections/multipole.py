@@ -55,6 +55,7 @@ import numpy as np
 
 from ._multipole_kernels import solve_class
 from .errors import ConvergenceError
+from .geometry import count, real_array, real_scalar
 from .mapping import ConformalMap
 
 #: Multipole counts tried in turn until the body-condition misfit meets the tolerance.
@@ -275,11 +276,13 @@ def solve(mapping: ConformalMap, omega, *, g: float = 9.81, rho: float = 1025.0,
     from .dataset import DOFS
 
     selected = _dof_selection(dofs)
-    omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    if omega.ndim != 1 or np.any(~np.isfinite(omega)) or np.any(omega <= 0):
-        raise ValueError("multipole.solve: omega must be a 1-D array of finite frequencies > 0")
-    if not (0 < tolerance < 1):
+    omega = np.atleast_1d(real_array(omega, "omega", "multipole.solve"))
+    if omega.ndim != 1 or omega.size == 0 or np.any(~np.isfinite(omega)) or np.any(omega <= 0):
+        raise ValueError("multipole.solve: omega must be a non-empty 1-D array of finite frequencies > 0")
+    if not (0 < real_scalar(tolerance, "tolerance", "multipole.solve") < 1):
         raise ValueError(f"multipole.solve: tolerance must be in (0, 1), got {tolerance!r}")
+    min_multipoles = count(min_multipoles, "min_multipoles", 1, "multipole.solve")
+    max_multipoles = count(max_multipoles, "max_multipoles", 1, "multipole.solve")
     if int(min_multipoles) < 1 or int(max_multipoles) < int(min_multipoles):
         raise ValueError("multipole.solve: need 1 <= min_multipoles <= max_multipoles")
     if not mapping.is_univalent():

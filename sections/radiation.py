@@ -24,7 +24,7 @@ import numpy as np
 from .conformal import fit, fit_best
 from .dataset import DOFS, radiation_dataset
 from .errors import ConvergenceError, LewisRangeError, MappingFitError
-from .geometry import Section, polyline_distance
+from .geometry import Section, count, polyline_distance, real_array, real_scalar
 from .guards import check_memory, guard_damping, multipole_memory_estimate
 from .lewis import section_lewis_map
 from .mapping import ConformalMap
@@ -127,7 +127,7 @@ def validate_omega(omega, caller: str = "radiation") -> np.ndarray:
     infinite-frequency added mass is a separate output of every route.
     ``caller`` starts the message.
     """
-    arr = np.atleast_1d(np.asarray(omega, dtype=float))
+    arr = np.atleast_1d(real_array(omega, "omega", caller))
     if arr.ndim != 1:
         raise ValueError(f"{caller}: omega must be a scalar or 1-D array, got shape {arr.shape}")
     if arr.size == 0:
@@ -149,7 +149,7 @@ def _validated(section, omega, method, rho, g, caller):
         raise TypeError(f"{caller}: section must be a sections.Section or ConformalMap, "
                         f"got {type(section).__name__}")
     for name, v in (("rho", rho), ("g", g)):
-        if not (np.isfinite(v) and v > 0):
+        if not (np.isfinite(real_scalar(v, name, caller)) and v > 0):
             raise ValueError(f"{caller}: {name} must be positive and finite, got {v!r}")
     omega = validate_omega(omega, caller)
     if method not in SOLVERS and method not in ROUTES:
@@ -201,7 +201,8 @@ def _refuse_unknown_options(solver, method, options, caller):
 def _with_presets(method, options, lenient, coefficients_only, caller="solve"):
     """``options`` completed by the route's presets of the generic keywords (explicit options win; a
     dict-valued option such as auto's ``frank_options`` is completed key by key)."""
-    presets = PRESETS.get(method, {})
+    # a route registered with register() alone has no presets of its own: the generic one of lenient
+    presets = PRESETS.get(method, {"lenient": {"negative_damping": "zero"}})
     for flag, key in ((lenient, "lenient"), (coefficients_only, "coefficients_only")):
         if not isinstance(flag, bool):
             raise ValueError(f"{caller}: {key} must be True or False, got {flag!r}")
@@ -416,14 +417,15 @@ def mapped_solver(method):
     """The solver of a mapping route (``"lewis"`` or ``"conformal"``): map, then multipoles (§3)."""
     def solver(section, omega, *, rho, g, tolerance=None, max_multipoles=64, dofs=None,
                clip=False, n_terms=None, fit_options=None, strict=True) -> SectionSolution:
-        tolerance = DEFAULT_TOLERANCE if tolerance is None else float(tolerance)
+        tolerance = DEFAULT_TOLERANCE if tolerance is None else real_scalar(tolerance, "tolerance", method)
+        max_multipoles = count(max_multipoles, "max_multipoles", 1, method)
         clip = _retry_option("clip", clip, "True, False")
         strict = _retry_option("strict", strict, "True, False")
         check_memory(multipole_memory_estimate(omega.size), f"a multipole solve of {omega.size} frequencies",
                      method)
         mapping, info = _mapping_for(section, method, clip, n_terms, dict(fit_options or {}))
         res = multipole_solve(mapping, omega, g=g, rho=rho, tolerance=tolerance, max_multipoles=max_multipoles,
-                              strict=strict is True, dofs=dofs or DOFS)
+                              strict=strict is True, dofs=DOFS if dofs is None else dofs)
         if strict == "retry":
             info["converged"] = int(not np.any(res.residual > tolerance))
         a_inf = infinite_frequency_added_mass(mapping, rho=rho, dofs=res.dofs)

@@ -390,3 +390,32 @@ def test_property_returned_maps_are_univalent_and_exact(sec, n_terms, start):
         assert exc.reason in REASONS
         return
     assert_good_map(m, sec, rms_limit=0.0101, max_limit=0.0401, area_limit=0.0201)
+
+
+def test_densely_digitised_offsets_are_resampled_for_the_fit():
+    """A CAD export with 42,000 points per station (an ellipse, which an N-term map represents exactly,
+    docs/theory.md §2.1) is fitted on MAX_FIT_OFFSETS points along its polyline, with a note, in seconds and
+    without the 52 GiB of K x 4K distances; the map matches the fit of a 200-point digitisation of the same
+    ellipse (the independent, sparse input) to 1e-6 of the beam, and the added mass to 1e-6."""
+    import time
+
+    from sections.conformal import MAX_FIT_OFFSETS, fit
+
+    def ellipse(n):
+        t = np.linspace(0.0, np.pi / 2, n)
+        return sections.Section(1.2 * np.sin(t), -0.8 * np.cos(t))
+
+    dense, sparse = ellipse(42_000), ellipse(200)
+    t0 = time.perf_counter()
+    m = fit(dense, 4)
+    assert time.perf_counter() - t0 < 30.0
+    assert m.info["resampled"] and m.info["n_offsets"] == MAX_FIT_OFFSETS and m.info["n_offsets_input"] == 42_000
+    assert "resampled to" in m.info["note"]
+    ref = fit(sparse, 4)
+    assert np.abs(m.coefficients - ref.coefficients).max() < 1e-6 * 2.4
+    om = [0.5, 1.5]
+    a = sections.solve(dense, om, "conformal", dofs=("Heave",)).coefficient("Heave")[0]
+    a_ref = sections.solve(sparse, om, "conformal", dofs=("Heave",)).coefficient("Heave")[0]
+    np.testing.assert_allclose(a, a_ref, rtol=1e-6)
+    with pytest.raises(ValueError, match="resample must be at most"):
+        fit(sparse, 4, resample=MAX_FIT_OFFSETS + 1)

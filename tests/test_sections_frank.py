@@ -820,3 +820,67 @@ def test_solve_frank_arrays_equal_the_radiation_dataset(dofs):
         sections.radiation(sec, omega, method="frank", far_field=False)
     with pytest.raises(frank.FrankInputError):
         frank.solve_frank(sec, omega, rho=-1.0)
+
+
+def test_frequencies_beyond_the_panel_resolution_are_refused_or_take_the_high_frequency_rule():
+    """Beyond K l_w = 1 (l_w the waterline panel of the coarse panelling) the Frank damping is no longer
+    resolved (measured: negative beyond round-off from K l_w = 1.8-3). Strictly that is one line naming the
+    frequency, the panel and the rule; with high_frequency="rule" (lenient) the added mass follows
+    a_inf + (a_l - a_inf) K_l / K, which matches the multipole route (an independent method without panels,
+    docs/theory.md §3) within 0.2 % at KR = 500, 1000 and 10^4 on the semicircle, the damping is >= 0 and
+    below 1e-4 rho A omega (the multipoles give < 1e-6), and those frequencies carry flag bit 16. The
+    excitation and the potentials have no such rule and stay refused."""
+    sec = _semicircle()
+    KR = np.array([1.0, 500.0, 1000.0, 1e4])
+    omega = np.sqrt(G * KR)
+    with pytest.raises(frank.FrankInputError) as err:
+        sections.solve(sec, omega, "frank", dofs=("Heave",))
+    msg = str(err.value)
+    assert "\n" not in msg and "[rule: frank-panel-resolution" in msg and "omega = 70.0357 rad/s" in msg
+    sol = sections.solve(sec, omega, "frank", dofs=("Heave",), lenient=True)
+    ref = sections.solve(sec, omega, "conformal", dofs=("Heave",), lenient=True)
+    a, b = sol.coefficient("Heave")
+    a_ref, _ = ref.coefficient("Heave")
+    assert np.all(np.abs(a / a_ref - 1) < 2e-3)
+    assert np.all(b >= 0) and np.all(b[1:] < 1e-4 * RHO * sec.area * omega[1:])
+    flag = sol.diagnostics["flag"][1]
+    assert list(flag & 16) == [0, 16, 16, 16] and sol.attrs["high_frequency_rule"] == 3
+    assert sol.attrs["resolution_wavenumber"] < KR[1] and sol.attrs["resolution_wavenumber"] > KR[0]
+    with pytest.raises(frank.FrankInputError, match="coefficients only"):
+        sections.solve(sec, omega, "frank", dofs=("Heave",), lenient=True, potentials=True)
+    with pytest.raises(frank.FrankInputError, match="frank-panel-resolution"):
+        frank.wave_excitation(sec, omega)
+
+
+def test_low_frequency_limit():
+    """Below K max(y_w, T) = 1e-10 the logarithmic wave term cancels in double precision (the semicircle is
+    27 % off at 1e-16): one line naming the rule; at 1e-9 the Frank added mass still equals the multipole
+    value (the independent route) within the route's default tolerance 2e-3 (measured 6e-4)."""
+    sec = _semicircle()
+    with pytest.raises(frank.FrankInputError) as err:
+        sections.solve(sec, np.sqrt(G * 1e-12), "frank", dofs=("Heave",), lenient=True)
+    assert "[rule: frank-low-frequency]" in str(err.value) and "\n" not in str(err.value)
+    om = np.sqrt(G * 1e-9)
+    a = sections.solve(sec, om, "frank", dofs=("Heave",)).coefficient("Heave")[0]
+    a_ref = sections.solve(sec, om, "conformal", dofs=("Heave",)).coefficient("Heave")[0]
+    assert abs(a[0] / a_ref[0] - 1) < 2e-3
+
+
+def test_bad_arrays_and_values_give_one_line():
+    """NaN, inf, strings, None, complex, ragged or empty arrays and non-integer panel counts reach no numpy,
+    numba or LAPACK code: each is a ValueError (FrankInputError for the route's own options) on one line
+    naming the argument."""
+    sec = _semicircle()
+    cases = [(lambda v: frank.frank_coefficients(sec, v), "omega"),
+             (lambda v: frank.wave_excitation(sec, v), "omega"),
+             (lambda v: frank.solve_panelling(frank.panelling(sec, 16), v), "K"),
+             (lambda v: frank.choose_panel_count(sec, v), "K"),
+             (lambda v: sections.solve(sec, 1.0, "frank", panels=v), "panels"),
+             (lambda v: frank.panelling(sec, v), "panels")]
+    for fn, name in cases:
+        values = [float("nan"), float("inf"), "abc", [1j, 2.0], [[0.5], [1.0, 2.0]], -1.0]
+        values += [2.5, [16]] if name == "panels" else [None, []]
+        for v in values:
+            with pytest.raises(ValueError) as err:
+                fn(v)
+            assert "\n" not in str(err.value) and name in str(err.value), (name, v, str(err.value))

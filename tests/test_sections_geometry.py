@@ -246,3 +246,40 @@ def test_pchip_interpolates_and_preserves_shape():
         xi = np.linspace(x[0], x[-1], 41)
         both = pchip(x, (y, z), xi)
         np.testing.assert_array_equal(both[1], pchip(x, (z,), xi)[0])
+
+
+def test_offsets_that_are_not_real_numbers_give_one_line():
+    """Strings, None, complex numbers, booleans and ragged lists as offsets are an InvalidSectionError with rule
+    ``not-a-number`` naming the array, before any numerics (no numpy message); the same in from_offsets, and a
+    waterline that is not a number."""
+    z = [-1.0, -0.5, 0.0]
+    for bad in ("abc", None, [0.0, 1j, 1.0], [True, False, True], [[0.0], [1.0, 2.0], [3.0]]):
+        for args in ((bad, z), ([0.0, 0.5, 1.0], bad)):
+            with pytest.raises(InvalidSectionError) as err:
+                Section(*args, name="st 3")
+            assert err.value.rule == "not-a-number" and "\n" not in str(err.value) and "st 3" in str(err.value)
+        with pytest.raises(InvalidSectionError, match="not-a-number"):
+            Section.from_offsets(bad, [0.0, 0.5, 1.0], waterline=1.0)
+    with pytest.raises(InvalidSectionError, match="waterline"):
+        Section.from_offsets([0.0, 1.0], [0.0, 1.0], waterline="high")
+    for bad in (float("nan"), float("inf"), "x", None, 2.5, True):
+        with pytest.raises(ValueError, match="n_points must be an integer"):
+            Section.semicircle(1.0).resample(bad)
+        with pytest.raises(ValueError, match="radius must be a positive"):
+            Section.semicircle(bad if bad != 2.5 else -2.5)
+
+
+def test_resample_of_dense_offsets_is_bounded_and_keeps_the_shape():
+    """Resampling 42,000 offsets bins their turning angles (4000 bins) instead of a 42,000 x 2001 Gaussian
+    table: it takes well under a second and the new points lie on the given polyline (distance < 1e-9 of the
+    size) with the ends exact; a section of fewer than 4000 offsets takes the unbinned path unchanged."""
+    import time
+
+    t = np.linspace(0.0, np.pi / 2, 42_000)
+    dense = Section(np.sin(t), -0.8 * np.cos(t))
+    t0 = time.perf_counter()
+    r = dense.resample(101)
+    assert time.perf_counter() - t0 < 2.0
+    from sections.geometry import polyline_distance
+    assert polyline_distance(r.y, r.z, dense.y, dense.z).max() < 1e-9
+    assert r.y[0] == 0.0 and r.z[-1] == 0.0 and r.n_points == 101

@@ -95,3 +95,59 @@ def test_route_options_that_strip_theory_sets_are_refused_or_merged():
     hull = stripcore.hulls.series60(0.70, n_stations=11)
     with pytest.raises(CaseError, match="section_options must be a dict"):
         stripcore.rao(hull, omega=[0.6], section_options="lid")
+
+
+def test_table_that_misses_its_tolerance_falls_back_to_exact_evaluation():
+    """A table that cannot meet its tolerance (a provider with a step in b33 at 1 rad/s, which no spline in
+    ln omega interpolates to 0.1 %) no longer raises: the coefficients are evaluated exactly at the needed
+    frequencies (truth: the provider itself at those frequencies), ``fallback`` says why and a
+    TableFallbackWarning is issued; table_fallback=False keeps the RuntimeError for frequencies="table"."""
+    from stripcore.strip.coefficients import TableFallbackWarning
+
+    def stepped(section, omega):
+        return 1000.0 + 0.0 * omega, np.where(omega < 1.0, 100.0, 300.0)
+
+    s = sections.Section.semicircle(2.0)
+    om = np.linspace(0.3, 3.0, 40)
+    with pytest.warns(TableFallbackWarning, match="evaluated exactly"):
+        c = section_coefficients([s, s], om, stepped, frequencies="table")
+    assert c.frequencies == "exact" and "exceeds" in c.fallback and c.table_error == 0.0
+    np.testing.assert_array_equal(c.damping[0], stepped(s, om)[1])
+    with pytest.warns(TableFallbackWarning):
+        auto = section_coefficients([s], om, stepped)
+    assert auto.frequencies == "exact" and auto.n_solved == om.size
+    with pytest.raises(RuntimeError, match="exceeds"):
+        section_coefficients([s], om, stepped, frequencies="table", table_fallback=False)
+    with pytest.raises(ValueError, match="table_fallback"):
+        section_coefficients([s], om, stepped, table_fallback="no")
+
+
+def test_provider_output_is_checked():
+    """A provider callable is held to the rules of the routes: NaN or a wrong length is a ValueError naming
+    the section and frequency, a negative b33 beyond 1e-6 of max(omega |a|, rho A omega) too; round-off
+    negatives are set to zero (b33 >= 0)."""
+    s = sections.Section.semicircle(2.0)
+    om = np.array([0.5, 1.0])
+    with pytest.raises(ValueError, match="not-finite"):
+        section_coefficients([s], om, lambda sec, w: (w * 0 + 1.0, np.array([1.0, np.nan])))
+    with pytest.raises(ValueError, match="must return two arrays"):
+        section_coefficients([s], om, lambda sec, w: (np.ones(3), np.ones(3)))
+    with pytest.raises(ValueError, match="damping >= 0"):
+        section_coefficients([s], om, lambda sec, w: (w * 0 + 1.0, -w * 1e3))
+    c = section_coefficients([s], om, lambda sec, w: (w * 0 + 1.0, -1e-9 * w))
+    assert (c.damping == 0.0).all()
+
+
+def test_negative_damping_and_high_frequency_rule_are_recorded_per_station():
+    """At encounter frequencies far above the waves' (KR up to 1000), the Frank route's high-frequency rule and
+    the damping guard act per station and are listed (``high_frequency``, ``roundoff_damping``), the
+    damping is >= 0 everywhere and nothing is NaN; at ordinary frequencies the lists are empty."""
+    s = sections.Section.semicircle(1.0)
+    om = np.sqrt(9.81 * np.array([0.5, 2.0, 200.0, 1000.0]))
+    c = section_coefficients([None, s], om, "frank", frequencies="exact")
+    assert c.high_frequency == [1] and c.negative_damping == []
+    assert np.isfinite(c.added_mass).all() and (c.damping >= 0).all()
+    low = section_coefficients([s], om[:2], "frank", frequencies="exact")
+    assert low.high_frequency == [] and low.negative_damping == []
+    lew = section_coefficients([s], om, "conformal", frequencies="exact")
+    assert (lew.damping >= 0).all() and lew.negative_damping == []

@@ -15,12 +15,12 @@ import numpy as np
 
 from ..dataset import DOFS, select_dofs
 from ..errors import FrankInputError, FrankSolveError
-from ..geometry import Section
+from ..geometry import Section, count
 from ..mapping import ConformalMap
 from ..radiation import validate_omega
 from ._kernel import CLASS_ANTISYMMETRIC, CLASS_DIFFRACTION, CLASS_SYMMETRIC
 from .panels import _dense_contour, panelling
-from .solution import ContourPotentials, solve_panelling
+from .solution import ContourPotentials, _checked_wavenumbers, solve_panelling
 
 #: Default relative tolerance of the coefficients (normalised, see :func:`choose_panel_count`).
 DEFAULT_TOLERANCE = 2e-3
@@ -121,7 +121,7 @@ def choose_panel_count(section, K, tolerance=DEFAULT_TOLERANCE, *, lid=True, ric
     """
     dofs = _dof_selection(dofs)
     classes = _classes(dofs)
-    Kp = _probe_wavenumbers(K)
+    Kp = _probe_wavenumbers(_checked_wavenumbers(K, "choose_panel_count"))
     f = []
     if "contour" not in panel_options:
         panel_options = dict(panel_options,
@@ -265,7 +265,8 @@ class _Run:
             raise FrankInputError(f"frank: high_frequency must be 'raise' or 'rule', got {high_frequency!r}")
         dofs = _dof_selection(dofs)
         classes = _classes(dofs, diffraction)
-        if not (np.isfinite(g) and g > 0):
+        if isinstance(g, (bool, np.bool_)) or not isinstance(g, (int, float, np.integer, np.floating)) \
+                or not (np.isfinite(g) and g > 0):
             raise FrankInputError(f"frank: g must be positive and finite, got {g!r}")
         omega = validate_omega(omega)
         if lid is None:
@@ -286,8 +287,10 @@ class _Run:
             n, estimate = choose_panel_count(section, K, tolerance, lid=lid, richardson=richardson, dofs=dofs,
                                              **pkw)
         else:
-            if isinstance(panels, bool) or int(panels) != panels or panels < 4:
-                raise FrankInputError(f"frank: panels must be 'auto' or an integer >= 4, got {panels!r}")
+            try:
+                count(panels, "panels", 4, "frank")
+            except ValueError:
+                raise FrankInputError(f"frank: panels must be 'auto' or an integer >= 4, got {panels!r}") from None
             n = int(panels)
         _check_frank_memory(n, richardson, K.size, singular_values)
         pm_coarse = panelling(section, n, lid=lid, **pkw)

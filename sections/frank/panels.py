@@ -21,7 +21,7 @@ import math
 import numpy as np
 
 from ..errors import FrankInputError, InvalidSectionError
-from ..geometry import Section
+from ..geometry import Section, count
 from ._kernel import _rankine
 
 #: Growth ratio of the lid panels away from the waterline corner.
@@ -328,8 +328,10 @@ def panelling(section, n_panels, *, lid=True, waterline_clustering=1.0, bilge_cl
     """
     if not isinstance(section, Section):
         raise TypeError(f"frank: section must be a sections.Section, got {type(section).__name__}")
-    if isinstance(n_panels, bool) or int(n_panels) != n_panels or n_panels < 4:
-        raise FrankInputError(f"frank: panels must be an integer >= 4, got {n_panels!r}")
+    try:
+        count(n_panels, "panels", 4, "frank")
+    except ValueError as err:
+        raise FrankInputError(str(err)) from None
     for name, v in (("waterline_clustering", waterline_clustering), ("bilge_clustering", bilge_clustering)):
         if not (isinstance(v, (int, float)) and np.isfinite(v) and v >= 0):
             raise FrankInputError(f"frank: {name} must be finite and >= 0, got {v!r}")

@@ -280,7 +280,8 @@ def solve_frank(section, omega, *, rho=1025.0, g=9.81, dofs=None, infinite_frequ
         Bad option values; FrankSolveError: singular panel system or non-finite result.
     """
     _check_options(options)
-    if not (np.isfinite(rho) and rho > 0):
+    if isinstance(rho, (bool, np.bool_)) or not isinstance(rho, (int, float, np.integer, np.floating)) \
+            or not (np.isfinite(rho) and rho > 0):
         raise FrankInputError(f"frank: rho must be positive and finite, got {rho!r}")
     sv = bool(options.pop("singular_values", False))
     keep = bool(potentials)

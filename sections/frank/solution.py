@@ -11,6 +11,7 @@ import numpy as np
 
 from ..dataset import DOFS
 from ..errors import FrankInputError, FrankSolveError
+from ..geometry import real_array
 from ..green import TWO_PI
 from ._kernel import (CLASS_ALL, CLASS_ANTISYMMETRIC, CLASS_SYMMETRIC, COL_DIFFRACTION_A, COL_DIFFRACTION_S,
                       COL_HEAVE, COL_ROLL, COL_SWAY, _kernel_args, _solve_all)
@@ -158,6 +159,18 @@ class FrankSolution:
         return self.K[:, None] * np.abs(self.farfield)
 
 
+def _checked_wavenumbers(K, caller):
+    """``K`` as a non-empty 1-D float array of finite wave numbers > 0, or a FrankInputError."""
+    try:
+        K = np.atleast_1d(real_array(K, "K", f"frank: {caller}"))
+    except ValueError as err:
+        raise FrankInputError(str(err)) from None
+    if K.ndim != 1 or K.size == 0 or not np.all(np.isfinite(K)) or np.any(K <= 0):
+        raise FrankInputError(f"frank: {caller}: K must be a non-empty 1-D array of finite wave numbers > 0 "
+                              f"[1/m], got shape {K.shape}")
+    return K
+
+
 def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False,
                     classes=CLASS_ALL, infinite_frequency=True, _first_path=0) -> FrankSolution:
     """Solve the radiation and beam-sea diffraction problems on one panelling.
@@ -191,7 +204,7 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
         With the attribute ``solve_path`` (n, 2): the path that solved the symmetric /
         antisymmetric class at every wave number (-1: class not solved).
     """
-    K = np.ascontiguousarray(np.atleast_1d(np.asarray(K, dtype=float)))
+    K = np.ascontiguousarray(_checked_wavenumbers(K, "solve_panelling"))
     classes = int(classes)
     if not (classes & (CLASS_SYMMETRIC | CLASS_ANTISYMMETRIC)) or classes & ~CLASS_ALL:
         raise FrankInputError(f"frank: classes must include the symmetric or antisymmetric bit, got {classes!r}")
