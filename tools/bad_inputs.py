@@ -499,6 +499,8 @@ def main(argv=None):
     p.add_argument("--jobs", type=int, default=2, help="processes at a time (at most 2)")
     p.add_argument("--list", action="store_true", help="list the case ids and exit")
     p.add_argument("--keep", action="store_true", help="keep the case directories")
+    p.add_argument("--resume", help="a JSON-lines file of results: the cases in it are not run again, and "
+                                    "every new result is appended to it")
     a = p.parse_args(argv)
     cases = all_cases()
     if a.only:
@@ -522,18 +524,29 @@ def main(argv=None):
     make_fixtures(ctx)
     print(f"fixtures ready ({time.time() - t0:.0f} s); {ctx.get('flip_note')}", file=sys.stderr)
     results, lock = [], threading.Lock()
+    if a.resume and os.path.exists(a.resume):
+        with open(a.resume) as f:
+            done = {r["id"]: r for r in map(json.loads, f) if r.get("id")}
+        wanted = {c.id for c in cases}
+        results = [r for i, r in done.items() if i in wanted]
+        cases_to_run = [c for c in cases if c.id not in done]
+    else:
+        cases_to_run = cases
 
     def one(case):
         res = run_case(case, ctx)
         res["class"], res["detail"] = classify(case, res)
         with lock:
             results.append(res)
+            if a.resume:
+                with open(a.resume, "a") as f:
+                    f.write(json.dumps(res) + "\n")
             print(f"[{len(results):3d}/{len(cases)}] {res['class']:15s} {case.id} ({res['seconds']:.1f} s)"
                   + (f": {res['detail'][:150]}" if res["class"] != "clean" else ""), file=sys.stderr)
         return res
 
     with ThreadPoolExecutor(max_workers=max(1, min(2, a.jobs))) as ex:
-        list(ex.map(one, cases))
+        list(ex.map(one, cases_to_run))
     order = {c.id: i for i, c in enumerate(cases)}
     results.sort(key=lambda r: order[r["id"]])
     elapsed = time.time() - t0
