@@ -22,25 +22,30 @@ Routes (``method=``, registered in :data:`sections.radiation.SOLVERS`):
 * ``"auto"`` — conformal where the close fit is valid and the multipoles
   converge, else Frank (:func:`sections.radiation.auto_solver`).
 
+Every route's damping passes the guard of :mod:`sections.guards` (no negative diagonal damping is
+returned: round-off is zeroed and flagged, a real failure refused or, with ``lenient``, zeroed and
+flagged), which also holds the memory limit of a solve (2 GB, ``SECTIONS_MEMORY_LIMIT``).
+
 Conventions are in docs/conventions.md and the ``conventions`` attribute of every result.
 """
 from . import _numba_cache  # noqa: F401  (first: a writable numba cache before numba is imported)
 from ._version import __version__
 
 from .errors import (ConvergenceError, InvalidSectionError, LewisRangeError, MappingFitError,
-                     ZeroAreaSectionError)
+                     NegativeDampingError, ResourceLimitError, ZeroAreaSectionError)
 from .geometry import Section
 from .mapping import ConformalMap
 from .solution import SectionSolution
 
 __all__ = ["Section", "ConformalMap", "SectionSolution", "InvalidSectionError", "ZeroAreaSectionError",
-           "LewisRangeError", "MappingFitError", "ConvergenceError", "__version__"]
+           "LewisRangeError", "MappingFitError", "ConvergenceError", "NegativeDampingError",
+           "ResourceLimitError", "__version__"]
 
-from . import lewis, mapping, multipole  # noqa: E402
+from . import guards, lewis, mapping, multipole  # noqa: E402
 from .radiation import radiation, solve  # noqa: E402
 from . import frank  # registers method="frank"  # noqa: E402
 
 # geometry imports nothing of the routes; the Lewis factory is attached here.
 Section.lewis_form = staticmethod(lewis.lewis_form)
 
-__all__ += ["solve", "radiation", "lewis", "mapping", "multipole"]
+__all__ += ["solve", "radiation", "guards", "lewis", "mapping", "multipole"]
