@@ -224,6 +224,23 @@ def test_scatter_csv_round_trip_and_auto_total(tmp_path):
     assert lt.read_scatter(tmp_path / "p.csv").probability[1, 0] == pytest.approx(0.3)
 
 
+def test_scatter_file_honours_the_umask_and_names_a_missing_directory(tmp_path):
+    """Source of truth: stripcore.files (a written file has mode 0o666 less the umask, like any file the
+    user creates; a missing directory is an OutputError naming the target, nothing left behind)."""
+    import os
+
+    from stripcore.errors import OutputError
+    old = os.umask(0o027)
+    try:
+        p = lt.write_scatter(lt.iacs_rec34(), tmp_path / "s.csv")
+    finally:
+        os.umask(old)
+    assert os.stat(p).st_mode & 0o777 == 0o640
+    with pytest.raises(OutputError, match="nodir/s.csv"):
+        lt.write_scatter(lt.iacs_rec34(), tmp_path / "nodir" / "s.csv")
+    assert sorted(f.name for f in tmp_path.iterdir()) == ["s.csv"]
+
+
 def test_package_data_declared_for_the_tables():
     """Source of truth: pyproject.toml [tool.setuptools.package-data]: a non-editable install must carry
     the shipped scatter tables and their SOURCE.md."""

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..io.netcdf import atomic_output
+from ..files import atomic_output
 
 
 def plot_rao(ds, path=None, *, speed_index=0, cut=0.0, written=()):

@@ -56,6 +56,7 @@ from scipy.optimize import brentq
 from .response import (check_rao_dataset, check_response_values, response_variables, sorted_by_omega,
                        warn_if_lumped, with_relative_velocity)
 from ..errors import SpectralInputError
+from ..files import atomic_output
 from .spectra import spectrum_values, spreading_weights
 from .statistics import EULER_GAMMA  # noqa: F401  (stripcore.longterm.EULER_GAMMA is public)
 from .statistics import ROUNDOFF_RTOL, UNDEFINED_VALUE
@@ -356,21 +357,13 @@ def write_scatter(scatter: ScatterDiagram, path, scale=100000.0):
     ----------
     IACS Rec. No. 34 (2001) (layout). Hs [m], Tz [s], cells = probability x scale [-].
     """
-    import tempfile
     path = os.fspath(path)
     lines = ["Hs_m\\Tz_s," + ",".join(f"{t:g}" for t in scatter.tz)]
     for h, row in zip(scatter.hs, scatter.probability):
         lines.append(f"{h:g}," + ",".join(f"{v * scale:.10g}" for v in row))
-    d = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=".tmp", dir=d)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+    with atomic_output(path) as tmp:
+        with open(tmp, "w", encoding="utf-8") as fh:
             fh.write("\n".join(lines) + "\n")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
     return path
 
 
