@@ -9,7 +9,7 @@ fractions of B/2. Needs ``length``, ``beam`` and ``draft``. x = (10 - station)/2
 Sections are rebuilt with a shape-preserving cubic through the offsets
 (closer to the faired bilge than straight lines).
 
-The file rules are those of the long-format reader (:mod:`stripcore.hull.readers`): UTF-8
+The file rules are those of the long-format reader (:mod:`stripcore.hull.textfile`): UTF-8
 (a byte-order mark is skipped), comma separated, ``.`` as decimal point; anything else is
 refused with one line naming the file and the line.
 """
@@ -27,6 +27,7 @@ from sections import InvalidSectionError
 from ..errors import OffsetsError, wrap_section_error
 from .hull import Hull, check_station_count
 from .offsets import WaterlineOffsets, _section_from_levels
+from .textfile import check_separator, read_text
 
 
 def read_series60_table(path, *, length=None, beam=None, draft=None, n_stations=None, rho=1025.0, g=9.81, name=None,
@@ -112,14 +113,12 @@ def _parse_series60_table(path, *, length, beam, draft, name=None, smooth=True):
 
 
 def _read_text(path, file):
-    """The text of a path or an open file (:func:`stripcore.hull.readers.read_text`: UTF-8, checked)."""
-    from .readers import read_text     # here, not at the top: readers imports this module
+    """The text of a path or an open file (:func:`stripcore.hull.textfile.read_text`: UTF-8, checked)."""
     return read_text(path, file)
 
 
 def _waterlines(header_row, file):
     """Columns of the waterlines and their heights as fractions of the draft, from the header ``(line, row)``."""
-    from .readers import check_separator
     hline, header = header_row
     check_separator(",".join(header), file, hline)
     wl_cols = [j for j, c in enumerate(header) if c.strip().lower().startswith("wl_")]
