@@ -424,8 +424,12 @@ def mapped_solver(method):
         check_memory(multipole_memory_estimate(omega.size), f"a multipole solve of {omega.size} frequencies",
                      method)
         mapping, info = _mapping_for(section, method, clip, n_terms, dict(fit_options or {}))
-        res = multipole_solve(mapping, omega, g=g, rho=rho, tolerance=tolerance, max_multipoles=max_multipoles,
-                              strict=strict is True, dofs=DOFS if dofs is None else dofs)
+        try:
+            res = multipole_solve(mapping, omega, g=g, rho=rho, tolerance=tolerance, max_multipoles=max_multipoles,
+                                  strict=strict is True, dofs=DOFS if dofs is None else dofs)
+        except ConvergenceError as err:     # name the section the series was solved for
+            what = repr(section) if isinstance(section, Section) else "the given conformal map"
+            raise ConvergenceError(f"{method} route, {what}: {err}") from None
         if strict == "retry":
             info["converged"] = int(not np.any(res.residual > tolerance))
         a_inf = infinite_frequency_added_mass(mapping, rho=rho, dofs=res.dofs)

@@ -101,7 +101,9 @@ def test_table_that_misses_its_tolerance_falls_back_to_exact_evaluation():
     """A table that cannot meet its tolerance (a provider with a step in b33 at 1 rad/s, which no spline in
     ln omega interpolates to 0.1 %) no longer raises: the coefficients are evaluated exactly at the needed
     frequencies (truth: the provider itself at those frequencies), ``fallback`` says why and a
-    TableFallbackWarning is issued; table_fallback=False keeps the RuntimeError for frequencies="table"."""
+    TableFallbackWarning is issued after 8x refinement (frequencies="table"); with "auto" the table is given
+    up once it would need as many points as the run has frequencies (no warning); table_fallback=False keeps
+    the RuntimeError for frequencies="table"."""
     from stripcore.strip.coefficients import TableFallbackWarning
 
     def stepped(section, omega):
@@ -113,9 +115,9 @@ def test_table_that_misses_its_tolerance_falls_back_to_exact_evaluation():
         c = section_coefficients([s, s], om, stepped, frequencies="table")
     assert c.frequencies == "exact" and "exceeds" in c.fallback and c.table_error == 0.0
     np.testing.assert_array_equal(c.damping[0], stepped(s, om)[1])
-    with pytest.warns(TableFallbackWarning):
-        auto = section_coefficients([s], om, stepped)
-    assert auto.frequencies == "exact" and auto.n_solved == om.size
+    auto = section_coefficients([s], om, stepped)          # 12 -> 23 points; 45 would exceed the 40 needed
+    assert auto.frequencies == "exact" and auto.n_solved == om.size and "fewer than a refined" in auto.fallback
+    np.testing.assert_array_equal(auto.damping[0], stepped(s, om)[1])
     with pytest.raises(RuntimeError, match="exceeds"):
         section_coefficients([s], om, stepped, frequencies="table", table_fallback=False)
     with pytest.raises(ValueError, match="table_fallback"):

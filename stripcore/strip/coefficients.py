@@ -19,7 +19,10 @@ before the speed/heading loop and reused (docs/design.md):
   high-frequency rule or a station near an irregular frequency) falls back to
   exact evaluation at the needed frequencies, recorded in ``fallback`` and
   announced by a :class:`TableFallbackWarning`; with ``frequencies="table"``
-  the same happens unless ``table_fallback=False``, which raises.
+  the same happens unless ``table_fallback=False``, which raises. In
+  ``"auto"`` a table that would have to be refined to as many points as the
+  run has distinct frequencies is given up for exact evaluation at once
+  (cheaper and exact; recorded in ``fallback``, no warning).
 
 Negative damping never passes silently: every station's solve goes through
 the damping guard of :mod:`sections.guards` (with ``lenient=True`` a negative
@@ -291,7 +294,12 @@ def section_coefficients(hull_sections, omega, method="lewis", *, rho=1025.0, g=
                         f"{grid.size} points; evaluated exactly at the {uniq.size} frequencies needed")
             if frequencies == "table" and not table_fallback:
                 raise RuntimeError(f"section_coefficients: {fallback.split(';')[0]}; use frequencies='exact'")
-            warnings.warn(f"section_coefficients: {fallback}", TableFallbackWarning, stacklevel=2)
+            if grid.size >= 8 * int(table_points):
+                # the table missed its tolerance at its largest size: worth a warning
+                warnings.warn(f"section_coefficients: {fallback}", TableFallbackWarning, stacklevel=2)
+            else:
+                # frequencies="auto": the next table would have had as many points as the run needs
+                fallback += " (fewer than a refined table)"
             grid, err, probed, kind = uniq, 0.0, {}, "exact"
     else:
         grid, err, probed, kind = uniq, 0.0, {}, "exact"
