@@ -135,7 +135,7 @@ def validate_omega(omega, caller: str = "radiation") -> np.ndarray:
     bad = ~np.isfinite(arr) | (arr <= 0)
     if bad.any():
         i = int(np.argmax(bad))
-        raise ValueError(f"{caller}: omega[{i}] = {arr[i]!r} rad/s; frequencies must be finite and > 0")
+        raise ValueError(f"{caller}: omega[{i}] = {float(arr[i])!r} rad/s; frequencies must be finite and > 0")
     return arr
 
 
