@@ -193,3 +193,34 @@ def test_hull_without_pitch_stability_refused(hull):
     h.mass = dataclasses.replace(hull.mass, kg=2 * (hull.kb + hull.hydrostatics().bm_l))
     with pytest.raises(CaseError, match="gm-l-not-positive"):
         stripcore.rao(h, omega=[0.5])
+
+
+def test_positions_far_outside_the_hull_refused(hull):
+    """x = 1000 m on a 122 m ship (mm, or from the AP) is refused; positions up to 0.5 L beyond the end
+    stations are motions of points off the hull and run, with zero loads outside the hull."""
+    with pytest.raises(CaseError, match="x-outside-hull"):
+        stripcore.rao(hull, omega=[0.5], x=[0.0, 1000.0])
+    L = hull.length
+    r = stripcore.rao(hull, omega=[0.5], x=[hull.x[0] - 0.49 * L, hull.x[-1] + 0.49 * L])
+    assert np.all(r.vertical_bending_moment.values == 0) and np.all(r.vertical_shear_force.values == 0)
+
+
+def test_huge_grid_refused_before_allocating(hull):
+    """A grid whose memory estimate exceeds the sections.guards limit is refused at once with the estimate
+    (10^8 frequencies: about 10^8 x 21 stations x 400 bytes, far above 2 GB), and the estimate bounds the
+    measured peak of a small run (tracemalloc)."""
+    import time
+    import tracemalloc
+    from sections.errors import ResourceLimitError
+    from stripcore.strip.rao import grid_memory_estimate
+    t = time.perf_counter()
+    with pytest.raises(ResourceLimitError, match="memory-limit") as ei:
+        stripcore.rao(hull, omega=np.broadcast_to(0.5, 10 ** 8))
+    assert time.perf_counter() - t < 5 and "GB" in str(ei.value) and "frequencies" in str(ei.value)
+    om = np.linspace(0.3, 2.0, 2000)
+    stripcore.rao(hull, omega=om[:5], x=[0.0, 10.0])
+    tracemalloc.start()
+    stripcore.rao(hull, omega=om, wave_direction=[np.pi, 2.5], x=[0.0, 10.0])
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert peak < grid_memory_estimate(2 * om.size, hull.n_stations, 2)

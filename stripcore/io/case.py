@@ -66,7 +66,7 @@ from ..hull.mass import GYRADIUS_MAX_OVER_L, GYRADIUS_MIN_OVER_L
 from ..hull.readers import read_hull, register_suffix
 from ..strip.excitation import EXCITATIONS
 from ..strip.fukuda import THEORIES
-from ..strip.rao import FREQUENCY_MODES
+from ..strip.rao import FREQUENCY_MODES, X_OUTSIDE_LIMIT
 
 #: Largest ``num`` of a ``{start, stop, num}`` grid (a larger one is a typo, not a run).
 MAX_GRID_POINTS = 100_000
@@ -590,12 +590,14 @@ def _run_options(r, hull, chk):
         run["wavelength_over_length"] = r.get("wavelength_over_length", np.linspace(0.3, 3.0, 30))
     if "cuts" in r:
         x = r["cuts"]
-        reach = max(abs(hull.x[0]), abs(hull.x[-1]), 0.5 * hull.length)
-        bad = np.abs(x) > 2 * reach
+        lo = hull.x[0] - X_OUTSIDE_LIMIT * hull.length
+        hi = hull.x[-1] + X_OUTSIDE_LIMIT * hull.length
+        bad = (x < lo) | (x > hi)
         if bad.any():
-            raise chk.error("run", "cuts", f"cut x = {x[np.argmax(bad)]:g} m lies far outside the hull "
-                            f"(stations {hull.x[0]:.4g} ... {hull.x[-1]:.4g} m, midship axes): typed in mm, or a "
-                            "fraction of L (use cuts_over_length)?", "out-of-range")
+            raise chk.error("run", "cuts", f"cut x = {x[np.argmax(bad)]:g} m lies beyond the hull (stations "
+                            f"{hull.x[0]:.4g} ... {hull.x[-1]:.4g} m, midship axes; cuts may reach "
+                            f"{X_OUTSIDE_LIMIT:g} L beyond the ends): typed in mm, from the AP, or a fraction of L "
+                            "(use cuts_over_length)?", "out-of-range")
         run["x"] = x
     elif "cuts_over_length" in r:
         run["x"] = r["cuts_over_length"] * hull.length

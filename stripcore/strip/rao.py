@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
+from sections.guards import check_memory
 from sections.radiation import ROUTES, SOLVERS
 
 from .._version import __version__
@@ -62,7 +63,7 @@ def _as_1d(name, v, *, positive=False, nonneg=False):
         what = type(v).__name__ if raw is None or raw.dtype.kind != "b" else "booleans"
         raise RaoInputError(f"{name} must be a number or a 1-D array of numbers, got {what} {v!r}"[:200],
                             "not-a-number")
-    arr = np.atleast_1d(raw.astype(float))
+    arr = np.atleast_1d(raw.astype(float, copy=False))
     if arr.ndim != 1 or arr.size == 0:
         raise RaoInputError(f"{name} must be a scalar or a non-empty 1-D array", "shape")
     bad = ~np.isfinite(arr)
@@ -98,7 +99,8 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         :math:`F_n=U/\\sqrt{gL}`, converted to U.
     x : array_like, optional
         Output positions [m], midship axes, for motions and loads; default
-        the stations. Loads are zero outside the hull.
+        the stations. Loads are zero outside the hull; positions more than
+        :data:`X_OUTSIDE_LIMIT` L beyond the end stations are refused (a slip).
     section_method : str or callable, default "lewis"
         Section route of :func:`sections.radiation` (``"lewis"``,
         ``"conformal"``, ``"frank"``, ``"auto"``) or a provider callable.
@@ -149,7 +151,11 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         A :class:`~stripcore.errors.CaseError`: bad frequencies, headings (outside :math:`[0,2\\pi]`,
         e.g. degrees), negative speeds, both or neither of a pair of alternatives, bad options: an
         enumeration outside its values (named in the message), a boolean that is not ``True``/``False``,
-        a number that is not a number, a hull that is not a :class:`~stripcore.Hull`.
+        a number that is not a number, a hull that is not a :class:`~stripcore.Hull`, positions far
+        outside the hull, a hull with GM_L <= 0.
+    sections.errors.ResourceLimitError
+        A grid whose memory estimate (:func:`grid_memory_estimate`) exceeds the limit of
+        :mod:`sections.guards` (2 GB by default, ``SECTIONS_MEMORY_LIMIT``), before anything is allocated.
     """
     t_start = time.perf_counter()
     args = _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_over_length, froude_number, x,
@@ -250,7 +256,41 @@ def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_ov
         raise RaoInputError("excitation='stf' is Salvesen–Tuck–Faltinsen's and pairs with their coefficients, "
                             "theory='modified' (docs/theory.md §5.8)", "excitation")
     xo = np.asarray(hull.x, float) if x is None else _as_1d("x", x)
+    _check_positions(xo, hull)
+    n_cases = U.size * mu.size * omega.size
+    check_memory(grid_memory_estimate(n_cases, len(hull.sections), xo.size),
+                 f"the grid of {U.size} speeds x {mu.size} headings x {omega.size} frequencies = {n_cases} cases "
+                 f"at {xo.size} positions ({len(hull.sections)} stations)", "rao")
     return _Arguments(omega, mu, U, xo)
+
+
+def grid_memory_estimate(n_cases, n_stations, n_x) -> float:
+    """Upper bound [bytes] of the peak memory of :func:`rao` for ``n_cases`` (speed, heading, frequency) cases.
+
+    Per case: the section coefficients of every station and the strip-theory arrays (about 400 bytes per
+    station), the complex responses at the output positions (about 200 bytes per position) and the grid
+    (2000 bytes). Measured peaks (tracemalloc, 21 stations): 7.7 kB per case at 1 position, 8.4 kB at 21,
+    17.9 kB at 101; the bound gives 10.6, 14.6 and 30.6 kB.
+    """
+    return float(n_cases) * (400.0 * n_stations + 200.0 * n_x + 2000.0)
+
+
+#: Output positions may lie this far (a fraction of L) beyond the end stations (motions of a point
+#: off the hull); farther is a slip (mm, x from the AP, x/L given as metres).
+X_OUTSIDE_LIMIT = 0.5
+
+
+def _check_positions(xo, hull):
+    """Output positions within :data:`X_OUTSIDE_LIMIT` L of the end stations, or :class:`RaoInputError`."""
+    L, xa, xf = float(hull.length), float(hull.x[0]), float(hull.x[-1])
+    lo, hi = xa - X_OUTSIDE_LIMIT * L, xf + X_OUTSIDE_LIMIT * L
+    bad = (xo < lo) | (xo > hi)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise RaoInputError(f"x[{i}] = {xo[i]:.6g} m lies {abs(xo[i]) / L:.3g} L from midship, beyond the hull "
+                            f"(stations {xa:.6g} ... {xf:.6g} m, midship axes; positions may reach "
+                            f"{X_OUTSIDE_LIMIT:g} L beyond the ends): typed in mm, measured from the AP, or x/L "
+                            "given as metres?", "x-outside-hull")
 
 
 @dataclass(frozen=True)
@@ -425,4 +465,5 @@ def nondimensional(ds: xr.Dataset) -> xr.Dataset:
     return out
 
 
-__all__ = ["rao", "nondimensional", "CONVENTIONS", "LOW_ENCOUNTER_THRESHOLD", "FREQUENCY_MODES"]
+__all__ = ["rao", "nondimensional", "CONVENTIONS", "LOW_ENCOUNTER_THRESHOLD", "FREQUENCY_MODES", "X_OUTSIDE_LIMIT",
+           "grid_memory_estimate"]
