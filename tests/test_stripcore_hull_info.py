@@ -182,3 +182,11 @@ def test_damaged_files_through_the_command_line(capsys, tmp_path):
     bom.write_bytes(b"\xef\xbb\xbf" + text.encode())
     rc, out, err = run(capsys, bom)
     assert rc == 0 and value(out, "displaced volume") == pytest.approx(read_offsets_csv(good).volume, rel=1e-5)
+
+
+def test_hull_without_a_subcommand_is_a_usage_error(capsys):
+    """Source of truth: the exit statuses of stripcore.cli (2 = bad input, one line): ``stripcore hull``
+    alone does nothing, so it must not exit 0 as if it had succeeded."""
+    assert main(["hull"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("stripcore: error: hull: a subcommand is needed")

@@ -171,13 +171,12 @@ def _broken_pipe() -> int:
 def _run(argv, state):
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command == "hull" and not getattr(args, "hull_command", None):
+        _say("stripcore: error: hull: a subcommand is needed (stripcore hull info [HULL]; see stripcore hull --help)")
+        return EXIT_INPUT_ERROR
     if not getattr(args, "func", None):
-        if args.command == "hull":
-            parser.parse_args(["hull", "--help"])
         parser.print_help()
         return EXIT_INPUT_ERROR
-    if args.command == "hull" and not getattr(args, "hull_command", None):
-        parser.parse_args(["hull", "--help"])
     try:
         return args.func(args)
     except BrokenPipeError:
