@@ -884,3 +884,29 @@ def test_bad_arrays_and_values_give_one_line():
             with pytest.raises(ValueError) as err:
                 fn(v)
             assert "\n" not in str(err.value) and name in str(err.value), (name, v, str(err.value))
+
+
+def test_an_interrupt_inside_the_kernel_is_not_reported_as_a_solver_failure(monkeypatch):
+    """Source of truth: Python's interrupt semantics (Ctrl-C must stop the run, not become a
+    FrankSolveError "could not be solved"): an error raised while handling a KeyboardInterrupt,
+    as a compiled kernel may raise it, is re-raised as the KeyboardInterrupt; any other error
+    still names the section."""
+    from sections.frank import solution
+    pm = frank.panelling(Section.semicircle(1.0), 16)
+
+    def interrupted(*args):
+        try:
+            raise KeyboardInterrupt
+        except KeyboardInterrupt as e:
+            raise SystemError("error return without exception set") from e
+
+    monkeypatch.setattr(solution, "_solve_all", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        solution.solve_panelling(pm, [1.0])
+
+    def broken(*args):
+        raise SystemError("kernel fault")
+
+    monkeypatch.setattr(solution, "_solve_all", broken)
+    with pytest.raises(frank.FrankSolveError, match="could not be solved: kernel fault"):
+        solution.solve_panelling(pm, [1.0])

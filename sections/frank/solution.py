@@ -171,6 +171,17 @@ def _checked_wavenumbers(K, caller):
     return K
 
 
+def _interrupted(exc: BaseException) -> bool:
+    """Whether ``exc`` (or an exception it was raised from or during) is a ``KeyboardInterrupt``."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return True
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return False
+
+
 def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False,
                     classes=CLASS_ALL, infinite_frequency=True, _first_path=0) -> FrankSolution:
     """Solve the radiation and beam-sea diffraction problems on one panelling.
@@ -221,6 +232,8 @@ def solve_panelling(pm: Panelling, K, *, singular_values=False, potentials=False
             Z_inf, ok_inf = _infinite_frequency(pm.midpoints, pm.normals, pm.lengths, pm.RP, pm.RD, pm.n_body,
                                                 classes)
     except Exception as exc:            # a numba-raised error: name the section instead
+        if _interrupted(exc):           # Ctrl-C inside the kernel surfaces as an error wrapping it
+            raise KeyboardInterrupt from exc
         raise fail(exc) from exc
     # radiation potentials in dof order (sway, heave, roll) from the class columns
     phi = body_pot[:, [COL_SWAY, COL_HEAVE, COL_ROLL]] if potentials else np.zeros((0, 3, pm.n_body), dtype=complex)
