@@ -259,8 +259,8 @@ def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_ov
     _check_positions(xo, hull)
     n_cases = U.size * mu.size * omega.size
     check_memory(grid_memory_estimate(n_cases, len(hull.sections), xo.size),
-                 f"the grid of {U.size} speeds x {mu.size} headings x {omega.size} frequencies = {n_cases} cases "
-                 f"at {xo.size} positions ({len(hull.sections)} stations)", "rao")
+                 f"the grid of {U.size} speeds x {mu.size} headings x {omega.size} frequencies (omega) = "
+                 f"{n_cases} cases at {xo.size} positions ({len(hull.sections)} stations)", "rao")
     return _Arguments(omega, mu, U, xo)
 
 
