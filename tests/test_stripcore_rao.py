@@ -224,3 +224,29 @@ def test_huge_grid_refused_before_allocating(hull):
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
     assert peak < grid_memory_estimate(2 * om.size, hull.n_stations, 2)
+
+
+def test_rao_names_the_stations_whose_damping_the_routes_flagged():
+    """Source of truth: docs/conventions.md (RAO attributes): the stations listed in
+    ``section_roundoff_damping_stations`` are exactly those where the section route zeroed a round-off
+    negative damping (``flag`` bit 8 of sections.solve at the encounter frequencies of the run); at
+    Fn 5 in head seas the encounter frequencies reach KR in the hundreds, where the Lewis series gives
+    round-off negatives (measured), at Fn 0.2 none; the RAO holds no NaN either way."""
+    import sections
+    hull = stripcore.hulls.series60(0.7, n_stations=11)
+    lam = np.linspace(0.3, 2.5, 8)
+    slow = stripcore.rao(hull, wavelength_over_length=lam, froude_number=[0.2], section_method="lewis")
+    assert slow.attrs["section_roundoff_damping_stations"] == "none"
+    fast = stripcore.rao(hull, wavelength_over_length=lam, froude_number=[5.0], section_method="lewis")
+    we = np.unique(np.abs(fast.encounter_omega.values))
+    flagged = []
+    for i, sec in enumerate(hull.sections):
+        if sec is None:
+            continue
+        sol = sections.solve(sec, we, "lewis", dofs=["Heave"], lenient=True)
+        if np.any(np.asarray(sol.diagnostics["flag"][1]) & 8):    # (dims, values, attrs)
+            flagged.append(str(hull.labels[i]))
+    assert flagged, "the premise: Fn 5 reaches round-off damping on some station"
+    assert fast.attrs["section_roundoff_damping_stations"] == ", ".join(flagged)
+    for ds in (slow, fast):
+        assert all(np.isfinite(ds[v].values).all() for v in ds.data_vars)

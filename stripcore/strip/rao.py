@@ -367,6 +367,11 @@ def _responses(res, model, grid, xo):
     }
 
 
+def _labels(hull, stations) -> str:
+    """The labels of the stations ``stations`` (indices), comma separated, or ``"none"``."""
+    return ", ".join(str(hull.labels[i]) for i in stations) or "none"
+
+
 def _rao_dataset(hull, grid, xo, r, coef, attrs, *, strip_seconds, t_start) -> xr.Dataset:
     """The RAO Dataset (docs/conventions.md "Dataset schema") of the responses ``r`` on the grid."""
     g, rho, L = hull.g, hull.rho, hull.length
@@ -421,6 +426,10 @@ def _rao_dataset(hull, grid, xo, r, coef, attrs, *, strip_seconds, t_start) -> x
             "section_frequencies_solved": coef.n_solved,
             "lewis_clipped_stations": ", ".join(str(hull.labels[i]) for i in coef.clipped) or "none",
             "section_unconverged_stations": ", ".join(str(hull.labels[i]) for i in coef.unconverged) or "none",
+            "section_negative_damping_stations": _labels(hull, coef.negative_damping),
+            "section_roundoff_damping_stations": _labels(hull, coef.roundoff_damping),
+            "section_high_frequency_stations": _labels(hull, coef.high_frequency),
+            "section_table_fallback": coef.fallback or "none",
             "section_seconds": coef.seconds,
             "strip_seconds": strip_seconds,
             "total_seconds": time.perf_counter() - t_start,
