@@ -216,3 +216,20 @@ def test_counts_bounded(tmp_path):
     assert "[hull] n_stations" in str(e) and str(case_module.MAX_STATIONS) in str(e)
     e = one_line_error(tmp_path, S60 + "[run]\nomega = { start = 0.1, stop = 2.0, num = 1000000000 }\n", CaseError)
     assert "[run] omega" in str(e) and "num" in str(e)
+
+
+def test_unwritable_output_refused_before_the_computation(tmp_path, monkeypatch, capsys):
+    """Source of truth: docs/design.md (Bad input: a file-system fault is one line, exit 1; outputs are
+    checked before any computation): an output into a missing directory stops ``stripcore rao`` before
+    ``rao()`` is called, naming the target."""
+    from stripcore.cli import commands
+    monkeypatch.chdir(tmp_path)
+    called = []
+    monkeypatch.setattr(commands, "rao", lambda *a, **k: called.append(1))
+    assert main(["rao", "-o", "nodir/x.nc", "--no-plot", "-q"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["stripcore: error: cannot write nodir/x.nc: directory 'nodir' does not exist"]
+    assert not called
+    (tmp_path / "d").mkdir()
+    assert main(["rao", "-o", "d", "--no-plot", "-q"]) == 1
+    assert "d" in capsys.readouterr().err and not called

@@ -75,8 +75,9 @@ def test_rao_case_file_and_hull_info(tmp_path):
 def test_help_is_complete(tmp_path):
     """`--help` of every command exits 0 and lists its options."""
     for args, words in ((["--help"], ["rao", "hull", "bench"]), (["rao", "--help"], ["case", "--output", "--plot",
-                        "--section-method", "--theory", "--excitation", "Series 60"]),
-                        (["hull", "info", "--help"], ["--length", "--n-stations", "wigley"]),
+                        "--section-method", "--theory", "--excitation", "--frequencies", "--accept-unusual-mass",
+                        "Series 60"]),
+                        (["hull", "info", "--help"], ["--length", "--n-stations", "--detached", "wigley"]),
                         (["bench", "--help"], ["--repeat", "--no-cold"])):
         r = run(args, tmp_path)
         assert r.returncode == 0

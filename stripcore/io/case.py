@@ -60,6 +60,7 @@ import numpy as np
 from sections.radiation import ROUTES, SOLVERS
 
 from ..errors import CaseError, HullInputError, MassError
+from ..files import check_output_path
 from ..hull import embedded
 from ..hull.hull import MAX_STATIONS as _HULL_MAX_STATIONS
 from ..hull.mass import GYRADIUS_MAX_OVER_L, GYRADIUS_MIN_OVER_L
@@ -464,6 +465,9 @@ def check_outputs(netcdf, plot, *, inputs=(), file=None):
     ------
     CaseError
         Rule ``same-output`` (netCDF and plot the same file), ``output-is-input``, ``plot-format``.
+    stripcore.errors.OutputError
+        An output that cannot be written: its directory is missing or read-only, or it names a directory
+        (:func:`stripcore.files.check_output_path`).
     """
     def same(a, b):
         if os.path.abspath(a) == os.path.abspath(b):
@@ -483,6 +487,9 @@ def check_outputs(netcdf, plot, *, inputs=(), file=None):
     if plot and os.path.splitext(plot)[1].lower() not in PLOT_SUFFIXES:
         raise CaseError(f"plot {plot!r}: the format follows the suffix, one of {', '.join(PLOT_SUFFIXES)}",
                         "plot-format", file=file)
+    for out in (netcdf, plot):
+        if out:
+            check_output_path(out)      # a missing or read-only directory is refused before the computation
 
 
 def read_case(path, *, accept_unusual_mass=None) -> Case:
