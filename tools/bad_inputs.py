@@ -81,6 +81,12 @@ except ValueError as e:
     cls = type(e)
     sys.stderr.write("HARNESS-ERROR " + cls.__module__ + "." + cls.__qualname__ + ": " + str(e) + "\\n")
     sys.exit(2)
+except RuntimeError as e:  # the project's numerical errors (ConvergenceError, MappingFitError) are errors
+    cls = type(e)
+    if not cls.__module__.startswith(("sections", "stripcore")):
+        raise
+    sys.stderr.write("HARNESS-ERROR " + cls.__module__ + "." + cls.__qualname__ + ": " + str(e) + "\\n")
+    sys.exit(2)
 except OSError as e:
     cls = type(e)
     sys.stderr.write("HARNESS-FAULT " + cls.__module__ + "." + cls.__qualname__ + ": " + str(e) + "\\n")
@@ -136,6 +142,8 @@ CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH = 1, 2
 
 def _preexec(case):
     def fn():
+        # a shell starts background jobs with SIGINT ignored, which the child would inherit
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
         resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
         if case.fsize is not None:
             resource.setrlimit(resource.RLIMIT_FSIZE, (case.fsize, case.fsize))

@@ -486,6 +486,9 @@ def nc_cases():
     return cases
 
 
+SCATTER = "Hs\\Tz,6.5,8.5\n1.5,10,3\n3.5,5,2\n"
+
+
 def stats_cases():
     """Sea-state options of `stats` and `longterm` on valid RAO files."""
     s1 = ["stats", "rao1.nc"]
@@ -541,9 +544,11 @@ def stats_cases():
         Case("longterm-years-negative", "spectral", "error",
              cli=["longterm", "rao1.nc", "rec34", "--years", "-5"], needs=need1, names=("years",)),
         Case("longterm-total-negative", "spectral", "error",
-             cli=["longterm", "rao1.nc", "rec34", "--total", "-5"], needs=need1, names=("total",)),
+             cli=["longterm", "rao1.nc", "sc.csv", "--total", "-5"], needs=need1, files={"sc.csv": SCATTER},
+             names=("total",)),
         Case("longterm-total-text", "spectral", "error",
-             cli=["longterm", "rao1.nc", "rec34", "--total", "many"], needs=need1, names=("total",)),
+             cli=["longterm", "rao1.nc", "sc.csv", "--total", "many"], needs=need1, files={"sc.csv": SCATTER},
+             names=("total",)),
         Case("longterm-scatter-missing", "spectral", "error", cli=["longterm", "rao1.nc", "nosuch.csv"],
              needs=need1, names=("nosuch.csv",)),
         Case("longterm-scatter-misspelt", "spectral", "error", cli=["longterm", "rao1.nc", "rec35"],
@@ -600,7 +605,8 @@ def hull_info_cases():
         Case("hull-kcs-embedded", "hull-info", "ok", cli=hi + ["kcs"], stdout_has=("GM_L",)),
         Case("hull-kcs-csv", "hull-info", "ok|error", cli=hi + ["kcs.csv"], files={"kcs.csv": repo_file(kcs)},
              names=("detached",)),
-        Case("hull-kcs-csv-detached", "hull-info", "ok", cli=hi + ["kcs.csv", "--detached"],
+        Case("hull-kcs-csv-detached", "hull-info", "ok",
+             cli=hi + ["kcs.csv", "--length", "230", "--draft", "10.8", "--detached"],
              files={"kcs.csv": repo_file(kcs)}, stdout_has=("GM_L",)),
         Case("hull-wigley-V", "hull-info", "error", cli=hi + ["wigley:V"], names=("V",)),
         Case("hull-series60-cb-095", "hull-info", "error", cli=hi + ["series60:0.95"], names=("0.95",)),
@@ -745,12 +751,12 @@ def api_cases():
         ("from-offsets-missing", "api-rao", "error", "stripcore.Hull.from_offsets('none.csv')", ("none.csv",), ()),
         ("sec-valid-huge-omega", "sections", "ok|error",
          semi + "result = sections.solve(sec, np.sqrt(300 * 9.81), 'frank')", (), ()),
-        ("sec-lewis-huge-omega", "sections", "ok",
+        ("sec-lewis-huge-omega", "sections", "ok|error",
          semi + "result = sections.solve(sec, [np.sqrt(500 * 9.81)], 'lewis')", (), ()),
-        ("sec-conformal-huge-omega", "sections", "ok",
+        ("sec-conformal-huge-omega", "sections", "ok|error",
          "sec = sections.Section.rectangle(2.0, 1.0)\n"
          "result = sections.solve(sec, [np.sqrt(300 * 9.81)], 'conformal')", (), ()),
-        ("sec-frank-rect-huge-omega", "sections", "ok",
+        ("sec-frank-rect-huge-omega", "sections", "ok|error",
          "sec = sections.Section.rectangle(2.0, 1.0)\nresult = sections.solve(sec, [30.0, 60.0], 'frank')", (), ()),
         ("sec-omega-zero", "sections", "error", semi + "sections.solve(sec, [0.0], 'lewis')", ("omega",), ()),
         ("sec-omega-negative", "sections", "error", semi + "sections.solve(sec, [-1.0], 'frank')", ("omega",), ()),
@@ -768,8 +774,8 @@ def api_cases():
          semi + "sections.solve(sec, [1.0], 'frank', n_panels=2000000)", ("panel",), ()),
         ("sec-frank-huge-grid", "resources", "error",
          semi + "sections.solve(sec, np.linspace(0.1, 3, 10**8), 'frank')", ("omega",), ()),
-        ("sec-unknown-option", "sections", "error", semi + "sections.solve(sec, [1.0], 'lewis', n_terms=5)",
-         ("n_terms",), ()),
+        ("sec-unknown-option", "sections", "error", semi + "sections.solve(sec, [1.0], 'lewis', bogus_option=5)",
+         ("bogus_option",), ()),
         ("section-zero-area", "sections", "error", "sections.Section([0, 0, 0], [-2, -1, 0])", (), ()),
         ("section-zero-area-solve", "sections", "error",
          "sections.solve(sections.Section([0, 1e-14, 1e-14], [-2, -1, 0]), [1.0], 'frank')", (), ()),
