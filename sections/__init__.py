@@ -32,14 +32,14 @@ from . import _numba_cache  # noqa: F401  (first: a writable numba cache before 
 from ._version import __version__
 
 from .errors import (ConvergenceError, InvalidSectionError, LewisRangeError, MappingFitError,
-                     NegativeDampingError, ResourceLimitError, ZeroAreaSectionError)
+                     NegativeDampingError, ResourceLimitError, SectionsInputError, ZeroAreaSectionError)
 from .geometry import Section
 from .mapping import ConformalMap
 from .solution import SectionSolution
 
 __all__ = ["Section", "ConformalMap", "SectionSolution", "InvalidSectionError", "ZeroAreaSectionError",
            "LewisRangeError", "MappingFitError", "ConvergenceError", "NegativeDampingError",
-           "ResourceLimitError", "__version__"]
+           "ResourceLimitError", "SectionsInputError", "__version__"]
 
 from . import guards, lewis, mapping, multipole  # noqa: E402
 from .radiation import radiation, solve  # noqa: E402

@@ -89,7 +89,7 @@ import time
 
 import numpy as np
 
-from .errors import MappingFitError
+from .errors import MappingFitError, SectionsInputError
 from .geometry import Section, _segments_intersect, count, polyline_distance, real_scalar
 from .lewis import lewis_map
 from .mapping import ConformalMap
@@ -556,16 +556,16 @@ def _checked_fit_options(section, n_terms, start, max_iterations, tolerance, max
         raise TypeError(f"conformal.fit: section must be a sections.Section, got {type(section).__name__}")
     n_terms = count(n_terms, "n_terms", 1, "conformal.fit")
     if start not in STARTS:
-        raise ValueError(f"conformal.fit: start must be one of {STARTS}, got {start!r}")
+        raise SectionsInputError(f"conformal.fit: start must be one of {STARTS}, got {start!r}")
     count(max_iterations, "max_iterations", 1, "conformal.fit")
     for name, v in (("tolerance", tolerance), ("max_relative_rms", max_relative_rms),
                     ("max_relative_deviation", max_relative_deviation), ("max_area_error", max_area_error),
                     ("max_tail_coefficient", max_tail_coefficient), ("max_tail_ratio", max_tail_ratio)):
         if not (np.isfinite(real_scalar(v, name, "conformal.fit")) and v > 0):
-            raise ValueError(f"conformal.fit: {name} must be positive and finite, got {v!r}")
+            raise SectionsInputError(f"conformal.fit: {name} must be positive and finite, got {v!r}")
     for name, v in (("area_weight", area_weight), ("univalence_tolerance", univalence_tolerance)):
         if not (np.isfinite(real_scalar(v, name, "conformal.fit")) and v >= 0):
-            raise ValueError(f"conformal.fit: {name} must be >= 0 and finite, got {v!r}")
+            raise SectionsInputError(f"conformal.fit: {name} must be >= 0 and finite, got {v!r}")
     return int(n_terms)
 
 
@@ -583,7 +583,7 @@ def _offsets_to_fit(section, n_terms, resample, label):
     if resample is not None:
         resample = count(resample, "resample", 2, "conformal.fit")
         if resample > MAX_FIT_OFFSETS:
-            raise ValueError(f"conformal.fit: resample must be at most {MAX_FIT_OFFSETS} offsets "
+            raise SectionsInputError(f"conformal.fit: resample must be at most {MAX_FIT_OFFSETS} offsets "
                              f"(sections.conformal.MAX_FIT_OFFSETS: memory), got {resample!r}")
         used = section.resample(max(int(resample), needed), interpolation="pchip")
         resampled = True
@@ -895,9 +895,9 @@ def _checked_ladder(n_terms, starts):
     n_terms = tuple(n_terms)
     starts = tuple(starts)
     if not n_terms or not starts:
-        raise ValueError("conformal.fit_best: n_terms and starts must not be empty")
+        raise SectionsInputError("conformal.fit_best: n_terms and starts must not be empty")
     if any(int(n) != n or n < 1 for n in n_terms):
-        raise ValueError(f"conformal.fit_best: term counts must be integers >= 1, got {n_terms!r}")
+        raise SectionsInputError(f"conformal.fit_best: term counts must be integers >= 1, got {n_terms!r}")
     return n_terms, starts
 
 

@@ -11,6 +11,7 @@ import numpy as np
 import xarray as xr
 
 from ._version import __version__
+from .geometry import SectionsInputError
 from .solution import SectionSolution
 
 #: Degrees of freedom of a 2-D section, in this order.
@@ -28,18 +29,19 @@ _UNITS_ADDED_MASS = "Sway/Heave rows x Sway/Heave cols: kg/m; Roll x Sway/Heave:
 _UNITS_DAMPING = "Sway/Heave x Sway/Heave: kg/(m s); Roll x Sway/Heave: kg/s; Roll x Roll: kg m/s"
 
 
-def select_dofs(dofs, error=ValueError, prefix="dofs"):
+def select_dofs(dofs, error=None, prefix="dofs"):
     """The requested dofs as a list in :data:`DOFS` order (``None``: all three).
 
     Parameters
     ----------
     dofs : str, sequence of str or None
         A subset of ``("Sway", "Heave", "Roll")``.
-    error : type
-        ``ValueError`` subclass raised for anything else.
+    error : type, optional
+        ``ValueError`` subclass raised for anything else (default :class:`SectionsInputError`).
     prefix : str
         Start of the error message (names the caller).
     """
+    error = SectionsInputError if error is None else error
     if dofs is None:
         return list(DOFS)
     if isinstance(dofs, str):

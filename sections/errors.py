@@ -7,10 +7,10 @@ so that callers (a hull reader, say) can add the station to the message.
 from __future__ import annotations
 
 # the offsets errors belong to the Section, which imports nothing of the project (docs/design.md)
-from .geometry import InvalidSectionError, ZeroAreaSectionError
+from .geometry import InvalidSectionError, SectionsInputError, ZeroAreaSectionError
 
 
-class LewisRangeError(ValueError):
+class LewisRangeError(SectionsInputError):
     """Area coefficient outside the range a Lewis form can represent (docs/theory.md §1.3)."""
 
 
@@ -35,7 +35,7 @@ class ConvergenceError(RuntimeError):
     """A series truncation or iterative solve did not reach its tolerance."""
 
 
-class FrankInputError(ValueError):
+class FrankInputError(SectionsInputError):
     """Invalid option of the Frank route (panel count, clustering, tolerance...)."""
 
 

@@ -21,7 +21,13 @@ from __future__ import annotations
 import numpy as np
 
 
-class InvalidSectionError(ValueError):
+class SectionsInputError(ValueError):
+    """An argument of a ``sections`` function that breaks its rule (a frequency, a density, a count,
+    a method or option name); the message names the function, the argument, the value and the rule.
+    The base of every input error of the package."""
+
+
+class InvalidSectionError(SectionsInputError):
     """Section offsets that break a geometric rule.
 
     Attributes
@@ -433,9 +439,9 @@ class Section:
         """
         n_points = count(n_points, "n_points", 2, "resample")
         if interpolation not in ("linear", "pchip"):
-            raise ValueError(f"resample: interpolation must be 'linear' or 'pchip', got {interpolation!r}")
+            raise SectionsInputError(f"resample: interpolation must be 'linear' or 'pchip', got {interpolation!r}")
         if waterline_clustering < 0 or bilge_clustering < 0:
-            raise ValueError("resample: clustering factors must be >= 0")
+            raise SectionsInputError("resample: clustering factors must be >= 0")
         n_points = int(n_points)
         y, z = self._y, self._z
         seg = np.hypot(np.diff(y), np.diff(z))
@@ -563,7 +569,7 @@ class Section:
 
         ``n`` points equally spaced in angle from the keel to the waterline.
         """
-        _positive("radius", radius)
+        _positive("Section.semicircle: radius", radius)
         _count("n", n, 3)
         theta = np.linspace(0.0, np.pi / 2, int(n))
         y = radius * np.sin(theta)
@@ -577,13 +583,13 @@ class Section:
         Points are equally spaced by arc length; the corner (square bilge), or
         the tangent points of the bilge arc, are points of the section.
         """
-        _positive("beam", beam)
-        _positive("draft", draft)
+        _positive("Section.rectangle: beam", beam)
+        _positive("Section.rectangle: draft", draft)
         _count("n", n, 3)
         half = beam / 2.0
         r = float(bilge_radius)
         if r < 0 or r > min(half, draft):
-            raise ValueError(f"rectangle: bilge_radius must be in [0, min(B/2, T)] = [0, {min(half, draft)}], got {r}")
+            raise SectionsInputError(f"rectangle: bilge_radius must be in [0, min(B/2, T)] = [0, {min(half, draft)}], got {r}")
         lengths = np.array([half - r, 0.5 * np.pi * r, draft - r])
         breaks = np.concatenate([[0.0], np.cumsum(lengths)])
         s = np.linspace(0.0, breaks[-1], int(n))
@@ -606,8 +612,8 @@ class Section:
     @classmethod
     def wedge(cls, beam: float, draft: float, n: int = 21) -> "Section":
         """Triangular (V) section: a straight side from the keel to the waterline."""
-        _positive("beam", beam)
-        _positive("draft", draft)
+        _positive("Section.wedge: beam", beam)
+        _positive("Section.wedge: draft", draft)
         _count("n", n, 2)
         t = np.linspace(0.0, 1.0, int(n))
         return cls(0.5 * beam * t, -draft * (1.0 - t), name="wedge")
@@ -630,7 +636,7 @@ def real_array(value, name, caller):
     numbers are refused here, before any numerics (no numpy message in the user's face).
     """
     if value is None or isinstance(value, (str, bytes)):
-        raise ValueError(f"{caller}: {name} must be a number or an array of real numbers, got {_short(value)}")
+        raise SectionsInputError(f"{caller}: {name} must be a number or an array of real numbers, got {_short(value)}")
     try:
         arr = np.asarray(value)
         if arr.dtype.kind == "b":
@@ -641,7 +647,7 @@ def real_array(value, name, caller):
             arr = arr.astype(float)
         return np.asarray(arr, dtype=float)
     except (TypeError, ValueError, OverflowError):
-        raise ValueError(f"{caller}: {name} must be a number or an array of real numbers, got "
+        raise SectionsInputError(f"{caller}: {name} must be a number or an array of real numbers, got "
                          f"{_short(value)}") from None
 
 
@@ -656,7 +662,7 @@ def _offset_arrays(y, z, where):
 def real_scalar(value, name, caller):
     """``value`` as a float (a real number, not a bool, array or string), or a one-line ``ValueError``."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ValueError(f"{caller}: {name} must be a real number, got {_short(value)}")
+        raise SectionsInputError(f"{caller}: {name} must be a real number, got {_short(value)}")
     return float(value)
 
 
@@ -667,14 +673,14 @@ def count(value, name, minimum, caller=None):
     if ok:
         ok = bool(np.isfinite(value)) and float(value) == int(value) and value >= minimum
     if not ok:
-        raise ValueError(f"{prefix}{name} must be an integer >= {minimum}, got {_short(value)}")
+        raise SectionsInputError(f"{prefix}{name} must be an integer >= {minimum}, got {_short(value)}")
     return int(value)
 
 
 def _positive(name, value):
     ok = not isinstance(value, (bool, np.bool_)) and isinstance(value, (int, float, np.integer, np.floating))
     if not (ok and np.isfinite(value) and value > 0):
-        raise ValueError(f"{name} must be a positive finite number, got {_short(value)}")
+        raise SectionsInputError(f"{name} must be a positive finite number, got {_short(value)}")
 
 
 def _count(name, value, minimum):

@@ -45,7 +45,7 @@ import warnings
 
 import numpy as np
 
-from .errors import NegativeDampingError, ResourceLimitError
+from .errors import NegativeDampingError, ResourceLimitError, SectionsInputError
 
 #: Default memory limit of one solve [bytes] (about 2 GB).
 DEFAULT_MEMORY_LIMIT = 2_000_000_000
@@ -80,16 +80,16 @@ def parse_bytes(value, what: str = "memory limit") -> int:
         m = re.fullmatch(r"\s*([0-9.eE+]+)\s*([A-Za-z]*)\s*", value)
         unit = m.group(2).upper() if m else None
         if not m or unit not in _UNITS:
-            raise ValueError(f"sections: {what} {value!r} is not a number of bytes "
+            raise SectionsInputError(f"sections: {what} {value!r} is not a number of bytes "
                              "(e.g. 2000000000, '2GB', '512MiB')")
         try:
             number = float(m.group(1))
         except ValueError:
-            raise ValueError(f"sections: {what} {value!r} is not a number of bytes") from None
+            raise SectionsInputError(f"sections: {what} {value!r} is not a number of bytes") from None
         value = number * _UNITS[unit]
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) \
             or not np.isfinite(value) or value <= 0:
-        raise ValueError(f"sections: {what} must be a positive number of bytes, got {value!r}")
+        raise SectionsInputError(f"sections: {what} must be a positive number of bytes, got {value!r}")
     return int(value)
 
 
@@ -219,7 +219,7 @@ def guard_damping(solution, negative_damping: str = "raise", caller: str = "solv
         ``attrs["flag_meaning"]``.
     """
     if negative_damping not in ("raise", "zero"):
-        raise ValueError(f"{caller}: negative_damping must be 'raise' or 'zero', got {negative_damping!r}")
+        raise SectionsInputError(f"{caller}: negative_damping must be 'raise' or 'zero', got {negative_damping!r}")
     damping = np.array(solution.damping, dtype=float)
     n, nd = damping.shape[0], damping.shape[1]
     diag = np.diagonal(damping, axis1=1, axis2=2)

@@ -23,7 +23,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .errors import LewisRangeError
+from .errors import LewisRangeError, SectionsInputError
 from .geometry import Section, _count, _positive, real_scalar
 from .mapping import ConformalMap
 
@@ -70,7 +70,7 @@ def admissible_range(half_breadth_draft_ratio):
     """
     h = np.asarray(half_breadth_draft_ratio, dtype=float)
     if np.any(~np.isfinite(h)) or np.any(h <= 0):
-        raise ValueError(f"admissible_range: H0 must be positive and finite, got {half_breadth_draft_ratio!r}")
+        raise SectionsInputError(f"admissible_range: H0 must be positive and finite, got {half_breadth_draft_ratio!r}")
     smin = np.where(h >= 1.0, 3 * np.pi / 32 * (2 - 1 / h), 3 * np.pi / 32 * (2 - h))
     smax = np.pi / 32 * (10 + h + 1 / h)
     if smin.ndim == 0:
@@ -145,7 +145,7 @@ def lewis_map(half_breadth: float, draft: float, area_coefficient: float, *, cli
     """
     for name, v in (("half_breadth", half_breadth), ("draft", draft)):
         if not (np.isfinite(real_scalar(v, name, "lewis_map")) and v > 0):
-            raise ValueError(f"lewis_map: {name} must be positive and finite, got {v!r}")
+            raise SectionsInputError(f"lewis_map: {name} must be positive and finite, got {v!r}")
     lc = coefficients(half_breadth / draft, area_coefficient, clip=clip)
     m = lc.scale_over_draft * draft
     info = {"method": "lewis", "clipped": lc.clipped, "sigma": lc.sigma,
@@ -183,8 +183,8 @@ def lewis_form(beam: float, draft: float, area_coefficient: float, n: int = 41) 
     LewisRangeError
         If ``area_coefficient`` lies outside the admissible Lewis range.
     """
-    _positive("beam", beam)
-    _positive("draft", draft)
+    _positive("lewis_form: beam", beam)
+    _positive("lewis_form: draft", draft)
     _count("n", n, 3)
     mapping = lewis_map(beam / 2.0, draft, area_coefficient)
     sec = mapping.to_section(int(n))

@@ -22,7 +22,7 @@ from functools import cached_property
 
 import numpy as np
 
-from .geometry import Section, real_array
+from .geometry import Section, SectionsInputError, real_array
 
 
 @dataclass(frozen=True, eq=False)
@@ -44,7 +44,7 @@ class ConformalMap:
     def __post_init__(self):
         c = np.array(real_array(self.coefficients, "coefficients", "ConformalMap"), dtype=float).ravel()
         if c.size < 1 or not np.all(np.isfinite(c)) or c[0] <= 0:
-            raise ValueError(f"ConformalMap: coefficients must be finite with c_0 = M > 0, got {c}")
+            raise SectionsInputError(f"ConformalMap: coefficients must be finite with c_0 = M > 0, got {c}")
         c.setflags(write=False)
         object.__setattr__(self, "coefficients", c)
 
@@ -133,7 +133,7 @@ class ConformalMap:
     def to_section(self, n: int = 41):
         """The :class:`~sections.Section` traced at ``n`` equally spaced angles in [0, π/2]."""
         if int(n) != n or n < 3:
-            raise ValueError(f"to_section: n must be an integer >= 3, got {n!r}")
+            raise SectionsInputError(f"to_section: n must be an integer >= 3, got {n!r}")
         theta = np.linspace(0.0, 0.5 * np.pi, int(n))
         y, d = self.contour(theta)
         y[0] = 0.0

@@ -54,7 +54,7 @@ from functools import lru_cache
 import numpy as np
 
 from ._multipole_kernels import solve_class
-from .errors import ConvergenceError
+from .errors import ConvergenceError, SectionsInputError
 from .geometry import count, real_array, real_scalar
 from .mapping import ConformalMap
 
@@ -278,15 +278,15 @@ def solve(mapping: ConformalMap, omega, *, g: float = 9.81, rho: float = 1025.0,
     selected = _dof_selection(dofs)
     omega = np.atleast_1d(real_array(omega, "omega", "multipole.solve"))
     if omega.ndim != 1 or omega.size == 0 or np.any(~np.isfinite(omega)) or np.any(omega <= 0):
-        raise ValueError("multipole.solve: omega must be a non-empty 1-D array of finite frequencies > 0")
+        raise SectionsInputError("multipole.solve: omega must be a non-empty 1-D array of finite frequencies > 0")
     if not (0 < real_scalar(tolerance, "tolerance", "multipole.solve") < 1):
-        raise ValueError(f"multipole.solve: tolerance must be in (0, 1), got {tolerance!r}")
+        raise SectionsInputError(f"multipole.solve: tolerance must be in (0, 1), got {tolerance!r}")
     min_multipoles = count(min_multipoles, "min_multipoles", 1, "multipole.solve")
     max_multipoles = count(max_multipoles, "max_multipoles", 1, "multipole.solve")
     if int(min_multipoles) < 1 or int(max_multipoles) < int(min_multipoles):
-        raise ValueError("multipole.solve: need 1 <= min_multipoles <= max_multipoles")
+        raise SectionsInputError("multipole.solve: need 1 <= min_multipoles <= max_multipoles")
     if not mapping.is_univalent():
-        raise ValueError(f"multipole.solve: the mapping is not one-to-one in the fluid "
+        raise SectionsInputError(f"multipole.solve: the mapping is not one-to-one in the fluid "
                          f"(max root modulus {mapping.max_root_modulus():.4f} > 1)")
     K = omega**2 / g
     n = omega.size
@@ -430,7 +430,7 @@ def move_roll_axis(coefficients, height):
     """
     z = float(height)
     if not np.isfinite(z):
-        raise ValueError(f"move_roll_axis: height must be finite, got {height!r}")
+        raise SectionsInputError(f"move_roll_axis: height must be finite, got {height!r}")
     try:
         import xarray as xr
     except ImportError:  # pragma: no cover - xarray is a dependency
@@ -453,7 +453,7 @@ def move_roll_axis(coefficients, height):
         return ds
     c = np.array(coefficients, dtype=float, copy=True)
     if c.shape[-2:] != (3, 3):
-        raise ValueError(f"move_roll_axis: expected (..., 3, 3) matrices, got shape {c.shape}")
+        raise SectionsInputError(f"move_roll_axis: expected (..., 3, 3) matrices, got shape {c.shape}")
     a22, a24, a42, a44 = c[..., 0, 0], c[..., 0, 2].copy(), c[..., 2, 0].copy(), c[..., 2, 2]
     c[..., 2, 2] = a44 + z * (a24 + a42) + z * z * a22
     c[..., 0, 2] = a24 + z * a22

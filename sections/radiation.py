@@ -23,7 +23,7 @@ import numpy as np
 
 from .conformal import fit, fit_best
 from .dataset import DOFS, radiation_dataset
-from .errors import ConvergenceError, LewisRangeError, MappingFitError
+from .errors import ConvergenceError, LewisRangeError, MappingFitError, SectionsInputError
 from .geometry import Section, count, polyline_distance, real_array, real_scalar
 from .guards import check_memory, guard_damping, multipole_memory_estimate
 from .lewis import section_lewis_map
@@ -101,7 +101,7 @@ def _guarded(name, fn):
     @functools.wraps(fn)
     def solver(section, omega, *, rho=DEFAULT_RHO, g=DEFAULT_G, negative_damping="raise", **options):
         if negative_damping not in ("raise", "zero"):
-            raise ValueError(f"{name}: negative_damping must be 'raise' or 'zero', got {negative_damping!r}")
+            raise SectionsInputError(f"{name}: negative_damping must be 'raise' or 'zero', got {negative_damping!r}")
         if takes_it:
             options["negative_damping"] = negative_damping
         return guard_damping(fn(section, omega, rho=rho, g=g, **options), negative_damping, caller=name,
@@ -125,17 +125,21 @@ def validate_omega(omega, caller: str = "radiation") -> np.ndarray:
 
     Frequencies must be finite and strictly positive [rad/s]; the
     infinite-frequency added mass is a separate output of every route.
-    ``caller`` starts the message.
+    ``caller`` starts the message. A grid whose memory, at the least any
+    route needs per frequency, exceeds :func:`sections.guards.memory_limit`
+    is refused here, before any copy of it is made (``ResourceLimitError``).
     """
     arr = np.atleast_1d(real_array(omega, "omega", caller))
     if arr.ndim != 1:
-        raise ValueError(f"{caller}: omega must be a scalar or 1-D array, got shape {arr.shape}")
+        raise SectionsInputError(f"{caller}: omega must be a scalar or 1-D array, got shape {arr.shape}")
     if arr.size == 0:
-        raise ValueError(f"{caller}: omega is empty")
+        raise SectionsInputError(f"{caller}: omega is empty")
+    # every route needs at least a multipole solve's memory per frequency: refuse before any copy
+    check_memory(multipole_memory_estimate(arr.size), f"a solve of {arr.size} frequencies", caller)
     bad = ~np.isfinite(arr) | (arr <= 0)
     if bad.any():
         i = int(np.argmax(bad))
-        raise ValueError(f"{caller}: omega[{i}] = {float(arr[i])!r} rad/s; frequencies must be finite and > 0")
+        raise SectionsInputError(f"{caller}: omega[{i}] = {float(arr[i])!r} rad/s; frequencies must be finite and > 0")
     return arr
 
 
@@ -150,10 +154,10 @@ def _validated(section, omega, method, rho, g, caller):
                         f"got {type(section).__name__}")
     for name, v in (("rho", rho), ("g", g)):
         if not (np.isfinite(real_scalar(v, name, caller)) and v > 0):
-            raise ValueError(f"{caller}: {name} must be positive and finite, got {v!r}")
+            raise SectionsInputError(f"{caller}: {name} must be positive and finite, got {v!r}")
     omega = validate_omega(omega, caller)
     if method not in SOLVERS and method not in ROUTES:
-        raise ValueError(f"{caller}: unknown method {method!r}; available: {_methods()}")
+        raise SectionsInputError(f"{caller}: unknown method {method!r}; available: {_methods()}")
     return omega
 
 
@@ -195,7 +199,7 @@ def _refuse_unknown_options(solver, method, options, caller):
                      | set(GENERIC_OPTIONS))
     unknown = sorted(set(options) - set(allowed))
     if unknown:
-        raise ValueError(f"{caller}: unknown option(s) {unknown} for method {method!r}; allowed: {allowed}") from None
+        raise SectionsInputError(f"{caller}: unknown option(s) {unknown} for method {method!r}; allowed: {allowed}") from None
 
 
 def _with_presets(method, options, lenient, coefficients_only, caller="solve"):
@@ -205,7 +209,7 @@ def _with_presets(method, options, lenient, coefficients_only, caller="solve"):
     presets = PRESETS.get(method, {"lenient": {"negative_damping": "zero"}})
     for flag, key in ((lenient, "lenient"), (coefficients_only, "coefficients_only")):
         if not isinstance(flag, bool):
-            raise ValueError(f"{caller}: {key} must be True or False, got {flag!r}")
+            raise SectionsInputError(f"{caller}: {key} must be True or False, got {flag!r}")
         if flag:
             merged = dict(options)
             for name, value in presets.get(key, {}).items():
@@ -228,7 +232,7 @@ def _refuse_solve_only(options):
     for where, opts in (("", options), ("frank_options: ", frank_options if isinstance(frank_options, dict) else {})):
         bad = [key for key in SOLVE_ONLY_OPTIONS if key in opts]
         if bad:
-            raise ValueError(f"radiation: {where}option {bad[0]!r} belongs to sections.solve only (the Dataset "
+            raise SectionsInputError(f"radiation: {where}option {bad[0]!r} belongs to sections.solve only (the Dataset "
                              "holds every output of a full solve and no contour potentials)")
 
 
@@ -355,7 +359,7 @@ def _retry_option(name, value, plain):
     """``value`` of option ``name`` as ``"retry"`` or a bool (``plain``: the accepted non-retry values)."""
     if isinstance(value, str):
         if value != "retry":
-            raise ValueError(f"solve: {name} must be {plain} or 'retry', got {value!r}")
+            raise SectionsInputError(f"solve: {name} must be {plain} or 'retry', got {value!r}")
         return value
     return bool(value)
 

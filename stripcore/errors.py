@@ -176,7 +176,8 @@ class OutputError(OSError):
 
 class ResultFileError(ValueError):
     """A result file (netCDF) that cannot be read back: missing data, empty, not netCDF, damaged (a checksum
-    mismatch), truncated, or a netCDF file not written by stripcore.
+    mismatch), truncated, or a netCDF file not written by stripcore; or one that must not be written:
+    not a Dataset, or variables holding NaN.
 
     Parameters
     ----------

@@ -187,3 +187,14 @@ def test_frank_memory_estimate_bounds_the_measured_peak():
     fine, coarse = guards.frank_panels_upper_bound(600, richardson=False)
     estimate = guards.frank_memory_estimate(fine, coarse, 2)
     assert grown < estimate
+
+
+@pytest.mark.parametrize("method", ["lewis", "conformal", "frank", "auto"])
+def test_a_frequency_grid_beyond_the_memory_limit_is_refused_on_every_route(method):
+    """Source of truth: sections.guards (every route needs at least a multipole solve's 2 kB per
+    frequency, so 10^7 frequencies, 20 GB, exceed the 2 GB default): refused before any copy of the
+    grid is made, naming the count and the limit."""
+    from sections.errors import ResourceLimitError
+    omega = np.linspace(0.1, 3.0, 10**7)
+    with pytest.raises(ResourceLimitError, match=r"10000000 frequencies needs about 20 GB, above the memory limit"):
+        sections.solve(sections.Section.semicircle(1.0), omega, method)

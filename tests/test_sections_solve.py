@@ -211,3 +211,19 @@ def test_unknown_and_solve_only_options_are_named():
     assert lean.attrs["auto_choice"] == "frank" and lean.added_mass_infinite_frequency is None
     np.testing.assert_array_equal(lean.added_mass, full.added_mass)
     assert lean.attrs["panels"] == full.attrs["panels"] == 48      # the user's frank_options kept
+
+
+@pytest.mark.parametrize("call, words", [
+    (lambda: sections.solve(sections.Section.semicircle(1.0), [0.0]), "omega[0] = 0.0"),
+    (lambda: sections.solve(sections.Section.semicircle(1.0), [1.0], "frnak"), "unknown method 'frnak'"),
+    (lambda: sections.solve(sections.Section.semicircle(1.0), [1.0], dofs=["Pitch"]), "['Pitch']"),
+    (lambda: sections.solve(sections.Section.semicircle(1.0), [1.0], rho=-1025.0), "rho"),
+    (lambda: sections.Section.semicircle(-1.0), "Section.semicircle: radius"),
+    (lambda: sections.Section.rectangle(0.0, 1.0), "Section.rectangle: beam"),
+])
+def test_argument_errors_are_sections_input_errors(call, words):
+    """Source of truth: docs/design.md (Bad input: every input error of sections is a SectionsInputError,
+    a ValueError, whose message names the function and the argument)."""
+    with pytest.raises(sections.SectionsInputError) as info:
+        call()
+    assert isinstance(info.value, ValueError) and words in str(info.value)

@@ -323,3 +323,14 @@ def test_result_files_honour_the_umask(tmp_path):
     r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     assert stat.S_IMODE(os.stat(tmp_path / "u.nc").st_mode) == 0o640
+
+
+def test_bench_refuses_a_repeat_below_one_and_an_unknown_method(capsys):
+    """Source of truth: the meaning of --repeat (warm repetitions, the best reported: zero repetitions
+    report nothing) and the registered section methods: one line, exit 2, before any timing."""
+    from stripcore.cli import main
+    for args, words in ((["--repeat", "0"], "--repeat 0"), (["--repeat", "-2"], "--repeat -2"),
+                        (["--section-method", "frnak"], "'frnak' is not a section method")):
+        assert main(["bench", "--no-cold", *args]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and words in err[0], err

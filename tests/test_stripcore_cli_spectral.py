@@ -211,7 +211,7 @@ def test_rao_files_that_are_not_rao_files(files, tmp_path, capsys):
     h[0, 1, 5] = np.nan
     bad = ds.copy()
     bad["heave"] = (ds.heave.dims, h, ds.heave.attrs)
-    io.write(bad, tmp_path / "nan.nc")
+    io.write(bad, tmp_path / "nan.nc", allow_nan=True)   # a NaN RAO from elsewhere
     io.write(ds.assign_coords(wave_direction=np.degrees(ds.wave_direction.values)).drop_vars("encounter_omega"),
              tmp_path / "deg.nc")
     io.write(ds.drop_vars("relative_motion"), tmp_path / "norel.nc")

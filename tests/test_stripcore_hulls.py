@@ -129,3 +129,13 @@ def test_whole_float_station_counts_are_accepted():
     """n_stations = 21.0 is the whole number 21: the same hull as n_stations = 21."""
     a, b = hulls.series60(0.7, n_stations=21), hulls.series60(0.7, n_stations=21.0)
     assert a.n_stations == b.n_stations == 21 and a.volume == b.volume
+
+
+def test_embedded_hull_argument_errors_are_hull_input_errors():
+    """Source of truth: docs/design.md (Bad input: stripcore's input errors are HullInputError subclasses
+    of ValueError with a rule): an out-of-range block coefficient or an unknown Wigley variant."""
+    from stripcore.errors import HullInputError
+    with pytest.raises(HullInputError, match=r"block_coefficient must be in \[0.60, 0.80\], got 0.95"):
+        hulls.series60(0.95)
+    with pytest.raises(HullInputError, match="variant must be one of"):
+        hulls.wigley("V")

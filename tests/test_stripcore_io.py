@@ -282,3 +282,19 @@ def test_atomic_output_cleans_up_on_interruptions(tmp_path, exc):
                 fh.write(b"new, partial")
             raise exc
     assert os.listdir(tmp_path) == ["out.nc"] and p.read_bytes() == b"old"
+
+
+def test_write_refuses_what_is_not_a_nan_free_dataset(tmp_path, ds):
+    """Source of truth: docs/design.md (Bad input: no NaN in a written result, one line naming the file
+    and the variable); ``allow_nan=True`` writes a NaN deliberately, and it reads back as NaN."""
+    from stripcore.errors import ResultFileError
+    with pytest.raises(ResultFileError, match=r"x\.nc: write needs an xarray\.Dataset, got dict"):
+        netcdf.write({"a": 1}, tmp_path / "x.nc")
+    name = next(v for v in ds.data_vars if ds[v].dtype.kind in "fc" and ds[v].size > 1)
+    bad = ds.copy(deep=True)
+    bad[name].values.flat[0] = np.nan
+    with pytest.raises(ResultFileError, match=rf"variable '{name}' holds 1 NaN of {ds[name].size} values"):
+        netcdf.write(bad, tmp_path / "x.nc")
+    assert not list(tmp_path.iterdir())
+    netcdf.write(bad, tmp_path / "x.nc", allow_nan=True)
+    assert np.isnan(netcdf.read(tmp_path / "x.nc")[name].values.flat[0])

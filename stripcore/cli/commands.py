@@ -6,6 +6,8 @@ import sys
 
 import numpy as np
 
+from sections.radiation import SOLVERS
+
 from ..hull import embedded
 from ..io import netcdf
 from ..io.case import Case, check_outputs, read_case
@@ -102,6 +104,12 @@ def cmd_rao(args):
 
 
 def cmd_bench(args):
+    if args.repeat < 1:
+        raise ValueError(f"bench: --repeat {args.repeat}: the number of warm repetitions must be >= 1 "
+                         "[rule: not-positive]")
+    if args.section_method is not None and args.section_method not in SOLVERS:
+        raise ValueError(f"bench: --section-method {args.section_method!r} is not a section method; available: "
+                         f"{', '.join(sorted(SOLVERS))} [rule: unknown-method]")
     bench_main(repeat=args.repeat, cold=not args.no_cold, method=args.section_method)
     return 0
 

@@ -15,6 +15,7 @@ import numpy as np
 
 from sections import Section
 
+from ..errors import HullInputError
 from .hull import Hull, check_station_count
 from .offsets import WaterlineOffsets
 from .quadrature import station_positions
@@ -41,7 +42,7 @@ def _check_lengths(who, **lengths):
             continue
         ok = isinstance(v, (int, float, np.number)) and not isinstance(v, bool) and np.isfinite(v) and v > 0
         if not ok:
-            raise ValueError(f"{who}: {key} must be a positive length in metres, got {v!r}")
+            raise HullInputError(f"{who}: {key} must be a positive length in metres, got {v!r}", "embedded-hull")
 
 
 def _data(*parts):
@@ -87,13 +88,13 @@ def series60(block_coefficient: float = 0.70, length: float = SERIES60_LENGTH, *
     try:
         cb = float(block_coefficient)
     except (TypeError, ValueError):
-        raise ValueError(f"series60: block_coefficient must be a number in [0.60, 0.80], got "
-                         f"{block_coefficient!r}") from None
+        raise HullInputError(f"series60: block_coefficient must be a number in [0.60, 0.80], got "
+                         f"{block_coefficient!r}", "embedded-hull") from None
     _check_lengths("series60", length=length, beam=beam, draft=draft)
     if n_stations is not None:
         check_station_count(n_stations, "series60: n_stations")
     if not (0.60 - 1e-12 <= cb <= 0.80 + 1e-12):
-        raise ValueError(f"series60: block_coefficient must be in [0.60, 0.80], got {block_coefficient!r}")
+        raise HullInputError(f"series60: block_coefficient must be in [0.60, 0.80], got {block_coefficient!r}", "embedded-hull")
     parents = sorted(SERIES60_PARENTS)
     exact = [p for p in parents if abs(p - cb) < 1e-9]
     if exact:
@@ -198,9 +199,9 @@ def wigley(variant="I", *, length=None, beam=None, draft=None, coefficients=None
     _check_lengths("wigley", length=length, beam=beam, draft=draft)
     n_stations = check_station_count(n_stations, "wigley: n_stations")
     if isinstance(points, bool) or not (float(points).is_integer() and points >= 2):
-        raise ValueError(f"wigley: points must be a whole number >= 2, got {points!r}")
+        raise HullInputError(f"wigley: points must be a whole number >= 2, got {points!r}", "embedded-hull")
     if variant not in tab:
-        raise ValueError(f"wigley: variant must be one of {sorted(tab)}, got {variant!r}")
+        raise HullInputError(f"wigley: variant must be one of {sorted(tab)}, got {variant!r}", "embedded-hull")
     r = tab[variant]
     L = float(r["L_m"]) if length is None else float(length)
     B = float(r["B_m"]) if beam is None else float(beam)
@@ -253,7 +254,7 @@ def kcs(*, n_stations=None, scale=1.0, rho=1025.0, g=9.81, **mass) -> Hull:
     """
     if isinstance(scale, bool) or not (isinstance(scale, (int, float, np.number)) and np.isfinite(scale)
                                        and scale > 0):
-        raise ValueError(f"kcs: scale must be a positive number (lengths are divided by it), got {scale!r}")
+        raise HullInputError(f"kcs: scale must be a positive number (lengths are divided by it), got {scale!r}", "embedded-hull")
     if n_stations is not None:
         check_station_count(n_stations, "kcs: n_stations")
     with resources.as_file(_data("kcs", "kcs_offsets_body_plan.csv")) as p:

@@ -110,7 +110,7 @@ def _encoding(enc: xr.Dataset) -> dict:
     return {name: {"fletcher32": True} for name in enc.variables if enc[name].ndim > 0}
 
 
-def write(ds: xr.Dataset, path) -> str:
+def write(ds: xr.Dataset, path, *, allow_nan: bool = False) -> str:
     """Write ``ds`` to netCDF4 at ``path``, checksummed and atomically (module docstring).
 
     Parameters
@@ -119,6 +119,9 @@ def write(ds: xr.Dataset, path) -> str:
         Typically the result of :func:`stripcore.rao`.
     path : str or path-like
         Target file (overwritten only once the new file is complete).
+    allow_nan : bool, default False
+        Write variables holding NaN. By default a result file holds none: every result of the
+        package is NaN-free, so a NaN is a fault upstream that a file must not carry on silently.
 
     Returns
     -------
@@ -130,8 +133,12 @@ def write(ds: xr.Dataset, path) -> str:
     stripcore.errors.OutputError
         If the file cannot be written (missing or read-only directory, a directory as target, a full
         disk); no temporary file is left behind.
+    stripcore.errors.ResultFileError
+        ``ds`` is not a Dataset (rule ``not-a-dataset``) or, without ``allow_nan``, a variable holds
+        NaN (rule ``nan-in-result``, naming the variable and the count).
     """
     path = os.fspath(path)
+    _check_writable_dataset(ds, path, allow_nan)
     check_output_path(path)             # before encoding: a bad target is reported at once
     enc = _encode(ds)
     enc.attrs[FORMAT_ATTR] = FORMAT_VERSION
@@ -145,6 +152,24 @@ def write(ds: xr.Dataset, path) -> str:
                 raise OSError(_library_write_fault(tmp, exc)) from exc
             raise
     return path
+
+
+def _check_writable_dataset(ds, path: str, allow_nan: bool) -> None:
+    """:class:`ResultFileError` unless ``ds`` is a Dataset whose variables hold no NaN (or ``allow_nan``)."""
+    if not isinstance(ds, xr.Dataset):
+        raise ResultFileError(path, f"write needs an xarray.Dataset, got {type(ds).__name__}", "not-a-dataset")
+    if not isinstance(allow_nan, bool):
+        raise ResultFileError(path, f"allow_nan must be True or False, got {allow_nan!r}", "not-a-boolean")
+    if allow_nan:
+        return
+    for name in list(ds.data_vars) + list(ds.coords):
+        values = ds[name].values
+        if values.dtype.kind in "fc":
+            bad = int(np.count_nonzero(np.isnan(values)))
+            if bad:
+                raise ResultFileError(path, f"variable {name!r} holds {bad} NaN of {values.size} values; a result "
+                                      "file holds none (write(..., allow_nan=True) writes it anyway)",
+                                      "nan-in-result")
 
 
 def _library_write_fault(tmp: str, exc: BaseException) -> str:
