@@ -189,27 +189,30 @@ def mutate_case(ops):
     return lines
 
 
+@contextlib.contextmanager
+def case_directory(case_lines):
+    """A temporary directory holding the tiny Wigley ``hull.csv`` and ``case.toml`` made of ``case_lines``."""
+    with tempfile.TemporaryDirectory() as d:
+        with open(os.path.join(d, "hull.csv"), "w") as f:
+            f.write("\n".join(wigley_csv()) + "\n")
+        with open(os.path.join(d, "case.toml"), "w") as f:
+            f.write("\n".join(case_lines) + "\n")
+        yield d
+
+
 @SETTINGS
 @given(ops=TOML_OPS)
 def test_damaged_case_file_rao(ops):
     """`stripcore rao` on a damaged tiny case file: exit 0 with a NaN-free out.nc, or 2 with one error line."""
     lines = mutate_case(ops)
-    with tempfile.TemporaryDirectory() as d:
-        with open(os.path.join(d, "hull.csv"), "w") as f:
-            f.write("\n".join(wigley_csv()) + "\n")
-        with open(os.path.join(d, "case.toml"), "w") as f:
-            f.write("\n".join(lines) + "\n")
+    with case_directory(lines) as d:
         status, out, err = run_cli(["rao", "case.toml", "-q", "--no-plot"], d)
         check_outcome(status, out, err, d, "case file:\n" + "\n".join(lines))
 
 
 def test_valid_inputs_run():
     """The unmutated CSV and case file are valid: exit 0, the figures and out.nc finite (the fuzz's baseline)."""
-    with tempfile.TemporaryDirectory() as d:
-        with open(os.path.join(d, "hull.csv"), "w") as f:
-            f.write("\n".join(wigley_csv()) + "\n")
-        with open(os.path.join(d, "case.toml"), "w") as f:
-            f.write("\n".join(CASE_LINES) + "\n")
+    with case_directory(CASE_LINES) as d:
         status, out, err = run_cli(["hull", "info", "hull.csv"], d)
         assert status == 0, err
         assert "7 stations" in out
@@ -223,11 +226,7 @@ def test_valid_inputs_run():
 def test_wrong_type_is_one_line(line):
     """A wrong type in the case file (the rule: one line naming the file and the key, exit 2)."""
     lines = [line if ln.startswith("kg =") else ln for ln in CASE_LINES]
-    with tempfile.TemporaryDirectory() as d:
-        with open(os.path.join(d, "hull.csv"), "w") as f:
-            f.write("\n".join(wigley_csv()) + "\n")
-        with open(os.path.join(d, "case.toml"), "w") as f:
-            f.write("\n".join(lines) + "\n")
+    with case_directory(lines) as d:
         status, out, err = run_cli(["rao", "case.toml", "-q", "--no-plot"], d)
         check_outcome(status, out, err, d, line)
         assert status == 2 and "case.toml" in err and "kg" in err
@@ -243,10 +242,6 @@ def test_case_file_values_of_any_type(changes):
     lines = list(CASE_LINES)
     for j, value in changes:
         lines[j] = lines[j].split("=", 1)[0] + "= " + value
-    with tempfile.TemporaryDirectory() as d:
-        with open(os.path.join(d, "hull.csv"), "w") as f:
-            f.write("\n".join(wigley_csv()) + "\n")
-        with open(os.path.join(d, "case.toml"), "w") as f:
-            f.write("\n".join(lines) + "\n")
+    with case_directory(lines) as d:
         status, out, err = run_cli(["rao", "case.toml", "-q", "--no-plot"], d)
         check_outcome(status, out, err, d, "case file:\n" + "\n".join(lines))

@@ -14,6 +14,7 @@ import subprocess
 import sys
 
 import pytest
+from permissions import drop_dac_override
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -23,13 +24,7 @@ SOLVE = ("import sections, os; s = sections.Section.lewis_form(10.0, 4.0, 0.8); 
          "print('A33', a[0, 1, 1])")
 
 
-def _prefix():
-    if os.geteuid() != 0:
-        return []
-    exe = shutil.which("setpriv")
-    if exe is None:
-        pytest.skip("running as root without setpriv: permissions cannot be tested")
-    return [exe, "--bounding-set=-dac_override,-dac_read_search"]
+_prefix = drop_dac_override
 
 
 @pytest.fixture

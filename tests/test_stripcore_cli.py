@@ -150,14 +150,7 @@ def one_line(r):
     return lines[0]
 
 
-def drop_dac_override():
-    """Command prefix that makes root subject to file permissions (setpriv without CAP_DAC_OVERRIDE), or []."""
-    if os.geteuid() != 0:
-        return []
-    exe = shutil.which("setpriv")
-    if exe is None:
-        pytest.skip("running as root without setpriv: permissions cannot be tested")
-    return [exe, "--bounding-set=-dac_override,-dac_read_search"]
+from permissions import drop_dac_override  # noqa: E402
 
 
 def leftovers(d):

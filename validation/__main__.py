@@ -2,8 +2,8 @@
 
 The report (``index.md`` and one PNG per comparison, :mod:`validation.report`) goes to
 ``validation/output/`` by default, a git-ignored folder, so that a run leaves the working tree clean;
-``--out validation/report`` refreshes the committed snapshot. The options are those of
-:func:`validation.report.main` (``--fast``, ``--only``, ``--modeltests``, ``--list``).
+``--out validation/report`` refreshes the committed snapshot. Options: ``--fast``, ``--only``,
+``--modeltests``, ``--list``.
 
 A comparison is *required* when it has a threshold (``Comparison.passed`` is True or False); those without
 one are reported only. The comparisons in :data:`KNOWN_DEVIATIONS` miss their threshold for a reason that

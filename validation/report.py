@@ -9,7 +9,6 @@ given with ``--modeltests`` are added automatically.
 """
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import time
@@ -193,24 +192,8 @@ def run(*, out_dir=None, fast=False, only=None, modeltest_roots=(), progress=pri
 
 
 def main(argv=None):
-    """Command line: ``python -m validation [--out DIR] [--fast] [--only NAME ...] [--modeltests DIR ...]``.
+    """``python -m validation`` (:func:`validation.__main__.main`; kept here under its earlier name)."""
+    from .__main__ import main as command
+    return command(argv)
 
-    Exit status 0 when every thresholded comparison passes and none raised, 1 otherwise.
-    """
-    p = argparse.ArgumentParser(prog="python -m validation", description=__doc__.splitlines()[0])
-    p.add_argument("--out", help="output folder (default validation/report)")
-    p.add_argument("--fast", action="store_true", help="skip the slow comparisons")
-    p.add_argument("--only", nargs="+", help="run only these comparisons")
-    p.add_argument("--modeltests", nargs="+", default=[], help="folders with model-test data (case.toml + CSV)")
-    p.add_argument("--list", action="store_true", help="list the comparisons and exit")
-    a = p.parse_args(argv)
-    if a.list:
-        for n, _ in registry(fast=a.fast):
-            print(n)
-        return 0
-    path, comps, errors = run(out_dir=a.out, fast=a.fast, only=a.only, modeltest_roots=a.modeltests)
-    print(f"wrote {path}")
-    failed = [c.name for c in comps if c.passed is False]
-    if failed:
-        print("FAILED: " + ", ".join(failed))
-    return 1 if (failed or errors) else 0
+

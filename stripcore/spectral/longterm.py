@@ -53,8 +53,7 @@ import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
 
-from .response import (check_rao_dataset, check_response_values, response_variables, sorted_by_omega,
-                       warn_if_lumped, with_relative_velocity)
+from .response import checked_responses, warn_if_lumped, with_relative_velocity
 from ..errors import SpectralInputError
 from ..files import atomic_output
 from .spectra import spectrum_values, spreading_weights
@@ -774,16 +773,7 @@ def short_term_moments(ds, scatter: ScatterDiagram, variables=None, *, spectrum=
     ----------
     Fukuda (1967); IACS Rec. No. 34 (2001) (PM spectrum, cos^2 spreading).
     """
-    g = check_rao_dataset(ds)
-    ds = with_relative_velocity(sorted_by_omega(ds))
-    names = response_variables(ds) if variables is None else list(variables)
-    for n in names:
-        if n not in ds:
-            raise SpectralInputError(f"RAO Dataset has no variable {n!r} (has {response_variables(ds)})",
-                                     "unknown-variable")
-    if not names:
-        raise SpectralInputError("RAO Dataset has no complex response variable on 'omega'", "no-responses")
-    check_response_values(ds, names)
+    g, ds, names = checked_responses(ds, variables)
     w = np.asarray(ds.omega, float)
     hs, tz, p, hi = scatter.cells()
     S = np.stack([spectrum_values(w, spectrum, h, tz=t, gamma=gamma) for h, t in zip(hs, tz)])   # (K, n_omega)

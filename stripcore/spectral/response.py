@@ -494,6 +494,29 @@ def encounter_spectrum(S_wave, edges=None, g=None):
     return da.transpose(*[("omega_e" if d == "omega" else d) for d in S_wave.dims])
 
 
+def checked_responses(ds: xr.Dataset, variables=None):
+    """``(g, ds, names)``: an RAO Dataset checked, sorted by omega, with ``relative_velocity``, and the
+    response variables to use (all of them, or ``variables``, each checked to exist and be finite).
+
+    Raises
+    ------
+    SpectralInputError
+        Bad RAO Dataset (:func:`check_rao_dataset`), an unknown variable, no response variable, a
+        non-finite response value.
+    """
+    g = check_rao_dataset(ds)
+    ds = with_relative_velocity(sorted_by_omega(ds))
+    names = response_variables(ds) if variables is None else list(variables)
+    for n in names:
+        if n not in ds:
+            raise SpectralInputError(f"RAO Dataset has no variable {n!r} (has {response_variables(ds)})",
+                                     "unknown-variable")
+    if not names:
+        raise SpectralInputError("RAO Dataset has no complex response variable on 'omega'", "no-responses")
+    check_response_values(ds, names)
+    return g, ds, names
+
+
 def response_spectra(ds, spectrum, variables=None, *, edges=None, n_bins=None):
     """Response spectra of every response of an RAO Dataset in a sea state (wave and encounter frequency).
 
@@ -528,16 +551,7 @@ def response_spectra(ds, spectrum, variables=None, *, edges=None, n_bins=None):
     SpectralInputError
         Bad RAO Dataset (e.g. no ``omega``), unknown variable, bad spectrum.
     """
-    g = check_rao_dataset(ds)
-    ds = with_relative_velocity(sorted_by_omega(ds))
-    names = response_variables(ds) if variables is None else list(variables)
-    for n in names:
-        if n not in ds:
-            raise SpectralInputError(f"RAO Dataset has no variable {n!r} (has {response_variables(ds)})",
-                                     "unknown-variable")
-    if not names:
-        raise SpectralInputError("RAO Dataset has no complex response variable on 'omega'", "no-responses")
-    check_response_values(ds, names)
+    g, ds, names = checked_responses(ds, variables)
     S, sattrs = _spectrum_on(ds.omega, spectrum)
     Sda = xr.DataArray(S, dims="omega", coords={"omega": ds.omega}, name="wave_spectrum",
                        attrs=dict(sattrs, units="m2 s/rad"))
