@@ -24,6 +24,7 @@ The flat module paths (``stripcore.hulls``, ``stripcore.spectra``,
 """
 import sys
 
+from . import _startup  # noqa: F401  (first: Ctrl-C while the command is still importing, see its docstring)
 from ._version import __version__
 
 from . import _aliases, hull, io, spectral, strip

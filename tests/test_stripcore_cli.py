@@ -256,6 +256,37 @@ def test_signal_during_a_run_interrupted(tmp_path, signum, status):
     assert os.listdir(tmp_path) == []
 
 
+@pytest.mark.parametrize("signum, status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_signal_while_the_command_is_still_importing(tmp_path, signum, status):
+    """A signal 0.1 s after start, while ``python -m stripcore`` is still importing numba and xarray (before
+    main() installs its handlers): one line 'stripcore: interrupted', 128 + signal, no traceback, nothing
+    written (stripcore._startup)."""
+    proc = subprocess.Popen([sys.executable, "-m", "stripcore", "rao", "-o", "r.nc", "--no-plot"], cwd=tmp_path,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    time.sleep(0.1)
+    proc.send_signal(signum)
+    out, err = proc.communicate(timeout=300)
+    assert proc.returncode == status, err
+    assert err == "stripcore: interrupted\n", err
+    assert os.listdir(tmp_path) == []
+
+
+def test_importing_stripcore_as_a_library_leaves_the_signal_handlers_alone():
+    """Source of truth: stripcore._startup (the start-up handlers belong to the command's process only):
+    a script that imports stripcore keeps Python's KeyboardInterrupt; the command is recognised by its
+    console-script name or ``-m stripcore``."""
+    code = ("import signal, stripcore; from stripcore import _startup; "
+            "print(signal.getsignal(signal.SIGINT) is signal.default_int_handler, _startup.INSTALLED)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert r.stdout.split() == ["True", "False"], r.stderr
+    from stripcore._startup import is_command_process
+    assert is_command_process("/usr/bin/stripcore", [])
+    assert is_command_process("-m", ["python", "-m", "stripcore", "rao"])
+    assert not is_command_process("myscript.py", ["python", "myscript.py"])
+    assert not is_command_process("-c", ["python", "-c", "import stripcore"])
+
+
 def test_closed_output_pipe_exits_quietly(tmp_path):
     """The reader of standard output went away (`stripcore ... | head -1`): exit status 141 (128 + SIGPIPE),
     nothing on standard error."""
