@@ -19,6 +19,10 @@ Prints the median wall time per (section, frequency) of the standard cases:
 Each figure is the median over sections and repeats of (batch time / number
 of frequencies), after one warm-up call that compiles the numba kernels.
 Benchmarks are not tests: nothing here asserts a time.
+
+:func:`reference_workload` times the fixed numpy/scipy work unit that
+``stripcore bench`` divides its timings by (:data:`WORKLOAD`), so that figures
+taken on different machines compare; this benchmark prints it too.
 """
 from __future__ import annotations
 
@@ -35,6 +39,71 @@ from .frank import CLASS_ALL, CLASS_SYMMETRIC, frank_radiation, panelling
 from .frank._kernel import _kernel_args, _solve_all
 from .geometry import Section
 from .lewis import admissible_range, lewis_map
+
+
+#: The reference work unit of the benchmarks (docs/benchmarks.md "Work units"): ``np.linalg.solve`` of
+#: ``systems`` random complex ``size`` x ``size`` systems (one right-hand side each; real and imaginary
+#: parts standard normal from ``numpy.random.default_rng(seed)``), then ``scipy.special.exp1`` of
+#: ``points`` equally spaced points of ``interval``, then ``np.exp(-x) * np.cos(x)`` of the same points.
+#: Its time is the best of ``best_of`` runs in a single-threaded interpreter.
+WORKLOAD = dict(systems=400, size=36, points=200_000, interval=(0.01, 30.0), seed=20130613, best_of=7)
+
+
+def workload_inputs(seed: int = WORKLOAD["seed"]):
+    """The inputs of :func:`reference_workload`: ``{"a": (400, 36, 36), "b": (400, 36, 1), "x": (200000,)}``.
+
+    ``a`` and ``b`` are complex128 with standard-normal real and imaginary parts drawn from
+    ``numpy.random.default_rng(seed)`` (the same arrays for the same seed); ``x`` is
+    ``numpy.linspace(0.01, 30, 200000)``.
+    """
+    w = WORKLOAD
+    rng = np.random.default_rng(seed)
+    n, m = w["systems"], w["size"]
+    a = rng.standard_normal((n, m, m)) + 1j * rng.standard_normal((n, m, m))
+    b = rng.standard_normal((n, m, 1)) + 1j * rng.standard_normal((n, m, 1))
+    return {"a": a, "b": b, "x": np.linspace(w["interval"][0], w["interval"][1], w["points"])}
+
+
+def reference_workload(best_of: int = WORKLOAD["best_of"], inputs=None, hook=None):
+    """Seconds of the reference work unit (:data:`WORKLOAD`): the best of ``best_of`` timed runs.
+
+    One run is ``np.linalg.solve(a, b)``, ``scipy.special.exp1(x)`` and ``np.exp(-x) * np.cos(x)`` on
+    :func:`workload_inputs` (built once, outside the timing). Call it in a single-threaded interpreter
+    (``OPENBLAS_NUM_THREADS=1`` etc., as the children of ``stripcore bench``) for the figure of one core.
+
+    Parameters
+    ----------
+    best_of : int
+        Timed runs; the shortest is returned.
+    inputs : dict, optional
+        ``{"a", "b", "x"}`` as returned by :func:`workload_inputs` (default: built here).
+    hook : callable, optional
+        ``hook(part, arrays, result)`` after each of the three parts of each run, outside the timed
+        interval, with ``part`` in ``("solve", "exp1", "exp_cos")``, the arrays it was given and its result
+        (lets a test check what is computed without timing anything).
+
+    Returns
+    -------
+    float
+        Seconds of the fastest run (> 0).
+    """
+    from scipy.special import exp1
+
+    d = workload_inputs() if inputs is None else inputs
+    a, b, x = d["a"], d["b"], d["x"]
+    best = np.inf
+    for _ in range(max(1, int(best_of))):
+        t0 = time.perf_counter()
+        r1 = np.linalg.solve(a, b)
+        r2 = exp1(x)
+        r3 = np.exp(-x) * np.cos(x)
+        t3 = time.perf_counter()
+        best = min(best, t3 - t0)
+        if hook is not None:            # after t3: not part of the timed run
+            hook("solve", (a, b), r1)
+            hook("exp1", (x,), r2)
+            hook("exp_cos", (x,), r3)
+    return float(best)
 
 
 def standard_sections(n: int = 20):
@@ -210,8 +279,11 @@ def main(argv=None):
     parser.add_argument("--no-frank", action="store_true", help="skip the panel-method cases")
     args = parser.parse_args(argv)
     rows = run(args.repeats, args.sections, not args.no_frank)
+    unit = reference_workload()
     print(f"sections benchmark — {platform.processor() or platform.machine()}, "
           f"{os.cpu_count()} logical cores, single-threaded kernels")
+    print(f"work unit (sections.bench.WORKLOAD, best of {WORKLOAD['best_of']}): {unit * 1e3:.1f} ms "
+          "in this interpreter")
     print(f"{'case':<48} {'median / (section, freq)':>24}  note")
     for case, seconds, note in rows:
         print(f"{case:<48} {seconds * 1e6:>20.1f} µs  {note}")

@@ -107,10 +107,21 @@ def cmd_bench(args):
     if args.repeat < 1:
         raise ValueError(f"bench: --repeat {args.repeat}: the number of warm repetitions must be >= 1 "
                          "[rule: not-positive]")
-    if args.section_method is not None and args.section_method not in SOLVERS:
-        raise ValueError(f"bench: --section-method {args.section_method!r} is not a section method; available: "
-                         f"{', '.join(sorted(SOLVERS))} [rule: unknown-method]")
-    bench_main(repeat=args.repeat, cold=not args.no_cold, method=args.section_method)
+    methods = None
+    if args.section_method is not None:
+        methods = [m for item in args.section_method for m in item.split(",") if m]
+        if not methods:
+            raise ValueError("bench: --section-method: no method named; give one or more of "
+                             f"{', '.join(sorted(SOLVERS))} [rule: unknown-method]")
+        for m in methods:
+            if m not in SOLVERS:
+                raise ValueError(f"bench: --section-method {m!r} is not a section method; available: "
+                                 f"{', '.join(sorted(SOLVERS))} [rule: unknown-method]")
+    if args.json:
+        from ..files import check_output_path
+        check_output_path(args.json)        # a missing or read-only directory is refused before the timings
+    bench_main(repeat=args.repeat, cold=not args.no_cold, method=methods, json_path=args.json,
+               case="small" if args.small else "standard")
     return 0
 
 
@@ -143,11 +154,22 @@ def add_rao_parser(sub):
 def add_bench_parser(sub):
     """Add ``stripcore bench`` to the sub-parsers ``sub``."""
     b = sub.add_parser("bench", help="time the standard case", description="Time the standard case: Series 60 "
-                       "Cb 0.70, 21 stations, 30 frequencies, 7 headings, 3 speeds, loads at 21 cuts (cold, "
-                       "cold with numba cache, warm; share in section hydrodynamics).")
+                       "Cb 0.70, 21 stations, 30 frequencies, 7 headings, 3 speeds, loads at 21 cuts, for each "
+                       "section method: cold (fresh interpreter, empty numba cache), cached (numba cache "
+                       "filled), warm (best of --repeat); in seconds and in work units (seconds divided by a "
+                       "fixed numpy workload timed in the same run: one core, best of 7, np.linalg.solve of "
+                       "400 complex 36x36 systems + scipy.special.exp1 and np.exp(-x)*np.cos(x) of 200,000 "
+                       "points), with the peak RSS of each fresh interpreter and the share in section "
+                       "hydrodynamics.")
     b.add_argument("--repeat", type=int, default=3, help="warm repetitions (best is reported)")
-    b.add_argument("--no-cold", action="store_true", help="skip the two fresh-interpreter runs")
-    b.add_argument("--section-method", help="section method (default frank if available, else lewis)")
+    b.add_argument("--no-cold", action="store_true", help="skip the fresh-interpreter runs (warm runs in this "
+                   "interpreter)")
+    b.add_argument("--section-method", nargs="+", metavar="METHOD",
+                   help="section methods, space- or comma-separated (default: frank conformal auto; frank falls "
+                        "back to lewis where it is not available)")
+    b.add_argument("--json", metavar="PATH", help="also write the figures as JSON to PATH")
+    b.add_argument("--small", action="store_true", help="a small case (7 stations, 4 frequencies, 2 headings, "
+                   "1 speed) to check the command quickly; its figures are not the benchmark")
     b.set_defaults(func=cmd_bench)
 
 
