@@ -145,3 +145,10 @@ def test_cli_refuses_an_unwritable_json_before_timing(tmp_path, capsys, monkeypa
     assert main(["bench", "--no-cold", "--section-method", "frank,frnak"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "'frnak' is not a section method" in err[0]
+
+
+def test_a_failing_child_names_its_last_words():
+    """Truth: a fresh interpreter that fails must not be read as figures (nor as a JSON decoding error):
+    the bench raises RuntimeError naming what was timed, the exit status and the child's last stderr line."""
+    with pytest.raises(RuntimeError, match=r"'frank' failed \(exit status 3\): the last words"):
+        bench._run_child("import sys; print('the last words', file=sys.stderr); sys.exit(3)", None, "frank")

@@ -164,7 +164,7 @@ def _spawn(method, cache_dir, repeat=0, case="standard", workload=True):
     code = (f"from stripcore.cli.bench import _child; _child({method!r}, {int(repeat)}, {case!r}, "
             f"{bool(workload)!r})")
     t0 = time.perf_counter()
-    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    out = _run_child(code, env, method)
     res = json.loads(out.stdout.strip().splitlines()[-1])
     res["wall"] = time.perf_counter() - t0          # interpreter start + imports + run
     return res
@@ -173,9 +173,17 @@ def _spawn(method, cache_dir, repeat=0, case="standard", workload=True):
 def _spawn_workload():
     """Seconds of the reference workload in a fresh single-threaded interpreter (one core)."""
     code = "from sections.bench import reference_workload; print(reference_workload())"
-    out = subprocess.run([sys.executable, "-c", code], env=dict(os.environ, **ONE_CORE), capture_output=True,
-                         text=True, check=True)
+    out = _run_child(code, dict(os.environ, **ONE_CORE), "workload")
     return float(out.stdout.strip().splitlines()[-1])
+
+
+def _run_child(code, env, what):
+    """``python -c code`` in a fresh interpreter; a failure raises RuntimeError with the child's last words."""
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    if out.returncode != 0 or not out.stdout.strip():
+        tail = (out.stderr.strip().splitlines() or ["no output"])[-1]
+        raise RuntimeError(f"bench: the fresh interpreter of {what!r} failed (exit status {out.returncode}): {tail}")
+    return out
 
 
 def _methods(method):
