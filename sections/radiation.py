@@ -135,7 +135,7 @@ def validate_omega(omega, caller: str = "radiation") -> np.ndarray:
     if arr.size == 0:
         raise SectionsInputError(f"{caller}: omega is empty")
     # every route needs at least a multipole solve's memory per frequency: refuse before any copy
-    check_memory(multipole_memory_estimate(arr.size), f"a solve of {arr.size} frequencies", caller)
+    check_memory(multipole_memory_estimate(arr.size), f"omega of {arr.size} frequencies", caller)
     bad = ~np.isfinite(arr) | (arr <= 0)
     if bad.any():
         i = int(np.argmax(bad))

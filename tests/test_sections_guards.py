@@ -196,5 +196,5 @@ def test_a_frequency_grid_beyond_the_memory_limit_is_refused_on_every_route(meth
     grid is made, naming the count and the limit."""
     from sections.errors import ResourceLimitError
     omega = np.linspace(0.1, 3.0, 10**7)
-    with pytest.raises(ResourceLimitError, match=r"10000000 frequencies needs about 20 GB, above the memory limit"):
+    with pytest.raises(ResourceLimitError, match=r"omega of 10000000 frequencies needs about 20 GB, above the memory limit"):
         sections.solve(sections.Section.semicircle(1.0), omega, method)
