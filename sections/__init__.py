@@ -31,9 +31,14 @@ Conventions are in docs/conventions.md and the ``conventions`` attribute of ever
 from . import _numba_cache  # noqa: F401  (first: a writable numba cache before numba is imported)
 from ._version import __version__
 
+import importlib
+import sys
+import types
+
 from .errors import (ConvergenceError, InvalidSectionError, LewisRangeError, MappingFitError,
                      NegativeDampingError, ResourceLimitError, SectionsInputError, ZeroAreaSectionError)
 from .geometry import Section
+from .lewis import lewis_form as _lewis_form
 from .mapping import ConformalMap
 from .solution import SectionSolution
 
@@ -41,11 +46,53 @@ __all__ = ["Section", "ConformalMap", "SectionSolution", "InvalidSectionError", 
            "LewisRangeError", "MappingFitError", "ConvergenceError", "NegativeDampingError",
            "ResourceLimitError", "SectionsInputError", "__version__"]
 
-from . import guards, lewis, mapping, multipole  # noqa: E402
-from .radiation import radiation, solve  # noqa: E402
-from . import frank  # registers method="frank"  # noqa: E402
-
 # geometry imports nothing of the routes; the Lewis factory is attached here.
-Section.lewis_form = staticmethod(lewis.lewis_form)
+Section.lewis_form = staticmethod(_lewis_form)
+
+#: Public name -> the module that defines it, loaded on first use: ``import sections`` loads neither
+#: xarray nor numba (the routes, their kernels and the Dataset form come with the first solve).
+LAZY_NAMES = {"solve": "sections.radiation", "radiation": "sections.radiation"}
+
+#: Submodules that are attributes of the package, loaded on first use (``sections.frank``, ...).
+LAZY_MODULES = ("guards", "lewis", "mapping", "multipole", "frank")
+
+
+class _Package(types.ModuleType):
+    """The class of the :mod:`sections` module: the routes are complete whenever any of them is loaded.
+
+    When the module :mod:`sections.radiation` has been executed (by ``from sections.radiation import
+    SOLVERS`` as much as by ``sections.solve``), the import system binds it as the attribute
+    ``sections.radiation``; here that binding registers the ``"frank"`` route (``import sections.frank``,
+    which needs the executed :mod:`sections.radiation`), so that :data:`sections.radiation.SOLVERS` always
+    lists every route, and leaves the attribute to the function :func:`sections.radiation.radiation`.
+    """
+
+    def __setattr__(self, name, value):
+        if name == "radiation" and isinstance(value, types.ModuleType):
+            importlib.import_module(f"{self.__name__}.frank")   # registers method="frank"
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package
+
+
+def __getattr__(name):
+    """:data:`LAZY_NAMES` and :data:`LAZY_MODULES` on first use (bound on the package afterwards)."""
+    if name in LAZY_NAMES:
+        module = importlib.import_module(LAZY_NAMES[name])
+        importlib.import_module(f"{__name__}.frank")
+        value = getattr(module, name)
+    elif name in LAZY_MODULES:
+        value = importlib.import_module(f"{__name__}.{name}")
+    else:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))
+
 
 __all__ += ["solve", "radiation", "guards", "lewis", "mapping", "multipole"]

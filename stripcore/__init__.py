@@ -27,17 +27,21 @@ import sys
 from . import _startup  # noqa: F401  (first: Ctrl-C while the command is still importing, see its docstring)
 from ._version import __version__
 
-from . import _aliases, hull, io, spectral, strip
+from . import _aliases
 from .errors import CaseError, HullInputError, MassError, OffsetsError, RaoInputError, SpectralInputError
-from .hull import Hull, Hydrostatics, MassDistribution
-from .strip import nondimensional, rao
 
+# Everything else (the subpackages, Hull, rao, nondimensional, the old module paths) is loaded on first
+# use (stripcore._aliases): `import stripcore` and the command line's start load no xarray, scipy or numba.
 _aliases.register(sys.modules[__name__])
 
 
 def __getattr__(name):
-    """The command line and its old module paths, on first use (:mod:`stripcore._aliases`)."""
+    """The subpackages, :data:`stripcore._aliases.LAZY_NAMES` and the old module paths, on first use."""
     return _aliases.attribute(__name__, name)
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__) | set(_aliases.SUBPACKAGES) | set(_aliases.MODULE_ALIASES))
 
 
 __all__ = ["__version__", "Hull", "Hydrostatics", "MassDistribution", "rao", "nondimensional", "hulls", "io",

@@ -112,14 +112,15 @@ def test_old_path_is_the_attribute_of_stripcore(old):
 
 
 def test_monkeypatching_the_old_path_reaches_the_code(monkeypatch):
-    """rao() looks ``run`` up in its own module; patching stripcore.rao.run (the old path) must reach it."""
+    """rao() looks ``run`` up in its own module; patching stripcore.rao.run (the old path, imported as a user
+    does: ``import stripcore`` loads no module of it before first use) must reach it."""
     calls = []
 
     def fake_run(*args, **kwargs):
         calls.append(1)
         raise RuntimeError("patched")
 
-    monkeypatch.setattr(sys.modules["stripcore.rao"], "run", fake_run)
+    monkeypatch.setattr(importlib.import_module("stripcore.rao"), "run", fake_run)
     hull = stripcore.hulls.wigley("I", n_stations=11)
     with pytest.raises(RuntimeError, match="patched"):
         stripcore.rao(hull, omega=[1.0], section_method="lewis")

@@ -34,17 +34,22 @@ that was not written by stripcore.
 from __future__ import annotations
 
 import os
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from ..errors import ResultFileError
 from ..files import atomic_output, check_output_path
+
+if TYPE_CHECKING:                   # xarray is imported by the functions that use it (on first use)
+    import xarray as xr
 
 COMPLEX_DIM = "complex"
 
 
 def _encode(ds: xr.Dataset) -> xr.Dataset:
+    import xarray as xr   # on first use: `import stripcore.io` does not load xarray
+
     out = ds.copy()
     parts = xr.DataArray(["real", "imag"], dims=COMPLEX_DIM)
     names = list(ds.data_vars) + [c for c in ds.coords if c not in ds.dims]
@@ -74,6 +79,8 @@ def _encode(ds: xr.Dataset) -> xr.Dataset:
 
 
 def _decode(ds: xr.Dataset) -> xr.Dataset:
+    import xarray as xr   # on first use: `import stripcore.io` does not load xarray
+
     out = ds
     for name in list(ds.variables):
         v = ds[name]
@@ -156,6 +163,8 @@ def write(ds: xr.Dataset, path, *, allow_nan: bool = False) -> str:
 
 def _check_writable_dataset(ds, path: str, allow_nan: bool) -> None:
     """:class:`ResultFileError` unless ``ds`` is a Dataset whose variables hold no NaN (or ``allow_nan``)."""
+    import xarray as xr   # on first use: `import stripcore.io` does not load xarray
+
     if not isinstance(ds, xr.Dataset):
         raise ResultFileError(path, f"write needs an xarray.Dataset, got {type(ds).__name__}", "not-a-dataset")
     if not isinstance(allow_nan, bool):
@@ -246,6 +255,8 @@ def read(path, *, accept_foreign: bool = False) -> xr.Dataset:
     PermissionError
         If the file cannot be opened for reading.
     """
+    import xarray as xr   # on first use: `import stripcore.io` does not load xarray
+
     path = os.fspath(path)
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: no such file")

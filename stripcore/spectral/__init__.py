@@ -18,6 +18,22 @@ Modules
 * :mod:`~stripcore.spectral.wavespectra_interop` — converters to and from the
   optional ``wavespectra`` package.
 """
-from . import longterm, response, slamming, spectra, statistics, wavespectra_interop
+import importlib
+
+#: The modules of the package, loaded on first use (``stripcore.spectral.spectra`` or ``from
+#: stripcore.spectral import spectra``): importing one of them does not load the others.
+MODULES = ("spectra", "response", "statistics", "slamming", "longterm", "wavespectra_interop")
+
+
+def __getattr__(name):
+    """The modules of :data:`MODULES` on first use."""
+    if name in MODULES:
+        return importlib.import_module(f"{__name__}.{name}")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(MODULES))
+
 
 __all__ = ["spectra", "response", "statistics", "slamming", "longterm", "wavespectra_interop"]
