@@ -90,7 +90,8 @@ import time
 import numpy as np
 
 from .errors import MappingFitError, SectionsInputError
-from .geometry import Section, _segments_intersect, count, polyline_distance, real_scalar
+from . import _conformal_kernels as _kernels
+from .geometry import Section, count, real_scalar
 from .lewis import lewis_map
 from .mapping import ConformalMap
 
@@ -215,25 +216,13 @@ class _Basis:
         return cp
 
 
-def _contour(c, theta, b, order=0):
-    """y, d (and derivatives up to ``order``) of the map ``c`` at ``theta``."""
-    p = np.multiply.outer(theta, b.k)
-    sn, cs = np.sin(p), np.cos(p)
-    cy = b.sy * c
-    cd = b.sd * c
-    y = sn @ cy
-    d = cs @ cd
-    if order == 0:
-        return y, d, sn, cs
-    ky = b.k * cy
-    kd = b.k * cd
-    yt = cs @ ky
-    dt = -(sn @ kd)
-    if order == 1:
-        return y, d, yt, dt
-    ytt = -(sn @ (b.k * ky))
-    dtt = -(cs @ (b.k * kd))
-    return y, d, yt, dt, ytt, dtt
+def _contour(c, theta, b):
+    """y, d of the map ``c`` at the angles ``theta`` (:func:`sections._conformal_kernels.contour`)."""
+    theta = np.array(theta, dtype=float)
+    y = np.empty(theta.size)
+    d = np.empty(theta.size)
+    _kernels.contour(b.sy * c, b.sd * c, b.k, theta, y, d)
+    return y, d
 
 
 def _angle_step(c, theta, yk, dk, b, steps=NEWTON_STEPS):
@@ -242,42 +231,14 @@ def _angle_step(c, theta, yk, dk, b, steps=NEWTON_STEPS):
     f' = (y-y_k) y_θ + (d-d_k) d_θ, f'' = |w_θ|² + (y-y_k) y_θθ + (d-d_k) d_θθ.
     Where f'' is not safely positive (far from the contour, or near a point
     of high curvature) the Gauss–Newton curvature |w_θ|² is used instead, and
-    a step is halved until f decreases, so no offset jumps to a far branch.
+    a step is halved (at most 3 times) until f decreases, so no offset jumps to
+    a far branch; steps are limited to 0.2 rad and stop when all are below 1e-13.
+    The endpoints stay at 0 and π/2 and the angles are made non-decreasing (an
+    offset may not overtake its predecessor). The numba kernel
+    :func:`sections._conformal_kernels.angle_step` does the work.
     """
-    th = theta.copy()
-    y, d, yt, dt, ytt, dtt = _contour(c, th, b, 2)
-    f = (y - yk) ** 2 + (d - dk) ** 2
-    for _ in range(steps):
-        ry, rd = y - yk, d - dk
-        g1 = ry * yt + rd * dt
-        gn = yt * yt + dt * dt
-        g2 = gn + ry * ytt + rd * dtt
-        g2 = np.where(g2 > 0.1 * gn, g2, gn)
-        # step limited to 0.2 rad: Newton is only trusted locally
-        step = np.clip(-g1 / np.maximum(g2, 1e-300), -0.2, 0.2)
-        if np.abs(step).max() < 1e-13:   # converged to round-off
-            break
-        for _half in range(4):
-            trial = np.clip(th + step, 0.0, _HALF_PI)
-            yy, dd, yyt, ddt, yytt, ddtt = _contour(c, trial, b, 2)
-            ft = (yy - yk) ** 2 + (dd - dk) ** 2
-            # accept equality to rounding: at convergence f cannot decrease
-            ok = ft <= f * (1.0 + 1e-12) + 1e-300
-            if ok.all():
-                break
-            step = np.where(ok, step, 0.5 * step)
-        th = np.where(ok, trial, th)
-        y = np.where(ok, yy, y)
-        d = np.where(ok, dd, d)
-        yt = np.where(ok, yyt, yt)
-        dt = np.where(ok, ddt, dt)
-        ytt = np.where(ok, yytt, ytt)
-        dtt = np.where(ok, ddtt, dtt)
-        f = np.where(ok, ft, f)
-    # endpoints fixed, order kept (an offset may not overtake its predecessor)
-    th[0] = 0.0
-    th[-1] = _HALF_PI
-    return np.maximum.accumulate(th)
+    return _kernels.angle_step(np.array(c, dtype=float), b.sy, b.sd, b.k, np.array(theta, dtype=float),
+                               np.array(yk, dtype=float), np.array(dk, dtype=float), int(steps))
 
 
 def _coefficient_step(c_old, theta, yk, dk, yw, t, area, b, mu, area_scale, n_active=None):
@@ -287,43 +248,14 @@ def _coefficient_step(c_old, theta, yk, dk, yw, t, area, b, mu, area_scale, n_ac
     identically by the constraints.  ``mu`` < 1 down-weights the residual
     component tangential to the current contour (see module docstring).
     ``n_active`` < N frees only c_0..c_{n_active} (the others stay 0).
+    Solved by :func:`sections._conformal_kernels.coefficient_step` (Householder
+    QR); NaN coefficients if the state is not finite or the matrix is
+    numerically rank-deficient.
     """
-    th = theta[1:-1]
-    cp = b.particular(yw, t)
-    z = b.Z if n_active is None else b.Z[:, :max(n_active - 1, 0)]
-    p = np.multiply.outer(th, b.k)
-    sx = np.sin(p) * b.sy
-    sd = np.cos(p) * b.sd
-    ax = sx @ z
-    ad = sd @ z
-    rx = yk[1:-1] - sx @ cp
-    rd = dk[1:-1] - sd @ cp
-    if mu < 1.0:
-        yt = np.cos(p) @ (b.k * b.sy * c_old)
-        dt = -(np.sin(p) @ (b.k * b.sd * c_old))
-        g = np.hypot(yt, dt)
-        g = np.where(g > 0, g, 1.0)
-        ty, td = yt / g, dt / g
-        sm = math.sqrt(mu)
-        mat = [ty[:, None] * ad - td[:, None] * ax, sm * (ty[:, None] * ax + td[:, None] * ad)]
-        rhs = [ty * rd - td * rx, sm * (ty * rx + td * rd)]
-    else:
-        mat = [ax, ad]
-        rhs = [rx, rd]
-    if area_scale > 0.0:
-        grad = 2.0 * b.area_w * c_old                     # ∂A/∂c
-        a_old = float(b.area_w @ (c_old * c_old))
-        mat.append(area_scale * (grad @ z)[None, :])
-        rhs.append(np.array([area_scale * (area + a_old - grad @ cp)]))
-    m = np.vstack(mat)
-    r = np.concatenate(rhs)
-    if z.shape[1] == 0:
-        return cp
-    try:
-        u = np.linalg.lstsq(m, r, rcond=None)[0]
-    except np.linalg.LinAlgError:   # SVD failed (non-finite state): the caller rejects NaN
-        return np.full_like(cp, np.nan)
-    return cp + z @ u
+    n_active = b.n.size - 1 if n_active is None else int(n_active)
+    return _kernels.coefficient_step(np.array(c_old, dtype=float), np.array(theta, dtype=float), yk, dk, float(yw), float(t),
+                                     float(area), b.sy, b.sd, b.k, b.area_w, float(mu), float(area_scale),
+                                     n_active)
 
 
 # --------------------------------------------------------------------------- checks
@@ -337,7 +269,7 @@ def _geometric_univalence(c, b, n_check):
     so it is simple iff the half-contour is simple and stays in its quadrant.
     """
     theta = np.linspace(0.0, _HALF_PI, n_check)
-    y, d, _, _ = _contour(c, theta, b)
+    y, d = _contour(c, theta, b)
     scale = max(abs(y[-1]), abs(d[0]))
     tol = 1e-9 * scale
     if (y[1:] < -tol).any():
@@ -346,13 +278,10 @@ def _geometric_univalence(c, b, n_check):
     if (d[:-1] < -tol).any():
         i = int(np.argmax(d[:-1] < -tol))
         return f"contour rises above the waterline (d={d[i]:.4g} m at theta={theta[i]:.4f})"
-    pts = np.column_stack([y, d])
-    hit = _segments_intersect(pts, pts)
-    iu = np.triu_indices(hit.shape[0], k=2)
-    if hit[iu].any():
-        k = int(np.argmax(hit[iu]))
-        return (f"contour crosses itself (segments near theta={theta[iu[0][k]]:.4f} "
-                f"and {theta[iu[1][k]]:.4f})")
+    i, j = _kernels.first_self_crossing(y, d)
+    if i >= 0:
+        return (f"contour crosses itself (segments near theta={theta[i]:.4f} "
+                f"and {theta[j]:.4f})")
     return None
 
 
@@ -610,10 +539,11 @@ class _FitProblem:
 
     def objective(self, cc, th):
         """:math:`\\sum_k|w(\\theta_k)-w_k|^2` (plus the area penalty), and the squared distances."""
-        y, d, _, _ = _contour(cc, th, self.b)
-        dist2 = (y - self.yk) ** 2 + (d - self.dk) ** 2
-        pen = (self.area_scale * (float(self.b.area_w @ (cc * cc)) - self.area)) ** 2 if self.area_scale else 0.0
-        return float(dist2.sum() + pen), dist2
+        dist2 = np.empty(self.yk.size)
+        f = _kernels.objective(np.array(cc, dtype=float), np.array(th, dtype=float),
+                               self.yk, self.dk, self.b.sy, self.b.sd, self.b.k, self.b.area_w, float(self.area),
+                               float(self.area_scale), dist2)
+        return float(f), dist2
 
 
 def _starting_map(problem, area_coefficient, n_terms, start):
@@ -637,9 +567,7 @@ def _starting_map(problem, area_coefficient, n_terms, start):
     theta = _HALF_PI * s_arc / s_arc[-1]
     if start == "lewis":
         grid = np.linspace(0.0, _HALF_PI, 4 * yk.size + 65)
-        gy, gd, _, _ = _contour(c, grid, b)
-        j = np.argmin((gy[None, :] - yk[:, None]) ** 2 + (gd[None, :] - dk[:, None]) ** 2, axis=1)
-        theta = _angle_step(c, grid[j], yk, dk, b)
+        theta = _angle_step(c, _kernels.nearest_angles(c, b.sy, b.sd, b.k, grid, yk, dk), yk, dk, b)
     return c, theta
 
 
@@ -668,31 +596,37 @@ def _alternate(problem, c, theta, n_terms, start, max_iterations, tolerance) -> 
     :data:`_LOOP_CHECK_FROM`), or after ``max_iterations``.
     """
     yk, dk, b, size = problem.yk, problem.dk, problem.b, problem.size
+    c = np.array(c, dtype=float)
+    theta = np.array(theta, dtype=float)
     f_cur, dist2 = problem.objective(c, theta)
     st = _Sweeps(c, theta, f_cur, dist2)
-    mu = 1.0
     # Arc-length angles are far from the conformal ones near a bilge; fitting
     # all N terms to them at once often lands in a looped basin (boxy
     # sections). So that start first fits the two Lewis terms, then all.
     active = 2 if (start == "arc-length" and n_terms > 2 and _ARC_LENGTH_STAGE) else n_terms
+    mu = 1.0
     stage_sweeps = 0
+    sy, sd, k, area_w, area_scale = b.sy, b.sd, b.k, b.area_w, float(problem.area_scale)
+    yw, t, area = float(problem.yw), float(problem.t), float(problem.area)
+    dist2_try = np.empty(yk.size)
     for st.iterations in range(1, max_iterations + 1):
         stage_sweeps += 1
-        c_try = _coefficient_step(st.c, st.theta, yk, dk, problem.yw, problem.t, problem.area, b, mu,
-                                  problem.area_scale, None if active == n_terms else active)
-        ok = bool(np.all(np.isfinite(c_try)) and c_try[0] > 0)
+        c_try = _kernels.coefficient_step(st.c, st.theta, yk, dk, yw, t, area, sy, sd, k, area_w, mu,
+                                          area_scale, active)
+        ok = bool(c_try[0] > 0 and np.isfinite(c_try).all())
         if ok:
-            th_try = _angle_step(c_try, st.theta, yk, dk, b)
-            f_try, dist2_try = problem.objective(c_try, th_try)
-            ok = np.isfinite(f_try)
+            th_try = _kernels.angle_step(c_try, sy, sd, k, st.theta, yk, dk, NEWTON_STEPS)
+            f_try = _kernels.objective(c_try, th_try, yk, dk, sy, sd, k, area_w, area, area_scale, dist2_try)
+            ok = math.isfinite(f_try)
         if ok and (f_try <= st.f * (1 + 1e-13) or mu >= 1.0):
             if f_try > st.f * (1 + 1e-13):
                 st.growth += 1   # plain alternation is accepted even so: it is the reference step
             else:
                 st.growth = 0
-            rms_new = math.sqrt(dist2_try.mean())
+            rms_new = math.sqrt(dist2_try.sum() / dist2_try.size)
             change = abs(st.rms - rms_new)
-            st.c, st.theta, st.f, st.dist2, st.rms = c_try, th_try, f_try, dist2_try, rms_new
+            st.c, st.theta, st.f, st.rms = c_try, th_try, f_try, rms_new
+            st.dist2, dist2_try = dist2_try, st.dist2
             mu = max(_MU_DECREASE * mu, _MU_MIN)
             if active < n_terms:
                 if change <= _STAGE_TOLERANCE * size or stage_sweeps >= _STAGE_SWEEPS:
@@ -763,8 +697,8 @@ def _acceptance(problem, coef, sweep, info, n_terms, tolerance, max_relative_rms
         # the contour between the offsets: a map can pass through every offset
         # and still bulge or wiggle between them (sparse offsets at a bulb)
         th_chk = np.linspace(0.0, _HALF_PI, 8 * n_terms + 4 * yk.size + 1)
-        py, pd, _, _ = _contour(coef, th_chk, b)
-        gap = polyline_distance(py, pd, yk, dk)
+        py, pd = _contour(coef, th_chk, b)
+        gap = _kernels.polyline_distance(py, pd, yk, dk)
         info["max_contour_deviation"] = float(gap.max())
         if gap.max() > max_relative_deviation * size:
             i = int(np.argmax(gap))
@@ -791,21 +725,15 @@ _INPUT_RMS_POINTS = 4000
 
 def _input_rms(mapping, section, b):
     """rms distance [m] of a section's own offsets from the contour of ``mapping``."""
-    c = mapping.coefficients
-    yk = np.asarray(section.y, dtype=float)
-    dk = np.asarray(section.depth, dtype=float)
+    c = np.array(mapping.coefficients, dtype=float)
+    yk = np.array(section.y, dtype=float)
+    dk = np.array(section.depth, dtype=float)
     if yk.size > _INPUT_RMS_POINTS:   # a dense section: the rms over every k-th offset (and the last)
         pick = np.unique(np.append(np.arange(0, yk.size, -(-yk.size // _INPUT_RMS_POINTS)), yk.size - 1))
         yk, dk = yk[pick], dk[pick]
     grid = np.linspace(0.0, _HALF_PI, 513)
-    gy, gd, _, _ = _contour(c, grid, b)
-    j = np.empty(yk.size, dtype=np.intp)
-    for lo in range(0, yk.size, 2048):   # in blocks: a dense section must not need K x 513 at once
-        hi = lo + 2048
-        j[lo:hi] = np.argmin((gy[None, :] - yk[lo:hi, None]) ** 2 + (gd[None, :] - dk[lo:hi, None]) ** 2,
-                             axis=1)
-    th = _angle_step(c, grid[j], yk, dk, b)
-    y, d, _, _ = _contour(c, th, b)
+    th = _angle_step(c, _kernels.nearest_angles(c, b.sy, b.sd, b.k, grid, yk, dk), yk, dk, b)
+    y, d = _contour(c, th, b)
     return float(np.sqrt(np.mean((y - yk) ** 2 + (d - dk) ** 2)))
 
 
