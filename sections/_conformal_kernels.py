@@ -23,7 +23,7 @@ import numpy as np
 _HALF_PI = 0.5 * np.pi
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def contour(cy, cd, k, theta, y, d):
     """``y[i] = sum_n cy_n sin(k_n theta_i)``, ``d[i] = sum_n cd_n cos(k_n theta_i)`` (in place)."""
     for i in range(theta.size):
@@ -37,7 +37,7 @@ def contour(cy, cd, k, theta, y, d):
         d[i] = sd
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _point2(cy, cd, ky, kd, kky, kkd, th):
     """y, d, y', d', y'', d'' of the contour at one angle ``th``."""
     y = 0.0
@@ -59,20 +59,29 @@ def _point2(cy, cd, ky, kd, kky, kkd, th):
     return y, d, yt, -dt, -ytt, -dtt
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def angle_step(c, sgn_y, sgn_d, k, theta, yk, dk, steps):
     """Safeguarded Newton on :math:`|w(\\theta)-w_k|^2/2` per offset (:func:`sections.conformal._angle_step`).
 
     Returns new angles: endpoints fixed at 0 and :math:`\\pi/2`, made non-decreasing.
     """
     m = theta.size
-    cy = sgn_y * c
-    cd = sgn_d * c
-    ky = k * cy
-    kd = k * cd
-    kky = k * ky
-    kkd = k * kd
-    th = theta.copy()
+    cy = np.empty(c.size)   # loops, not array expressions: cheaper to compile
+    cd = np.empty(c.size)
+    ky = np.empty(c.size)
+    kd = np.empty(c.size)
+    kky = np.empty(c.size)
+    kkd = np.empty(c.size)
+    for n in range(c.size):
+        cy[n] = sgn_y[n] * c[n]
+        cd[n] = sgn_d[n] * c[n]
+        ky[n] = k[n] * cy[n]
+        kd[n] = k[n] * cd[n]
+        kky[n] = k[n] * ky[n]
+        kkd[n] = k[n] * kd[n]
+    th = np.empty(m)
+    for i in range(m):
+        th[i] = theta[i]
     y = np.empty(m)
     d = np.empty(m)
     yt = np.empty(m)
@@ -132,12 +141,17 @@ def angle_step(c, sgn_y, sgn_d, k, theta, yk, dk, steps):
     return th
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def nearest_angles(c, sgn_y, sgn_d, k, grid, yk, dk):
     """Angle of the grid point of the contour nearest to each offset (first of equals)."""
     gy = np.empty(grid.size)
     gd = np.empty(grid.size)
-    contour(sgn_y * c, sgn_d * c, k, grid, gy, gd)
+    cy = np.empty(c.size)
+    cd = np.empty(c.size)
+    for n in range(c.size):
+        cy[n] = sgn_y[n] * c[n]
+        cd[n] = sgn_d[n] * c[n]
+    contour(cy, cd, k, grid, gy, gd)
     out = np.empty(yk.size)
     for i in range(yk.size):
         best = np.inf
@@ -157,7 +171,7 @@ def nearest_angles(c, sgn_y, sgn_d, k, grid, yk, dk):
 _RANK_EPS = 2.220446049250313e-16
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _least_squares(a, r):
     """Least-squares solution of ``a u = r`` (m x n, m >= n) by Householder QR; ``a`` and ``r`` are overwritten.
 
@@ -211,7 +225,7 @@ def _least_squares(a, r):
     return u
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def coefficient_step(c_old, theta, yk, dk, yw, t, area, sgn_y, sgn_d, k, area_w, mu, area_scale, n_active):
     """Null-space constrained least squares for c at fixed angles (:func:`sections.conformal._coefficient_step`).
 
@@ -234,9 +248,12 @@ def coefficient_step(c_old, theta, yk, dk, yw, t, area, sgn_y, sgn_d, k, area_w,
     sx = np.empty(n1)
     sdv = np.empty(n1)
     cn = np.empty(n1)
-    kyc = k * sgn_y * c_old
-    kdc = k * sgn_d * c_old
-    sm = math.sqrt(mu)
+    kyc = np.empty(n1)   # (k sgn_y) c_old, (k sgn_d) c_old
+    kdc = np.empty(n1)
+    for n in range(n1):
+        kyc[n] = (k[n] * sgn_y[n]) * c_old[n]
+        kdc[n] = (k[n] * sgn_d[n]) * c_old[n]
+    sm = math.sqrt(mu) if mu < 1.0 else 1.0
     for i in range(ni):
         th = theta[i + 1]
         yt = 0.0
@@ -259,21 +276,19 @@ def coefficient_step(c_old, theta, yk, dk, yw, t, area, sgn_y, sgn_d, k, area_w,
                 g = 1.0
             ty = yt / g
             td = dt / g
-            for j in range(nf):
-                m = j + 2
-                ax = sx[m] - sx[m % 2]
-                ad = sdv[m] - sdv[m % 2]
-                mat[i, j] = ty * ad - td * ax
-                mat[ni + i, j] = sm * (ty * ax + td * ad)
-            rhs[i] = ty * rd - td * rx
-            rhs[ni + i] = sm * (ty * rx + td * rd)
         else:
-            for j in range(nf):
-                m = j + 2
-                mat[i, j] = sx[m] - sx[m % 2]
-                mat[ni + i, j] = sdv[m] - sdv[m % 2]
-            rhs[i] = rx
-            rhs[ni + i] = rd
+            # plain alternation: rows [ax; -ad], rhs [rx; -rd] exactly (products with 0 and -1 are
+            # exact), the same least-squares problem as [ax; ad], [rx; rd]
+            ty = 0.0
+            td = -1.0
+        for j in range(nf):
+            m = j + 2
+            ax = sx[m] - sx[m % 2]
+            ad = sdv[m] - sdv[m % 2]
+            mat[i, j] = ty * ad - td * ax
+            mat[ni + i, j] = sm * (ty * ax + td * ad)
+        rhs[i] = ty * rd - td * rx
+        rhs[ni + i] = sm * (ty * rx + td * rd)
     if area_row:
         a_old = 0.0
         gcp = 0.0
@@ -286,16 +301,20 @@ def coefficient_step(c_old, theta, yk, dk, yw, t, area, sgn_y, sgn_d, k, area_w,
             g0 = 2.0 * area_w[m % 2] * c_old[m % 2]
             mat[nrow - 1, j] = area_scale * (gm - g0)
         rhs[nrow - 1] = area_scale * (area + a_old - gcp)
+    bad = False
     for i in range(nrow):
-        if not np.isfinite(rhs[i]):
-            return np.full(n1, np.nan)
+        bad = bad or not math.isfinite(rhs[i])
         for j in range(nf):
-            if not np.isfinite(mat[i, j]):
-                return np.full(n1, np.nan)
-    u = _least_squares(mat, rhs)
-    if not np.isfinite(u[0]):
-        return np.full(n1, np.nan)
-    out = cp.copy()
+            bad = bad or not math.isfinite(mat[i, j])
+    u = cp
+    if not bad:
+        u = _least_squares(mat, rhs)
+    if bad or not math.isfinite(u[0]):
+        cp[:] = np.nan
+        return cp
+    out = np.empty(n1)
+    for n in range(n1):
+        out[n] = cp[n]
     for j in range(nf):
         m = j + 2
         out[m] += u[j]
@@ -303,13 +322,18 @@ def coefficient_step(c_old, theta, yk, dk, yw, t, area, sgn_y, sgn_d, k, area_w,
     return out
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def objective(c, theta, yk, dk, sgn_y, sgn_d, k, area_w, area, area_scale, dist2):
     """Sum of squared offset distances (plus the area penalty); ``dist2`` filled in place."""
     m = theta.size
     y = np.empty(m)
     d = np.empty(m)
-    contour(sgn_y * c, sgn_d * c, k, theta, y, d)
+    cy = np.empty(c.size)
+    cd = np.empty(c.size)
+    for n in range(c.size):
+        cy[n] = sgn_y[n] * c[n]
+        cd[n] = sgn_d[n] * c[n]
+    contour(cy, cd, k, theta, y, d)
     total = 0.0
     for i in range(m):
         dist2[i] = (y[i] - yk[i]) ** 2 + (d[i] - dk[i]) ** 2
@@ -322,7 +346,7 @@ def objective(c, theta, yk, dk, sgn_y, sgn_d, k, area_w, area, area_scale, dist2
     return total
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def polyline_distance(py, pd, yk, dk):
     """Distance of every point ``(py, pd)`` from the polyline ``(yk, dk)`` (as :func:`sections.geometry.polyline_distance`)."""
     out = np.empty(py.size)
@@ -349,15 +373,7 @@ def polyline_distance(py, pd, yk, dk):
     return out
 
 
-@numba.njit(cache=True)
-def _orient_sign(oy, od, sy, sd, ty, td, eps):
-    v = (sy - oy) * (td - od) - (sd - od) * (ty - oy)
-    if abs(v) <= eps:
-        return 0.0
-    return 1.0 if v > 0 else -1.0
-
-
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def first_self_crossing(y, d):
     """First pair (i, j), j >= i + 2, of crossing segments of the polyline ``(y, d)``, or (-1, -1).
 
@@ -374,11 +390,14 @@ def first_self_crossing(y, d):
         ay, ad, by, bd = y[i], d[i], y[i + 1], d[i + 1]
         for j in range(i + 2, n):
             cy, cd, ey, ed = y[j], d[j], y[j + 1], d[j + 1]
-            d1 = _orient_sign(cy, cd, ey, ed, ay, ad, eps)
-            d2 = _orient_sign(cy, cd, ey, ed, by, bd, eps)
-            if d1 * d2 < 0:
-                d3 = _orient_sign(ay, ad, by, bd, cy, cd, eps)
-                d4 = _orient_sign(ay, ad, by, bd, ey, ed, eps)
-                if d3 * d4 < 0:
-                    return i, j
+            # orientations of a, b about segment j and of c, e about segment i (0 if collinear)
+            o1 = (ey - cy) * (ad - cd) - (ed - cd) * (ay - cy)
+            o2 = (ey - cy) * (bd - cd) - (ed - cd) * (by - cy)
+            if abs(o1) <= eps or abs(o2) <= eps or (o1 > 0) == (o2 > 0):
+                continue
+            o3 = (by - ay) * (cd - ad) - (bd - ad) * (cy - ay)
+            o4 = (by - ay) * (ed - ad) - (bd - ad) * (ey - ay)
+            if abs(o3) <= eps or abs(o4) <= eps or (o3 > 0) == (o4 > 0):
+                continue
+            return i, j
     return -1, -1
