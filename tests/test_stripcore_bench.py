@@ -60,8 +60,8 @@ def _fake_child(wall, run, rss, workload, warm=None):
 
 def test_rows_one_per_method_and_timing_units_are_seconds_per_work_unit(monkeypatch, tmp_path):
     """Truth: the definition of the table (one row per method and timing: cold, cached, warm; units =
-    seconds / work unit, the work unit being the median of the workload timings of the run) and the JSON
-    file holding the same figures. The fresh interpreters are replaced by given figures (a cold run per
+    seconds / the work unit timed in the row's own interpreter; the run's figure is the median of those
+    timings) and the JSON file holding the same figures. The fresh interpreters are replaced by given figures (a cold run per
     method would compile for a minute), so every expected number follows from those figures alone."""
     calls = []
     workloads = iter([0.04, 0.05, 0.06, 0.05, 0.07, 0.03])
@@ -79,14 +79,14 @@ def test_rows_one_per_method_and_timing_units_are_seconds_per_work_unit(monkeypa
     assert [(c[0], c[2]) for c in calls] == [("frank", 0), ("frank", 0), ("frank", 2),
                                              ("auto", 0), ("auto", 0), ("auto", 2)]
     assert calls[0][1] == calls[1][1] == calls[2][1] != calls[3][1] == calls[4][1] == calls[5][1]
-    unit = float(np.median([0.04, 0.05, 0.06, 0.05, 0.07, 0.03]))
-    assert res["workload_seconds"] == unit
+    own = [0.04, 0.05, 0.06, 0.05, 0.07, 0.03]
+    assert res["workload_seconds"] == float(np.median(own)) and res["workload_timings"] == own
     rows = res["rows"]
     assert [(r["method"], r["timing"]) for r in rows] == [(m, t) for m in ("frank", "auto")
                                                           for t in ("cold", "cached", "warm")]
     expect_seconds = [10.0, 20.0, 0.3, 40.0, 50.0, 0.6]
-    for r, s, k in zip(rows, expect_seconds, range(1, 7)):
-        assert r["seconds"] == pytest.approx(s, rel=1e-15)
+    for r, s, unit, k in zip(rows, expect_seconds, own, range(1, 7)):
+        assert r["seconds"] == pytest.approx(s, rel=1e-15) and r["workload_seconds"] == unit
         assert r["units"] == pytest.approx(s / unit, rel=1e-15)
         assert r["peak_rss_mb"] == pytest.approx(100 + k, rel=1e-15)
         if r["timing"] != "warm":
@@ -96,7 +96,9 @@ def test_rows_one_per_method_and_timing_units_are_seconds_per_work_unit(monkeypa
     table = [ln for ln in lines if ln.split() and ln.split()[0] in ("frank", "auto") and " MB" in ln]
     assert len(table) == 6
     for ln, r in zip(table, rows):
-        assert ln.split()[0] == r["method"] and r["timing"] in ln and f"{r['units']:.1f}" in ln.split()
+        words = ln.split()
+        assert words[0] == r["method"] and r["timing"] in ln and f"{r['units']:.1f}" in words
+        assert f"{r['workload_seconds'] * 1e3:.1f}" in words
     assert json.loads(path.read_text()) == json.loads(json.dumps(res))
 
 
@@ -125,7 +127,9 @@ def test_cli_no_cold_small_one_row_per_method(tmp_path, capsys):
     res = json.loads(path.read_text())
     assert res["methods"] == ["frank", "lewis"] and res["case"] == "small"
     assert [(r["method"], r["timing"]) for r in res["rows"]] == [("frank", "warm"), ("lewis", "warm")]
+    assert len(res["workload_timings"]) == 2        # two fresh one-core interpreters, before and after
     for r in res["rows"]:
+        assert r["workload_seconds"] == res["workload_seconds"] == float(np.median(res["workload_timings"]))
         assert r["units"] == pytest.approx(r["seconds"] / res["workload_seconds"], rel=1e-12)
         assert any(ln.split()[:2] == [r["method"], "warm"] for ln in text.splitlines())
     assert main(["bench", "--no-cold", "--repeat", "1", "--small", "--section-method", "lewis", "frank",

@@ -17,8 +17,10 @@ Three timings per method:
 
 each also in **work units**: the seconds divided by the time of the fixed
 numpy/scipy workload :func:`sections.bench.reference_workload` (one core,
-best of 7) timed in the same bench run, so that figures compare across
-machines; the **peak RSS** of every fresh interpreter (``VmHWM`` of
+best of 7) timed in the same interpreter right after the timed runs, so that
+figures compare across machines (and follow the load of a shared host;
+without the cold runs: timed in two fresh single-threaded interpreters);
+the **peak RSS** of every fresh interpreter (``VmHWM`` of
 ``/proc/self/status``, read in the child at the end of its runs; elsewhere
 ``getrusage(RUSAGE_SELF).ru_maxrss``); and the share of the warm time spent
 in the section hydrodynamics.
@@ -206,7 +208,7 @@ def _mb(nbytes):
 
 
 def _row(method, timing, seconds, unit, rss, run=None, note=""):
-    return {"method": method, "timing": timing, "seconds": seconds, "units": seconds / unit,
+    return {"method": method, "timing": timing, "seconds": seconds, "workload_seconds": unit, "units": seconds / unit,
             "run_seconds": run, "run_units": None if run is None else run / unit, "peak_rss_mb": _mb(rss),
             "note": note}
 
@@ -252,13 +254,15 @@ def main(repeat=3, cold=True, method=None, stream=None, json_path=None, case="st
     Returns
     -------
     dict
-        ``case``, ``repeat``, ``methods`` (the timed methods), ``workload_seconds`` (the work unit: the
-        median of the workload timings of the run, ``workload_timings``), ``rows`` (one per method and
-        timing: ``method``, ``timing`` in ``("cold", "cached", "warm")``, ``seconds``, ``units`` =
-        seconds / work unit, ``run_seconds`` and ``run_units`` (the case alone, without interpreter start
-        and imports; cold and cached), ``peak_rss_mb`` (of the interpreter of the row; without ``cold``:
-        of this interpreter so far)), and ``details`` (per method: warm median, section and strip-theory
-        seconds, section frequencies, table error, load closure, and the raw child figures).
+        ``case``, ``repeat``, ``methods`` (the timed methods), ``workload_timings`` (every timing of the
+        workload in the run) and their median ``workload_seconds``, ``rows`` (one per method and timing:
+        ``method``, ``timing`` in ``("cold", "cached", "warm")``, ``seconds``, ``workload_seconds`` (the
+        work unit of the row: timed in the row's own interpreter after its runs; without ``cold``: the
+        median of the two timings), ``units`` = seconds / the row's work unit, ``run_seconds`` and
+        ``run_units`` (the case alone, without interpreter start and imports; cold and cached),
+        ``peak_rss_mb`` (of the interpreter of the row; without ``cold``: of this interpreter so far)),
+        and ``details`` (per method: warm median, section and strip-theory seconds, section frequencies,
+        table error, load closure, and the raw child figures).
     """
     repeat = max(1, int(repeat))
     methods = _methods(method)
@@ -275,11 +279,13 @@ def main(repeat=3, cold=True, method=None, stream=None, json_path=None, case="st
     rows = []
     for m in methods:
         f = per[m]
-        if cold:
-            rows.append(_row(m, "cold", f["cold"]["wall"], unit, f["cold"]["peak_rss"], f["cold"]["run"]))
-            rows.append(_row(m, "cached", f["cached"]["wall"], unit, f["cached"]["peak_rss"], f["cached"]["run"]))
-        rows.append(_row(m, "warm", f["warm"]["warm"], unit, f["warm"]["peak_rss"],
-                         note=f"median {f['warm']['warm_median']:.3f} s"))
+        if cold:        # each timing in the unit timed by its own interpreter, right after it
+            for t in ("cold", "cached"):
+                c = f[t]
+                rows.append(_row(m, t, c["wall"], c["workload"], c["peak_rss"], c["run"]))
+        w = f["warm"]
+        rows.append(_row(m, "warm", w["warm"], w["workload"] if cold else unit, w["peak_rss"],
+                         note=f"median {w['warm_median']:.3f} s"))
     res = {"case": case, "description": describe(case), "repeat": repeat, "cold": bool(cold), "methods": methods,
            "workload_seconds": unit, "workload_timings": workloads, "rows": rows,
            "details": {m: {k: v for k, v in per[m].items() if k != "workloads"} for m in methods}}
@@ -297,11 +303,12 @@ def _print(res, stream):
     p = lambda s: print(s, file=stream)  # noqa: E731
     p(f"stripcore bench — {res['description']}")
     w = res["workload_timings"]
-    p(f"work unit: {res['workload_seconds'] * 1e3:.1f} ms (median of {len(w)} timings, "
-      f"{min(w) * 1e3:.1f}–{max(w) * 1e3:.1f} ms): one core, best of 7, np.linalg.solve of 400 complex 36x36 "
-      "systems + scipy.special.exp1 and np.exp(-x)*np.cos(x) of 200,000 points in [0.01, 30]; "
-      "units = seconds / work unit")
-    head = f"{'method':<10} {'timing':<48} {'seconds':>9} {'units':>8} {'run s':>7} {'run units':>9} {'peak RSS':>9}"
+    p(f"work unit: one core, best of 7, np.linalg.solve of 400 complex 36x36 systems + scipy.special.exp1 and "
+      f"np.exp(-x)*np.cos(x) of 200,000 points in [0.01, 30]; {res['workload_seconds'] * 1e3:.1f} ms (median of "
+      f"{len(w)} timings, {min(w) * 1e3:.1f}–{max(w) * 1e3:.1f} ms); units = seconds / the row's unit (timed in "
+      "the row's interpreter)")
+    head = (f"{'method':<10} {'timing':<52} {'seconds':>9} {'unit ms':>7} {'units':>8} {'run s':>7} {'run units':>9} "
+            f"{'peak RSS':>9}")
     p(head)
     p("-" * len(head))
     for r in res["rows"]:
@@ -312,7 +319,8 @@ def _print(res, stream):
         run = "" if r["run_seconds"] is None else f"{r['run_seconds']:7.3f}"
         run_u = "" if r["run_units"] is None else f"{r['run_units']:9.1f}"
         rss = "" if r["peak_rss_mb"] is None else f"{r['peak_rss_mb']:6.0f} MB"
-        p(f"{r['method']:<10} {label:<48} {r['seconds']:9.3f} {r['units']:8.1f} {run:>7} {run_u:>9} {rss:>9}")
+        p(f"{r['method']:<10} {label:<52} {r['seconds']:9.3f} {r['workload_seconds'] * 1e3:7.1f} {r['units']:8.1f} "
+          f"{run:>7} {run_u:>9} {rss:>9}")
     if not res["cold"]:
         p("(without the cold runs the peak RSS is that of this interpreter so far, all methods before included)")
     for m in res["methods"]:
