@@ -123,8 +123,9 @@ DEFAULT_MAX_TAIL_COEFFICIENT = 0.2
 DEFAULT_MAX_TAIL_RATIO = 1.0
 #: Newton steps of the angle step per sweep (docs/theory.md: 3-5).
 NEWTON_STEPS = 4
-#: Term counts tried by :func:`fit_best`, in this order (docs/theory.md §5.10).
-DEFAULT_TERM_LADDER = (10, 8, 12, 6, 4)
+#: Term counts tried by :func:`fit_best`, in this order (docs/theory.md §5.10): the most terms
+#: first, so that its accepted fit usually ends the search (see :func:`fit_best`).
+DEFAULT_TERM_LADDER = (12, 10, 8, 6, 4)
 #: Starts tried by :func:`fit_best` for every term count.
 STARTS = ("lewis", "arc-length")
 
@@ -132,6 +133,10 @@ _MU_MIN = 1e-6
 #: fit_best: rms residuals within this relative difference are a tie (both starts
 #: usually reach the same fixed point, equal to ~1e-10).
 _TIE = 1e-8
+#: fit_best: an accepted fit with the most terms ends the search unless its relative rms is
+#: below this (a shape the map represents to round-off, e.g. a Lewis form, where fewer terms
+#: tie and are preferred).
+_EXACT_RMS = 1e-9
 _MU_DECREASE = 0.1
 #: From this sweep on, every 10 sweeps, a map whose univalence root exceeds
 #: _LOOP_ABORT_MODULUS stops the iteration (it is rejected as looped).
@@ -739,7 +744,7 @@ def _input_rms(mapping, section, b):
 
 # --------------------------------------------------------------------------- fit_best
 def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
-             good_enough: float | None = None, **options) -> ConformalMap:
+             good_enough: float | None = None, exhaustive: bool = False, **options) -> ConformalMap:
     """Best acceptable close fit over several term counts and starts (docs/theory.md §5.10).
 
     Runs :func:`fit` for every ``N`` in ``n_terms`` and every start in
@@ -752,6 +757,16 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
     the one closest to the offsets best represents the hull (the area
     follows the contour).
 
+    The search ends early once every start of the **largest** ``N`` of the
+    ladder has been tried and one of them was accepted with a relative rms
+    above 1e-9: an N-term map is a special case of a map with more terms, so
+    fewer terms cannot fit closer at a converged optimum, and on the
+    stations of the embedded Series 60, Wigley and KCS hulls (148 stations)
+    no fewer-term fit ever did. The default ladder starts with its largest
+    ``N``, so one or two attempts usually decide (docs/benchmarks.md).
+    Fewer terms are tried when no largest-N fit is accepted, and when the
+    shape is fitted to round-off (a fewer-term fit then ties and is
+    preferred); ``exhaustive=True`` always runs every attempt.
     Parameters
     ----------
     section : Section
@@ -759,7 +774,7 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
         offsets it is resampled once (pchip, :func:`default_resample_points`
         of the largest N) and every attempt fits the same resampled offsets,
         so that their residuals compare like with like.
-    n_terms : int or sequence of int, default (10, 8, 12, 6, 4)
+    n_terms : int or sequence of int, default (12, 10, 8, 6, 4)
         Term counts to try.
     starts : sequence of {"lewis", "arc-length"}
         Starts to try for each term count.
@@ -767,6 +782,8 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
         If given, stop at the first accepted fit whose relative rms residual
         is at most this (saves time in strip theory; the result is then the
         first good fit, not necessarily the best).
+    exhaustive : bool, default False
+        Run every attempt even after an accepted fit with the most terms.
     **options
         Passed to :func:`fit` (thresholds, ``area_weight``, ...).
 
@@ -776,7 +793,7 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
         The chosen fit; its ``info`` adds ``attempts`` (a tuple of dicts with
         ``n_terms``, ``start``, ``status`` = ``"accepted"`` or the failure
         reason, ``relative_rms_residual``, ``max_root_modulus``,
-        ``iterations``) and ``selection`` (the rule).
+        ``iterations``; only the attempts made) and ``selection`` (the rule).
 
     Raises
     ------
@@ -787,6 +804,8 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
         ``attempts`` attribute holds the same records.
     """
     n_terms, starts = _checked_ladder(n_terms, starts)
+    n_max = max(n_terms)
+    stopped = False
     if (options.get("resample") is None and isinstance(section, Section)
             and section.n_points < minimum_offsets(max(n_terms))):
         # resample once for all attempts (same offsets for every N), so that
@@ -808,11 +827,17 @@ def fit_best(section: Section, n_terms=DEFAULT_TERM_LADDER, *, starts=STARTS,
                 break
         if good_enough is not None and best is not None and best.info["relative_rms_residual"] <= good_enough:
             break
+        if (not exhaustive and n == n_max and best is not None and best.n_terms == n_max
+                and best.info["relative_rms_residual"] > _EXACT_RMS):
+            stopped = True
+            break
     if best is None:
         raise _no_acceptable_fit(section, attempts, failed)
     info = dict(best.info)
     info["attempts"] = tuple(attempts)
     info["selection"] = "lowest rms offset distance among accepted fits (ties: fewer terms)"
+    if stopped:
+        info["selection"] += f"; the search ended at an accepted fit with the most terms (N={n_max})"
     return ConformalMap(best.coefficients, info)
 
 
