@@ -419,3 +419,151 @@ def test_densely_digitised_offsets_are_resampled_for_the_fit():
     np.testing.assert_allclose(a, a_ref, rtol=1e-6)
     with pytest.raises(ValueError, match="resample must be at most"):
         fit(sparse, 4, resample=MAX_FIT_OFFSETS + 1)
+
+
+# --------------------------------------------------------------------------- kernels and the early stop
+def _basis_and_map(n_terms=8, seed=3):
+    """A smooth univalent map: c_0 = 1 and small decaying coefficients (|a| <= 0.08 / n)."""
+    from sections.conformal import _Basis
+    rng = np.random.default_rng(seed)
+    c = np.zeros(n_terms + 1)
+    c[0] = 1.0
+    c[1] = 0.15
+    c[2:] = rng.uniform(-0.08, 0.08, n_terms - 1) / np.arange(2, n_terms + 1)
+    m = sections.ConformalMap(c)
+    assert m.is_univalent()
+    return _Basis(n_terms), m
+
+
+def test_kernel_contour_is_the_mapping_contour():
+    """The kernel contour equals ConformalMap.contour (the series of docs/theory.md §2.1) to round-off."""
+    from sections.conformal import _contour
+    b, m = _basis_and_map()
+    theta = np.linspace(0.0, 0.5 * np.pi, 301)
+    y, d = _contour(m.coefficients, theta, b)
+    yr, dr = m.contour(theta)
+    np.testing.assert_allclose(y, yr, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(d, dr, rtol=0, atol=1e-14)
+
+
+def test_angle_step_finds_the_nearest_contour_points():
+    """Offsets moved off the contour along its normal: the angle step returns, to 1e-9 rad, the angle
+    they were moved from (the nearest point, since the offset is 2 % of the size off a smooth contour
+    whose radius of curvature is much larger), endpoints exact at 0 and pi/2, angles non-decreasing."""
+    from sections.conformal import _angle_step
+    b, m = _basis_and_map()
+    truth = np.linspace(0.0, 0.5 * np.pi, 41)
+    y, d = m.contour(truth)
+    dy, dd = m.contour_derivative(truth)
+    g = np.hypot(dy, dd)
+    ny, nd = dd / g, -dy / g            # a unit normal
+    yk, dk = y + 0.02 * ny, d + 0.02 * nd
+    yk[0], dk[-1] = 0.0, 0.0
+    start = np.clip(truth + 0.05 * np.sin(7 * truth), 0.0, 0.5 * np.pi)   # a poor guess
+    th = _angle_step(m.coefficients, start, yk, dk, b, steps=30)
+    assert th[0] == 0.0 and th[-1] == 0.5 * np.pi
+    assert np.all(np.diff(th) >= 0.0)
+    np.testing.assert_allclose(th[1:-1], truth[1:-1], rtol=0, atol=1e-9)
+
+
+def test_coefficient_step_is_the_constrained_least_squares_optimum():
+    """The plain coefficient step (mu = 1) keeps sum c = y_w and sum (-1)^n c = T to round-off and equals
+    the solution of the KKT system of the constrained least-squares problem (docs/theory.md §2.2),
+    assembled here independently with Lagrange multipliers and solved by numpy."""
+    from sections.conformal import _coefficient_step
+    b, m = _basis_and_map(6)
+    n1 = m.coefficients.size
+    theta = np.linspace(0.0, 0.5 * np.pi, 25)
+    rng = np.random.default_rng(11)
+    yk, dk = m.contour(theta)
+    yk = yk + rng.normal(0, 0.01, yk.size)
+    dk = dk + rng.normal(0, 0.01, dk.size)
+    yw, t = 1.3, 0.9
+    c = _coefficient_step(m.coefficients, theta, yk, dk, yw, t, 1.0, b, 1.0, 0.0)
+    assert c.sum() == pytest.approx(yw, abs=1e-13)
+    assert (((-1.0) ** np.arange(n1)) * c).sum() == pytest.approx(t, abs=1e-13)
+    n = np.arange(n1)
+    k = 2 * n - 1
+    th = theta[1:-1]
+    s = np.vstack([np.sin(np.outer(th, k)) * (-1.0) ** (n + 1), np.cos(np.outer(th, k)) * (-1.0) ** n])
+    r = np.concatenate([yk[1:-1], dk[1:-1]])
+    a = np.vstack([np.ones(n1), (-1.0) ** n])
+    kkt = np.block([[s.T @ s, a.T], [a, np.zeros((2, 2))]])
+    sol = np.linalg.solve(kkt, np.concatenate([s.T @ r, [yw, t]]))
+    np.testing.assert_allclose(c, sol[:n1], rtol=0, atol=1e-10)
+
+
+def test_least_squares_kernel_and_rank_deficiency():
+    """The QR least squares equals numpy's lstsq on a full-rank matrix (to 1e-12) and refuses (NaN) a
+    matrix with two equal columns, which has no unique solution."""
+    from sections import _conformal_kernels as kern
+    rng = np.random.default_rng(5)
+    a = rng.normal(size=(30, 7))
+    r = rng.normal(size=30)
+    u = kern._least_squares(a.copy(), r.copy())
+    np.testing.assert_allclose(u, np.linalg.lstsq(a, r, rcond=None)[0], rtol=0, atol=1e-12)
+    a[:, 3] = a[:, 5]
+    assert np.isnan(kern._least_squares(a.copy(), r.copy())).all()
+
+
+def test_self_crossing_kernel():
+    """A figure-eight polyline crosses itself at the segments built to cross, a quarter circle does not,
+    and on random polylines the kernel finds the same first crossing pair as a brute-force segment test
+    written here (proper crossings, non-adjacent segments, row-major order)."""
+    from sections import _conformal_kernels as kern
+    t = np.linspace(0.0, 0.5 * np.pi, 50)
+    assert kern.first_self_crossing(np.cos(t), np.sin(t)) == (-1, -1)
+    # segments 0 (0,0)-(2,2) and 2 (2,0)-(0,2) cross at (1,1)
+    assert kern.first_self_crossing(np.array([0.0, 2.0, 2.0, 0.0]), np.array([0.0, 2.0, 0.0, 2.0])) == (0, 2)
+
+    def brute(y, d):
+        def orient(o, s, q):
+            return (s[0] - o[0]) * (q[1] - o[1]) - (s[1] - o[1]) * (q[0] - o[0])
+        p = list(zip(y, d))
+        for i in range(len(p) - 1):
+            for j in range(i + 2, len(p) - 1):
+                if (orient(p[j], p[j + 1], p[i]) * orient(p[j], p[j + 1], p[i + 1]) < 0
+                        and orient(p[i], p[i + 1], p[j]) * orient(p[i], p[i + 1], p[j + 1]) < 0):
+                    return i, j
+        return -1, -1
+    rng = np.random.default_rng(2)
+    for _ in range(50):
+        y, d = rng.uniform(0, 1, 8), rng.uniform(0, 1, 8)
+        assert kern.first_self_crossing(y, d) == brute(y, d)
+
+
+def test_polyline_distance_kernel():
+    """Distances from the polyline (0,0)-(1,0)-(1,1): analytic for points beside a segment, beyond an end
+    and at a corner."""
+    from sections import _conformal_kernels as kern
+    yk, dk = np.array([0.0, 1.0, 1.0]), np.array([0.0, 0.0, 1.0])
+    py = np.array([0.5, -1.0, 2.0, 1.5, 0.5])
+    pd = np.array([0.3, 0.0, 2.0, 0.5, 0.5])
+    expect = np.array([0.3, 1.0, np.sqrt(2.0), 0.5, 0.5])
+    np.testing.assert_allclose(kern.polyline_distance(py, pd, yk, dk), expect, rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("station", ["2", "5", "10", "15", "18"])
+def test_fit_best_early_stop_returns_the_exhaustive_choice(station):
+    """The search that ends at an accepted fit with the most terms returns the same map as the search
+    through every attempt (the documented rule: lowest rms among accepted fits); on these Series 60
+    stations the 12-term fits are accepted, so the two starts of N = 12 decide."""
+    sec = series60_station(station)
+    quick = fit_best(sec)
+    full = fit_best(sec, exhaustive=True)
+    assert len(full.info["attempts"]) == 10
+    assert (quick.n_terms, quick.info["start"]) == (full.n_terms, full.info["start"])
+    np.testing.assert_array_equal(quick.coefficients, full.coefficients)
+    assert quick.n_terms == 12
+    assert len(quick.info["attempts"]) == 2 and "ended" in quick.info["selection"]
+
+
+def test_fit_best_searches_on_when_the_shape_is_fitted_to_round_off():
+    """A Lewis form is a 2-term map: every term count fits it to round-off, so the early stop does not
+    apply, all 10 attempts run and the tie goes to the fewest accepted terms (the documented rule)."""
+    sec = Section.lewis_form(2.0, 1.0, 0.85, n=41)
+    m = fit_best(sec)
+    att = m.info["attempts"]
+    assert len(att) == 10
+    assert m.info["relative_rms_residual"] < 1e-9
+    assert m.n_terms == min(a["n_terms"] for a in att if a["status"] == "accepted")
