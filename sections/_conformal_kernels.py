@@ -7,9 +7,12 @@ These kernels do the same arithmetic element by element: the contour
 angle step, the null-space least-squares coefficient step (Householder QR)
 (the sweep loop itself stays in Python: one kernel holding it took
 longer to compile than the three it calls), plus the two O(points x segments) checks of the acceptance test (nearest offset
-segment, self-crossing of the traced contour). Sums over the terms run in
-order n = 0..N, so results agree with the numpy expressions to round-off
-(BLAS may sum in another order), not bit for bit.
+segment, self-crossing of the traced contour). The sines and cosines of the
+odd multiples :math:`(2n-1)\\theta` come from one ``sin``/``cos`` of
+:math:`\\theta` by rotation through :math:`2\\theta` (an error of a few
+ulp per term at N = 12, against 2N+2 library calls), and sums over the terms
+run in order n = 0..N: results agree with the numpy expressions of the
+contour to round-off, not bit for bit (accepted fits to about 1e-13 of c_0).
 
 Everything is float64; ``cache=True`` so a run compiles them once per machine.
 """
@@ -25,14 +28,21 @@ _HALF_PI = 0.5 * np.pi
 
 @numba.njit(cache=True, error_model="numpy")
 def contour(cy, cd, k, theta, y, d):
-    """``y[i] = sum_n cy_n sin(k_n theta_i)``, ``d[i] = sum_n cd_n cos(k_n theta_i)`` (in place)."""
+    """``y[i] = sum_n cy_n sin(k_n theta_i)``, ``d[i] = sum_n cd_n cos(k_n theta_i)`` (in place), k_n = 2n - 1."""
     for i in range(theta.size):
         sy = 0.0
         sd = 0.0
+        s1 = math.sin(theta[i])   # sin, cos of k_n theta by rotation through 2 theta, as _point2
+        c1 = math.cos(theta[i])
+        c2 = 1.0 - 2.0 * s1 * s1
+        s2 = 2.0 * s1 * c1
+        s = -s1
+        c = c1
         for n in range(k.size):
-            p = theta[i] * k[n]
-            sy += math.sin(p) * cy[n]
-            sd += math.cos(p) * cd[n]
+            if n > 0:
+                s, c = s * c2 + c * s2, c * c2 - s * s2
+            sy += s * cy[n]
+            sd += c * cd[n]
         y[i] = sy
         d[i] = sd
 
@@ -46,10 +56,16 @@ def _point2(cy, cd, ky, kd, kky, kkd, th):
     dt = 0.0
     ytt = 0.0
     dtt = 0.0
+    # sin, cos of (2n-1) th by rotation: (2n+1) th = (2n-1) th + 2 th (one sin/cos per point)
+    s1 = math.sin(th)
+    c1 = math.cos(th)
+    c2 = 1.0 - 2.0 * s1 * s1
+    s2 = 2.0 * s1 * c1
+    s = -s1
+    c = c1
     for n in range(cy.size):
-        p = th * (2.0 * n - 1.0)
-        s = math.sin(p)
-        c = math.cos(p)
+        if n > 0:
+            s, c = s * c2 + c * s2, c * c2 - s * s2
         y += s * cy[n]
         d += c * cd[n]
         yt += c * ky[n]
@@ -258,10 +274,15 @@ def coefficient_step(c_old, theta, yk, dk, yw, t, area, sgn_y, sgn_d, k, area_w,
         th = theta[i + 1]
         yt = 0.0
         dt = 0.0
+        s1 = math.sin(th)   # sin, cos of k_n th by rotation through 2 th, as _point2
+        c1 = math.cos(th)
+        c2 = 1.0 - 2.0 * s1 * s1
+        s2 = 2.0 * s1 * c1
+        s = -s1
+        co = c1
         for n in range(n1):
-            p = th * k[n]
-            s = math.sin(p)
-            co = math.cos(p)
+            if n > 0:
+                s, co = s * c2 + co * s2, co * c2 - s * s2
             sx[n] = s * sgn_y[n]
             sdv[n] = co * sgn_d[n]
             cn[n] = co
