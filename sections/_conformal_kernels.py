@@ -4,17 +4,20 @@ One fit is a few dozen sweeps over a few dozen offsets; in numpy each sweep is
 some hundred small array operations, so the time went into call overhead.
 These kernels do the same arithmetic element by element: the contour
 :math:`y(\\theta), d(\\theta)` and its derivatives, the safeguarded Newton
-angle step, the null-space least-squares coefficient step (Householder QR)
-(the sweep loop itself stays in Python: one kernel holding it took
-longer to compile than the three it calls), plus the two O(points x segments) checks of the acceptance test (nearest offset
-segment, self-crossing of the traced contour). The sines and cosines of the
+angle step, the null-space least-squares coefficient step (Householder QR),
+the objective, and the two O(points x segments) searches of the acceptance
+test (nearest offset segment, self-crossing of the traced contour). The sweep
+loop stays in Python: a kernel holding it took longer to compile than the
+three it calls, and their call overhead is small. The sines and cosines of the
 odd multiples :math:`(2n-1)\\theta` come from one ``sin``/``cos`` of
 :math:`\\theta` by rotation through :math:`2\\theta` (an error of a few
 ulp per term at N = 12, against 2N+2 library calls), and sums over the terms
 run in order n = 0..N: results agree with the numpy expressions of the
 contour to round-off, not bit for bit (accepted fits to about 1e-13 of c_0).
 
-Everything is float64; ``cache=True`` so a run compiles them once per machine.
+Everything is float64; ``cache=True`` so a run compiles them once per machine;
+``error_model="numpy"``: a division by zero gives inf/NaN as in numpy (the
+callers reject non-finite states) instead of raising.
 """
 from __future__ import annotations
 
