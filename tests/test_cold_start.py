@@ -40,8 +40,8 @@ def test_package_import_loads_no_heavy_dependency(package):
 
 
 def test_help_loads_no_plotting_spectral_or_netcdf_library():
-    """``stripcore --help`` loads neither matplotlib nor netCDF4 nor the spectral package (whose modules pull
-    in scipy.integrate and scipy.special), and no module of sections.frank's kernels is compiled."""
+    """``stripcore --help`` loads none of matplotlib, netCDF4, xarray, numba, scipy, the section routes, the
+    strip theory or the spectral package: the parsers need only the option names (stripcore.options)."""
     code = ("import sys, runpy; sys.argv = ['stripcore', '--help']\n"
             "import io, contextlib\n"
             "buf = io.StringIO()\n"
@@ -52,8 +52,9 @@ def test_help_loads_no_plotting_spectral_or_netcdf_library():
             "        code = e.code\n"
             "import json\n"
             "print(json.dumps({'code': code, 'usage': buf.getvalue().startswith('usage: stripcore'),\n"
-            "                  'loaded': sorted(m for m in sys.modules if m.split('.')[0] in {'matplotlib', 'netCDF4'}\n"
-            "                                   or m.startswith('stripcore.spectral') or m == 'scipy.integrate')}))")
+            "                  'loaded': sorted(m for m in sys.modules if m.split('.')[0] in {'matplotlib', 'netCDF4',\n"
+            "                                   'xarray', 'numba', 'scipy'} or m.startswith('stripcore.spectral')\n"
+            "                                   or m in ('sections.radiation', 'stripcore.strip.rao'))}))")
     got = _run(code)
     assert got["code"] == 0 and got["usage"]
     assert got["loaded"] == [], f"stripcore --help loaded {got['loaded']}"

@@ -141,7 +141,7 @@ def test_cli_refuses_an_unwritable_json_before_timing(tmp_path, capsys, monkeypa
     """Truth: the project rule for outputs (a missing directory is a file-system fault: one line naming the
     file, exit 1, nothing timed) and for bad input (an unknown method in a list: one line, exit 2)."""
     monkeypatch.setattr(bench, "main", lambda **kw: pytest.fail("timed despite a bad output"))
-    monkeypatch.setattr("stripcore.cli.commands.bench_main", lambda **kw: pytest.fail("timed despite bad input"))
+    monkeypatch.setattr("stripcore.cli.bench.main", lambda **kw: pytest.fail("timed despite bad input"))
     missing = tmp_path / "no" / "b.json"
     assert main(["bench", "--no-cold", "--json", str(missing)]) == 1
     err = capsys.readouterr().err.strip().splitlines()

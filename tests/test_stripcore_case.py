@@ -222,10 +222,11 @@ def test_unwritable_output_refused_before_the_computation(tmp_path, monkeypatch,
     """Source of truth: docs/design.md (Bad input: a file-system fault is one line, exit 1; outputs are
     checked before any computation): an output into a missing directory stops ``stripcore rao`` before
     ``rao()`` is called, naming the target."""
-    from stripcore.cli import commands
+    import importlib
+    rao_module = importlib.import_module("stripcore.strip.rao")      # the module, not the function
     monkeypatch.chdir(tmp_path)
     called = []
-    monkeypatch.setattr(commands, "rao", lambda *a, **k: called.append(1))
+    monkeypatch.setattr(rao_module, "rao", lambda *a, **k: called.append(1))
     assert main(["rao", "-o", "nodir/x.nc", "--no-plot", "-q"]) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert err == ["stripcore: error: cannot write nodir/x.nc: directory 'nodir' does not exist"]

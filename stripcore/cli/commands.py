@@ -4,16 +4,11 @@ from __future__ import annotations
 import argparse
 import sys
 
-import numpy as np
-
-from sections.radiation import SOLVERS
-
-from ..hull import embedded
-from ..io import netcdf
-from ..io.case import Case, check_outputs, read_case
-from ..strip.rao import FREQUENCY_MODES, rao
-from .bench import main as bench_main
+from ..options import FREQUENCY_MODES, SECTION_METHODS
 from .hull_info import add_hull_parser, cmd_hull_info
+
+# The numerical modules (sections, the strip theory, xarray, netCDF) are imported by the commands that
+# use them, not here: the parsers and `stripcore --help` need none of them.
 
 EPILOG_RAO = """\
 Without CASE: the embedded Series 60 Cb 0.70 hull (L 121.92 m, 25 stations of Todd's table),
@@ -47,6 +42,10 @@ def _progress_printer(enabled):
 
 
 def _default_case():
+    import numpy as np
+
+    from ..hull import embedded
+    from ..io.case import Case
     hull = embedded.series60(0.70)
     run = dict(froude_number=[0.2], wave_direction=np.radians(np.arange(90, 181, 15)),
                wavelength_over_length=np.linspace(0.3, 3.0, 30))
@@ -54,6 +53,9 @@ def _default_case():
 
 
 def cmd_rao(args):
+    from ..io import netcdf
+    from ..io.case import check_outputs, read_case
+    from ..strip.rao import rao
     accept = True if getattr(args, "accept_unusual_mass", False) else None
     if args.output and args.plot and not args.no_plot:
         check_outputs(args.output, args.plot)           # before the case file's hull is built
@@ -104,6 +106,9 @@ def cmd_rao(args):
 
 
 def cmd_bench(args):
+    from sections.radiation import SOLVERS
+
+    from .bench import main as bench_main
     if args.repeat < 1:
         raise ValueError(f"bench: --repeat {args.repeat}: the number of warm repetitions must be >= 1 "
                          "[rule: not-positive]")
@@ -134,7 +139,7 @@ def add_rao_parser(sub):
     r.add_argument("-o", "--output", help="netCDF output path (default rao.nc or the case's [output] netcdf)")
     r.add_argument("--plot", help="PNG output path (default rao.png; '' for none)")
     r.add_argument("--no-plot", action="store_true", help="do not write a plot")
-    r.add_argument("--section-method", choices=["lewis", "conformal", "frank", "auto"],
+    r.add_argument("--section-method", choices=list(SECTION_METHODS),
                    help="override the section method")
     r.add_argument("--theory", choices=["ordinary", "modified"], help="override the strip theory")
     r.add_argument("--excitation", choices=["relative_motion", "stf"],

@@ -30,10 +30,7 @@ import re
 import sys
 
 from ..errors import CaseError
-from ..hull import embedded
-from ..hull.hull import MAX_STATIONS
-from ..hull.readers import DETACHED_CHOICES, hull_file_format
-from ..io.case import load_hull
+from ..options import DETACHED_CHOICES, MAX_STATIONS
 
 #: The options of ``hull info`` that shape the hull (argparse destinations -> flags).
 HULL_OPTIONS = {"length": "--length", "beam": "--beam", "draft": "--draft", "x_origin": "--x-origin",
@@ -104,6 +101,7 @@ def _check_applicable(kind, spec, args):
 
 def _embedded_hull(name, arg, spec, args):
     """The embedded hull ``name`` (``series60``, ``wigley``, ``kcs``) with the argument after the colon."""
+    from ..hull import embedded
     opts = {k: getattr(args, k) for k in APPLICABLE[name] if getattr(args, k, None) is not None}
     if name == "series60":
         try:
@@ -121,6 +119,8 @@ def _embedded_hull(name, arg, spec, args):
 
 def _hull_from_spec(spec, args):
     """The hull named by ``spec`` (embedded name or file) built with the options of ``args`` that apply."""
+    from ..hull.readers import hull_file_format
+    from ..io.case import load_hull
     _check_values(args)
     m = _EMBEDDED.fullmatch(spec) if spec is not None else None
     if spec is None or m:

@@ -35,6 +35,7 @@ from ..errors import OffsetsError
 from .mass import mass_distribution
 from .offsets import WaterlineOffsets
 from .quadrature import station_positions, trapezoid_weights
+from ..options import MAX_STATIONS  # noqa: F401  (stripcore.hull.hull.MAX_STATIONS)
 
 DEFAULT_RHO = 1025.0
 DEFAULT_G = 9.81
@@ -43,9 +44,6 @@ DEFAULT_G = 9.81
 #: (arc length, linear between the given points, clustered toward the waterline; corners kept).
 MAX_STATION_POINTS = 1000
 
-#: Most stations a hull is resampled to: beyond, a station count is a slip (strip theory converges with a
-#: few dozen stations, and every station costs a section solve per frequency).
-MAX_STATIONS = 10_000
 
 #: Seconds of hull work (reading, resampling) after which progress is shown on a terminal (stderr).
 PROGRESS_DELAY = 1.0

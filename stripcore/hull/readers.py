@@ -51,6 +51,7 @@ from .hull import Hull, _Progress, check_station_count
 from .offsets import WaterlineOffsets
 from .series60 import read_series60_table
 from .textfile import check_separator, decode_text, read_text  # noqa: F401  (public here too)
+from ..options import DETACHED_CHOICES  # noqa: F401  (stripcore.hull.readers.DETACHED_CHOICES)
 
 _ALIASES = {
     "station": ("station", "station_index", "station_label"),
@@ -59,8 +60,6 @@ _ALIASES = {
     "z": ("z", "z_m", "z_above_baseline_m"),
 }
 
-#: What ``detached=`` of :func:`read_offsets_csv` accepts (``stripcore hull info --detached``).
-DETACHED_CHOICES = ("error", "drop", "bridge")
 
 #: Largest plausible half-breadth and height, as fractions of L (beyond: mixed units).
 MAX_HALF_BREADTH_OVER_L = 0.5

@@ -32,6 +32,7 @@ from ..errors import CaseError, RaoInputError  # noqa: F401  (CaseError: importa
 from .excitation import EXCITATIONS, stf_excitation
 from .fukuda import THEORIES, StripModel, run
 from .waves import froude_number as _froude, omega_from_wavelength, speed_from_froude
+from ..options import FREQUENCY_MODES  # noqa: F401  (stripcore.strip.rao.FREQUENCY_MODES)
 
 CONVENTIONS = (
     "SI units. Body axes: origin at midship (half LBP), in the still waterline, on the centreline; "
@@ -50,8 +51,6 @@ CONVENTIONS = (
 LOW_ENCOUNTER_THRESHOLD = 0.5
 
 
-#: How the section coefficients are evaluated over |omega_e| (:mod:`stripcore.strip.coefficients`).
-FREQUENCY_MODES = ("auto", "exact", "table")
 
 
 def _as_1d(name, v, *, positive=False, nonneg=False):
