@@ -149,7 +149,7 @@ def test_following_seas_zero_encounter_frequency_flagged(hull):
 def test_lewis_out_of_range_station_is_clipped_and_recorded():
     """Lewis route outside the Lewis range -> clip=True, recorded in the attributes."""
     h = stripcore.hulls.series60(0.70)
-    r = stripcore.rao(h, wavelength_over_length=[1.0], wave_direction=np.pi)
+    r = stripcore.rao(h, wavelength_over_length=[1.0], wave_direction=np.pi, section_method="lewis")
     assert r.attrs["lewis_clipped_stations"] != "none"
 
 

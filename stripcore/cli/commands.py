@@ -13,7 +13,8 @@ from .hull_info import add_hull_parser, cmd_hull_info
 EPILOG_RAO = """\
 Without CASE: the embedded Series 60 Cb 0.70 hull (L 121.92 m, 25 stations of Todd's table),
 KG = KB, pitch gyradius 0.25 L, Fn 0.2, headings 90, 105, ..., 180 deg (180 = head seas),
-30 wavelengths lambda/L = 0.3 ... 3, Lewis sections, ordinary strip theory; writes rao.nc
+30 wavelengths lambda/L = 0.3 ... 3, auto sections (close-fit conformal maps with multipoles,
+Frank panels where no fit is accepted), ordinary strip theory; writes rao.nc
 (netCDF4, complex-safe; read with stripcore.io.read) and rao.png (heave, pitch, midship VBM).
 With CASE (a TOML file, see 'python -c "import stripcore.io.case; help(stripcore.io.case)"'):
 hull, masses, speeds or Froude numbers, headings in degrees, frequencies or lambda/L, cuts,

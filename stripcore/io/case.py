@@ -26,7 +26,7 @@ Example (every key optional except a hull)::
     wave_direction_deg = [90, 120, 150, 180]   # degrees here (radians inside); or wave_direction (rad)
     wavelength_over_length = { start = 0.3, stop = 3.0, num = 30 }   # or a list; or omega = [...] (rad/s)
     cuts_over_length = [-0.25, 0.0, 0.25]      # or cuts = [...] (m, midship axes); default the stations
-    section_method = "lewis"       # lewis | conformal | frank | auto
+    section_method = "auto"        # auto (default) | lewis | conformal | frank
     theory = "ordinary"            # ordinary | modified
     end_terms = true               # true | false (a TOML boolean, not a string)
     frequencies = "auto"           # auto | exact | table (section coefficients over |omega_e|)

@@ -79,7 +79,7 @@ def _as_1d(name, v, *, positive=False, nonneg=False):
 
 
 def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength_over_length=None,
-        froude_number=None, x=None, section_method="lewis", theory="ordinary", end_terms=True,
+        froude_number=None, x=None, section_method="auto", theory="ordinary", end_terms=True,
         frequencies="auto", section_options=None, progress=None, excitation="relative_motion") -> xr.Dataset:
     """Heave, pitch, motions and vertical loads of ``hull`` in regular waves (strip theory, docs/theory.md §5).
 
@@ -100,9 +100,13 @@ def rao(hull, omega=None, wave_direction=np.pi, forward_speed=0.0, *, wavelength
         Output positions [m], midship axes, for motions and loads; default
         the stations. Loads are zero outside the hull; positions more than
         :data:`X_OUTSIDE_LIMIT` L beyond the end stations are refused (a slip).
-    section_method : str or callable, default "lewis"
+    section_method : str or callable, default "auto"
         Section route of :func:`sections.radiation` (``"lewis"``,
         ``"conformal"``, ``"frank"``, ``"auto"``) or a provider callable.
+        ``"auto"``: the close-fit conformal map with multipoles where a fit
+        is accepted, the Frank panel method elsewhere (each station's choice
+        in the route's ``auto_choice``); within 0.1 % of Frank's peak loads on
+        the Series 60 where Lewis forms are 8 % off.
     theory : {"ordinary", "modified"}
         Ordinary (Korvin-Kroukovsky/Fukuda/Watanabe, Gerritsma–Beukelman) or
         modified (Tasai/Söding) strip theory (docs/theory.md §5.3, §5.8).
