@@ -250,3 +250,19 @@ def test_rao_names_the_stations_whose_damping_the_routes_flagged():
     assert fast.attrs["section_roundoff_damping_stations"] == ", ".join(flagged)
     for ds in (slow, fast):
         assert all(np.isfinite(ds[v].values).all() for v in ds.data_vars)
+
+
+def test_waves_far_shorter_than_the_stations_and_absurd_speeds_are_refused(hull):
+    """Source of truth: the scales of strip theory (docs/theory.md §5): a wave of lambda/L < 1e-3 is far
+    below any station spacing (its omega^2 overflows the hydrodynamics at lambda/L ~ 1e-195, found by the
+    fuzz test), and Fn > 10 is no displacement ship (a speed typed in the wrong unit). Both are refused
+    before any computation, naming the argument; lambda/L = 1e-3 itself and Fn = 5 run, free of NaN."""
+    for kwargs, rule in ((dict(wavelength_over_length=[6.59e-195]), "wavelength-range"),
+                         (dict(wavelength_over_length=[1.0, 1e-6]), r"wavelength_over_length\[1\]"),
+                         (dict(omega=[0.5, 1e4]), r"omega\[1\]"),
+                         (dict(omega=[0.5], froude_number=[20.0]), "speed-range"),
+                         (dict(omega=[0.5], forward_speed=[1e3]), r"forward_speed\[0\]")):
+        with pytest.raises(CaseError, match=rule):
+            stripcore.rao(hull, **kwargs)
+    ok = stripcore.rao(hull, wavelength_over_length=[1e-3, 1.0], froude_number=[5.0], section_method="lewis")
+    assert all(np.isfinite(ok[v].values).all() for v in ok.data_vars)

@@ -50,6 +50,13 @@ CONVENTIONS = (
 #: Encounter frequencies below this non-dimensional value omega_e sqrt(L/g) are flagged.
 LOW_ENCOUNTER_THRESHOLD = 0.5
 
+#: Shortest wave accepted, as a fraction of the hull length: shorter waves are far below any station
+#: spacing and section resolution, and their frequencies overflow the hydrodynamics (omega^2 ~ 1/lambda).
+MIN_WAVELENGTH_OVER_LENGTH = 1e-3
+
+#: Highest Froude number accepted: beyond, a speed is a slip (knots, mm/s) rather than a ship.
+MAX_FROUDE_NUMBER = 10.0
+
 
 
 
@@ -238,6 +245,7 @@ def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_ov
         lam = _as_1d("wavelength_over_length", wavelength_over_length, positive=True)
         omega = omega_from_wavelength(lam * L, g)
     omega = _as_1d("omega", omega, positive=True)
+    _check_wavelengths(omega, g, L, "wavelength_over_length" if wavelength_over_length is not None else "omega")
     mu = _as_1d("wave_direction", wave_direction)
     if np.any((mu < 0) | (mu > 2 * np.pi + 1e-12)):
         i = int(np.argmax((mu < 0) | (mu > 2 * np.pi + 1e-12)))
@@ -249,6 +257,13 @@ def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_ov
         U = speed_from_froude(_as_1d("froude_number", froude_number, nonneg=True), L, g)
     else:
         U = _as_1d("forward_speed", forward_speed, nonneg=True)
+    fn = _froude(U, L, g)
+    if np.any(fn > MAX_FROUDE_NUMBER):
+        i = int(np.argmax(fn > MAX_FROUDE_NUMBER))
+        raise RaoInputError(f"{'froude_number' if froude_number is not None else 'forward_speed'}[{i}]: Fn = "
+                            f"{fn[i]:.4g} (U = {U[i]:.4g} m/s) is above {MAX_FROUDE_NUMBER:g}, far beyond any "
+                            "displacement ship (strip theory is a slender-body theory for Fn up to about 0.4); "
+                            "a speed in knots or mm/s?", "speed-range")
     if excitation == "stf" and section_method != "frank":
         raise RaoInputError(f"excitation='stf' integrates the Frank heave potentials over the contours: it needs "
                             f"section_method='frank' (got {section_method!r})", "excitation")
@@ -265,6 +280,17 @@ def _checked_arguments(hull, omega, wave_direction, forward_speed, wavelength_ov
                  f"the grid of {U.size} speeds x {mu.size} headings x {omega.size} frequencies (omega) = "
                  f"{n_cases} cases at {xo.size} positions ({len(hull.sections)} stations)", "rao")
     return _Arguments(omega, mu, U, xo)
+
+
+def _check_wavelengths(omega, g, L, name):
+    """:class:`RaoInputError` if a wave is shorter than :data:`MIN_WAVELENGTH_OVER_LENGTH` of the hull length."""
+    lam_over_L = 2 * np.pi * g / (omega * omega) / L
+    bad = ~(lam_over_L >= MIN_WAVELENGTH_OVER_LENGTH)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise RaoInputError(f"{name}[{i}]: a wave of lambda/L = {lam_over_L[i]:.3g} (omega = {omega[i]:.4g} rad/s) is "
+                            f"shorter than {MIN_WAVELENGTH_OVER_LENGTH:g} L: far below any station spacing and "
+                            "section resolution (strip theory is used for lambda/L from about 0.1)", "wavelength-range")
 
 
 def grid_memory_estimate(n_cases, n_stations, n_x) -> float:
