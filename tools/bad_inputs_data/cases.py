@@ -106,7 +106,8 @@ class Case:
     stdout_has: tuple = ()             # substrings stdout must contain on success
     pipe: str | None = None            # "head": read one line and close; "close": close stdout at once
     signal: int | None = None          # sent after signal_after seconds
-    signal_after: float = 3.0
+    signal_after: float = 3.0          # (the signal cases' run must still be running then: the Frank run of
+    #                                    41 stations with a filled numba cache takes about 3 s)
     env: dict = field(default_factory=dict)     # None values remove the variable
     setup: str | None = None           # name of a SETUPS function run in the case directory
     user: str = "root"                 # "nobody": uid 65534 with read access only
@@ -642,9 +643,9 @@ def process_cases():
     ro_env = {"HOME": "home", "NUMBA_CACHE_DIR": None, "XDG_CACHE_HOME": None}
     return [
         Case("sig-int-rao", "signal", "signal", cli=["rao", "case.toml", "-o", "sig.nc"], files=files,
-             signal=signal.SIGINT),
+             signal=signal.SIGINT, signal_after=2.0),
         Case("sig-term-rao", "signal", "signal", cli=["rao", "case.toml", "-o", "sig.nc"], files=files,
-             signal=signal.SIGTERM),
+             signal=signal.SIGTERM, signal_after=2.0),
         Case("sig-int-rao-early", "signal", "signal", cli=["rao", "case.toml", "-o", "sig.nc"], files=files,
              signal=signal.SIGINT, signal_after=1.0),
         Case("pipe-stats-head", "broken-pipe", "ok", cli=["stats", "rao3.nc", "--hs", "3", "--tp", "10", "-o", ""],
