@@ -7,12 +7,16 @@ float (and 1-D numeric arrays) so that the Dataset can be written to netCDF.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import xarray as xr
 
 from ._version import __version__
 from .geometry import SectionsInputError
 from .solution import SectionSolution
+
+if TYPE_CHECKING:                   # the annotations only
+    import xarray as xr
 
 #: Degrees of freedom of a 2-D section, in this order.
 DOFS = ("Sway", "Heave", "Roll")
@@ -154,6 +158,7 @@ def radiation_dataset(omega, added_mass=None, radiation_damping=None, wave_ampli
                           "area_coefficient": section.area_coefficient})
     all_attrs["sections_version"] = __version__
     all_attrs.update(attrs or {})
+    import xarray as xr            # here: importing sections (and the command line) does not load xarray
     return xr.Dataset(data, coords=all_coords, attrs=_clean_attrs(all_attrs))
 
 

@@ -128,3 +128,16 @@ def test_a_lewis_run_compiles_no_frank_kernel():
     assert ours, "the Lewis run compiled nothing: the check would not see the kernels"
     assert any(n.startswith("sections._multipole_kernels.") for n in ours), ours
     assert not [n for n in ours if n.startswith(("sections.frank.", "sections.green."))], ours
+
+
+def test_hull_info_loads_no_xarray_or_plotting():
+    """``stripcore hull info`` (hydrostatics of the embedded Series 60) needs neither xarray nor matplotlib
+    nor netCDF4: they are imported where a Dataset, a plot or a file is made."""
+    code = ("import contextlib, io, json, sys\n"
+            "from stripcore.cli import main\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    status = main(['hull', 'info'])\n"
+            "print(json.dumps({'status': status, 'loaded': sorted(m for m in sys.modules\n"
+            "                  if m.split('.')[0] in {'xarray', 'matplotlib', 'netCDF4'})}))")
+    got = _run(code)
+    assert got == {"status": 0, "loaded": []}, got

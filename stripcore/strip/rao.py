@@ -19,9 +19,9 @@ from __future__ import annotations
 import difflib
 import time
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from sections.guards import check_memory
 from sections.radiation import ROUTES, SOLVERS
@@ -33,6 +33,9 @@ from .excitation import EXCITATIONS, stf_excitation
 from .fukuda import THEORIES, StripModel, run
 from .waves import froude_number as _froude, omega_from_wavelength, speed_from_froude
 from ..options import FREQUENCY_MODES  # noqa: F401  (stripcore.strip.rao.FREQUENCY_MODES)
+
+if TYPE_CHECKING:                   # the annotations only
+    import xarray as xr
 
 CONVENTIONS = (
     "SI units. Body axes: origin at midship (half LBP), in the still waterline, on the centreline; "
@@ -409,6 +412,7 @@ def _rao_dataset(hull, grid, xo, r, coef, attrs, *, strip_seconds, t_start) -> x
     lam = 2 * np.pi / k
     dims3 = ("forward_speed", "wave_direction", "omega")
     dims4 = dims3 + ("x",)
+    import xarray as xr            # here: the case-file checks and the command line do not load xarray
     ds = xr.Dataset(
         {
             "heave": (dims3, r["heave"], {"units": "m/m", "long_name": "heave of G (up) per unit wave amplitude"}),
@@ -488,6 +492,7 @@ def nondimensional(ds: xr.Dataset) -> xr.Dataset:
     :math:`|M|/(\\rho gBL^2\\zeta_a)`, with B, L, rho, g from the attributes.
     """
     rho, g, B, L = (float(ds.attrs[a]) for a in ("rho", "g", "beam", "length"))
+    import xarray as xr
     out = xr.Dataset({
         "heave": np.abs(ds.heave),
         "pitch": np.abs(ds.pitch) / ds.wavenumber,
