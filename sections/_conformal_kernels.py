@@ -26,6 +26,8 @@ import math
 import numba
 import numpy as np
 
+from ._householder import _apply_qt, _back_substitute, _householder_qr
+
 _HALF_PI = 0.5 * np.pi
 
 
@@ -197,50 +199,21 @@ def _least_squares(a, r):
     Returns NaN if ``a`` is numerically rank-deficient (see :data:`_RANK_EPS`).
     """
     m, n = a.shape
-    diag = np.empty(n)
-    for j in range(n):
-        norm = 0.0
-        for i in range(j, m):
-            norm += a[i, j] * a[i, j]
-        norm = math.sqrt(norm)
-        if norm == 0.0:
-            diag[j] = 0.0
-            continue
-        alpha = -norm if a[j, j] >= 0.0 else norm
-        a[j, j] -= alpha          # v = a[j:, j] - alpha e_1, v.v = 2 norm (norm + |a_jj|)
-        vnorm2 = 0.0
-        for i in range(j, m):
-            vnorm2 += a[i, j] * a[i, j]
-        for q in range(j + 1, n):
-            s = 0.0
-            for i in range(j, m):
-                s += a[i, j] * a[i, q]
-            s = 2.0 * s / vnorm2
-            for i in range(j, m):
-                a[i, q] -= s * a[i, j]
-        s = 0.0
-        for i in range(j, m):
-            s += a[i, j] * r[i]
-        s = 2.0 * s / vnorm2
-        for i in range(j, m):
-            r[i] -= s * a[i, j]
-        diag[j] = alpha
+    beta = np.empty(n)
+    _householder_qr(a, beta)            # R on and above the diagonal
     big = 0.0
     for j in range(n):
-        big = max(big, abs(diag[j]))
+        big = max(big, abs(a[j, j]))
     u = np.empty(n)
     if not big > 0.0:
         u[:] = np.nan
         return u
     for j in range(n):
-        if abs(diag[j]) <= _RANK_EPS * max(m, n) * big:
+        if abs(a[j, j]) <= _RANK_EPS * max(m, n) * big:
             u[:] = np.nan
             return u
-    for j in range(n - 1, -1, -1):
-        s = r[j]
-        for q in range(j + 1, n):
-            s -= a[j, q] * u[q]
-        u[j] = s / diag[j]
+    _apply_qt(a, beta, r)
+    _back_substitute(a, r, u)
     return u
 
 
