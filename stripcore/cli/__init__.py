@@ -41,18 +41,12 @@ Modules
 from __future__ import annotations
 
 import argparse
-import contextlib
-import os
-import signal
-import sys
-import threading
-
-from sections.errors import ConvergenceError, MappingFitError
 
 from .._version import __version__
-from ..errors import HullInputError, Interrupted, OutputError  # noqa: F401  (HullInputError: a name of the module)
+from ..errors import HullInputError  # noqa: F401  (HullInputError: a name of the module)
 from .commands import (EPILOG_RAO, add_bench_parser, add_hull_parser, add_rao_parser, cmd_bench, cmd_hull_info,
                        cmd_rao)
+from .runner import EXIT_BROKEN_PIPE, EXIT_FILE_SYSTEM, EXIT_INPUT_ERROR, run
 from .spectral import add_longterm_parser, add_stats_parser
 
 
@@ -70,135 +64,6 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-EXIT_INPUT_ERROR = 2
-"""Exit status for bad input (a ``ValueError`` subclass of sections/stripcore, a missing input file)."""
-EXIT_FILE_SYSTEM = 1
-"""Exit status for a fault of the file system (an output that cannot be written) or too little memory."""
-EXIT_BROKEN_PIPE = 128 + 13
-"""Exit status when the reader of standard output went away (128 + SIGPIPE, as the shell reports it)."""
-
-
-def _say(line):
-    """Print one line to standard error (nothing if standard error itself is gone)."""
-    try:
-        print(line, file=sys.stderr, flush=True)
-    except (OSError, ValueError):
-        pass
-
-
-class _SignalState:
-    """The signal received while a command runs (None if none)."""
-
-    def __init__(self):
-        self.signum = None
-
-
-@contextlib.contextmanager
-def _signal_handlers():
-    """SIGINT raises ``KeyboardInterrupt`` and SIGTERM raises :class:`~stripcore.errors.Interrupted`, both
-    recorded, while a command runs; the previous handlers are restored afterwards.
-
-    Signals the parent set to be ignored (``nohup``, background jobs) stay ignored. Outside the main thread
-    (where Python allows no handlers) nothing is installed.
-    """
-    state = _SignalState()
-    if threading.current_thread() is not threading.main_thread():
-        yield state
-        return
-
-    def on_sigint(signum, frame):
-        state.signum = signum
-        raise KeyboardInterrupt
-
-    def on_sigterm(signum, frame):
-        state.signum = signum
-        raise Interrupted(signum)
-
-    previous = {}
-    for signum, handler in ((signal.SIGINT, on_sigint), (signal.SIGTERM, on_sigterm)):
-        old = signal.getsignal(signum)
-        if old is not signal.SIG_IGN:
-            previous[signum] = old
-            signal.signal(signum, handler)
-    try:
-        yield state
-    finally:
-        for signum, old in previous.items():
-            signal.signal(signum, old if old is not None else signal.SIG_DFL)
-
-
-def _interrupt_in_chain(exc):
-    """The signal number if ``exc`` was caused by an interruption (a library wrapped it), else None."""
-    seen = set()
-    while exc is not None and id(exc) not in seen:
-        seen.add(id(exc))
-        if isinstance(exc, Interrupted):
-            return exc.signum
-        if isinstance(exc, KeyboardInterrupt):
-            return signal.SIGINT
-        exc = exc.__cause__ or exc.__context__
-    return None
-
-
-def _raise_if_interrupted(exc, state):
-    """Re-raise as the interruption an error that a signal caused (e.g. a solver that wrapped it)."""
-    signum = state.signum if state.signum is not None else _interrupt_in_chain(exc)
-    if signum is None:
-        return
-    if signum == signal.SIGINT:
-        raise KeyboardInterrupt from exc
-    raise Interrupted(signum) from exc
-
-
-def _os_error_line(e: OSError) -> str:
-    """One line for an OS error, naming its file."""
-    if isinstance(e, OutputError) or not getattr(e, "filename", None):
-        return str(e)
-    return f"{e.filename}: {(e.strerror or str(e)).lower()}"
-
-
-def _broken_pipe() -> int:
-    """Standard output went away: point it at /dev/null so that the final flush is silent."""
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        os.close(devnull)
-    except (OSError, ValueError, AttributeError):     # a standard output without a file descriptor
-        pass
-    return EXIT_BROKEN_PIPE
-
-
-def _run(argv, state):
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if args.command == "hull" and not getattr(args, "hull_command", None):
-        _say("stripcore: error: hull: a subcommand is needed (stripcore hull info [HULL]; see stripcore hull --help)")
-        return EXIT_INPUT_ERROR
-    if not getattr(args, "func", None):
-        parser.print_help()
-        return EXIT_INPUT_ERROR
-    try:
-        return args.func(args)
-    except BrokenPipeError:
-        raise
-    except (OSError, ValueError, MappingFitError, ConvergenceError, MemoryError) as e:
-        _raise_if_interrupted(e, state)
-        if isinstance(e, OutputError):
-            line, status = str(e), EXIT_FILE_SYSTEM
-        elif isinstance(e, (FileNotFoundError, IsADirectoryError, NotADirectoryError)):
-            # an input named on the command line or in a case file that is not there or not a file
-            line, status = _os_error_line(e), EXIT_INPUT_ERROR
-        elif isinstance(e, OSError):
-            line, status = _os_error_line(e), EXIT_FILE_SYSTEM
-        elif isinstance(e, MemoryError):
-            line = f"out of memory{f' ({e})' if str(e) else ''}; try fewer stations, frequencies or panels"
-            status = EXIT_FILE_SYSTEM
-        else:
-            line, status = str(e), EXIT_INPUT_ERROR
-        _say(f"stripcore: error: {line}")
-        return status
-
-
 def main(argv=None):
     """Entry point of the ``stripcore`` console script; returns the exit status.
 
@@ -213,29 +78,7 @@ def main(argv=None):
     argv : list of str, optional
         The arguments (default ``sys.argv[1:]``).
     """
-    with _signal_handlers() as state:
-        try:
-            status = _run(argv, state)
-            sys.stdout.flush()              # a closed pipe is reported here, not at interpreter exit
-            return status
-        except BrokenPipeError:
-            return _broken_pipe()
-        except (KeyboardInterrupt, Interrupted) as e:
-            signum = e.signum if isinstance(e, Interrupted) else signal.SIGINT
-        except SystemExit:                  # argparse: --help, --version, a usage error
-            try:
-                sys.stdout.flush()
-            except BrokenPipeError:
-                return _broken_pipe()
-            raise
-        except Exception as e:
-            signum = state.signum if state.signum is not None else _interrupt_in_chain(e)
-            if signum is None:
-                _say("stripcore: internal error (a bug, please report it with the command and the traceback "
-                     "below)")
-                raise
-    _say("stripcore: interrupted")
-    return 128 + int(signum)
+    return run(build_parser(), argv)
 
 
 __all__ = ["main", "build_parser", "cmd_rao", "cmd_hull_info", "cmd_bench", "EPILOG_RAO", "EXIT_INPUT_ERROR",

@@ -161,10 +161,16 @@ def _one_line_error(prog):
     return error
 
 
+def _subcommand_needed(args):
+    """``stripcore hull`` alone: a usage error (one line, exit 2), not help with exit 0."""
+    raise ValueError("hull: a subcommand is needed (stripcore hull info [HULL]; see stripcore hull --help)")
+
+
 def add_hull_parser(sub):
     """Add ``stripcore hull info`` to the sub-parsers ``sub``."""
     h = sub.add_parser("hull", help="hull commands (info)", description="Hull commands.")
     h.error = _one_line_error("stripcore hull")
+    h.set_defaults(func=_subcommand_needed)         # replaced by the subcommand's own
     hsub = h.add_subparsers(dest="hull_command", metavar="SUBCOMMAND")
     hi = hsub.add_parser("info", help="print hydrostatics and masses", description="Print the hydrostatics "
                          "(displacement, LCB, Awp, LCF, BM_L, GM_L, Cb, Cp, Cm, Cw, wetted surface) and masses. "

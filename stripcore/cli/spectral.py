@@ -38,6 +38,7 @@ import numpy as np
 
 from .. import io
 from ..errors import SpectralInputError
+from .runner import run
 
 #: JONSWAP peak enhancement used when --gamma is not given.
 DEFAULT_GAMMA = 3.3
@@ -502,34 +503,14 @@ def build_parser():
 
 
 def main(argv=None):
-    """Entry point for ``python -m stripcore.cli.spectral``; errors print one line (exit 2).
+    """Entry point for ``python -m stripcore.cli.spectral`` (``stats`` and ``longterm`` only): errors and exit
+    statuses as those of :func:`stripcore.cli.main` (:func:`stripcore.cli.runner.run`).
 
     References
     ----------
     docs/design.md "Bad input" (one-line errors). Units: see add_stats_parser [m, s, h].
     """
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if not getattr(args, "func", None):
-        parser.print_help()
-        return 2
-    try:
-        return args.func(args)
-    except (ValueError, FileNotFoundError, ImportError) as e:
-        print(f"stripcore: error: {e}", file=sys.stderr)
-        return 2
-    except BrokenPipeError:          # output piped into head & co.
-        try:
-            sys.stdout = open(os.devnull, "w")
-        except OSError:
-            pass
-        return 0
-    except OSError as e:             # file-system faults (read-only or missing directory, full disk)
-        print(f"stripcore: error: {e}", file=sys.stderr)
-        return 1
-    except KeyboardInterrupt:
-        print("stripcore: interrupted", file=sys.stderr)
-        return 130
+    return run(build_parser(), argv)
 
 
 __all__ = ["add_stats_parser", "add_longterm_parser", "cmd_stats", "cmd_longterm", "build_parser", "main"]
